@@ -1,0 +1,217 @@
+//! Certificates (Lemma 3.2): a "does not span" answer is proved by a
+//! separating direction `v ≠ 0` with `v·x >= 0` for every vector `x` of every
+//! set. For a friction cone `F` (unit axis `n̂`, half-angle `θ`) this is the
+//! dual-cone condition `v·n̂ >= |v| sin θ`; for the torque set of `F` about an
+//! origin `o`, with lever `r = p − o`, `v·(r × f) = f·(v × r)`, so the
+//! condition is that `u = v × r` lies in the dual cone: `u·n̂ >= |u| sin θ`.
+//!
+//! Checks accept a relative slack, because many "no" answers are only weakly
+//! separated (a whole-plane torque set, or two fans whose positive hull
+//! contains a line) and their certificate must lie exactly in a plane or on a
+//! line, which f32 cannot represent:
+//! - force: `v·n̂ >= |v| sin θ − slack·|v|`;
+//! - torque: `u·n̂ >= |u| sin θ − slack·|v|·|r|`.
+//!
+//! The published contract uses [`CERTIFICATE_SLACK`] = 1e-5 with products
+//! formed exactly. The kernel itself verifies every certificate in f32 with
+//! half of that slack before it answers; the f32 rounding of one check is
+//! below 20 ulp of `|v|·|r|` (about 1.2e-6), so whatever the kernel accepts
+//! also passes the exact check with the full slack.
+
+use crate::cone::FrictionCone;
+use crate::contact::{validate_contacts, Contact};
+use crate::error::Error;
+use crate::math::{scalar, Vec3};
+
+/// Relative slack of the published certificate check (see module docs).
+pub const CERTIFICATE_SLACK: f32 = 1e-5;
+
+/// Slack the kernel verifies with: half the published one, leaving the other
+/// half for its own f32 rounding.
+pub(crate) const KERNEL_SLACK: f32 = 0.5 * CERTIFICATE_SLACK;
+
+/// A friction cone seen from a torque origin: the lever `r = p − o` (scaled
+/// by the power of two common to all levers of one test, which is exact and
+/// changes no answer since every condition is homogeneous in `r`), its norm,
+/// and the cone.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LeverCone {
+    /// Scaled lever `r = (p − o)·2^k`.
+    pub lever: Vec3,
+    /// `|r|`.
+    pub lever_norm: f32,
+    /// The contact's friction cone.
+    pub cone: FrictionCone,
+}
+
+/// Does `v` (with `|v| = v_norm`) lie in the dual of `cone`, with `slack`?
+#[inline]
+pub(crate) fn dual_cone_admits(cone: &FrictionCone, v: Vec3, v_norm: f32, slack: f32) -> bool {
+    v.dot(cone.axis) >= (cone.sin_half_angle - slack) * v_norm
+}
+
+/// Does `v` separate every friction cone? (NaN anywhere answers false.)
+#[inline]
+pub(crate) fn force_admits(cones: &[FrictionCone], v: Vec3, slack: f32) -> bool {
+    let v_norm = v.norm();
+    if !(v_norm > 0.0) || !v_norm.is_finite() {
+        return false;
+    }
+    cones
+        .iter()
+        .all(|c| dual_cone_admits(c, v, v_norm, slack))
+}
+
+/// Does `v` separate the torque set of one lever cone?
+#[inline]
+pub(crate) fn torque_set_admits(lc: &LeverCone, v: Vec3, v_norm: f32, slack: f32) -> bool {
+    let u = v.cross(lc.lever);
+    // u·n̂ + slack|v||r| >= |u| sin θ, squared once both sides are known >= 0.
+    let lhs = u.dot(lc.cone.axis) + slack * v_norm * lc.lever_norm;
+    if !(lhs >= 0.0) {
+        return false;
+    }
+    let s = lc.cone.sin_half_angle;
+    lhs * lhs >= s * s * u.norm_squared()
+}
+
+/// Does `v` separate the torque sets of every lever cone?
+#[inline]
+pub(crate) fn torque_admits(levers: &[LeverCone], v: Vec3, slack: f32) -> bool {
+    let v_norm = v.norm();
+    if !(v_norm > 0.0) || !v_norm.is_finite() {
+        return false;
+    }
+    levers
+        .iter()
+        .all(|lc| torque_set_admits(lc, v, v_norm, slack))
+}
+
+/// The certificate the kernel returns for candidate `v`: `v` normalised,
+/// re-verified after normalisation (the returned f32 value is the one that
+/// was checked).
+#[inline]
+pub(crate) fn finalize(v: Vec3, admits: impl Fn(Vec3) -> bool) -> Option<Vec3> {
+    let unit = v.normalized()?;
+    if admits(unit) {
+        Some(unit)
+    } else {
+        None
+    }
+}
+
+/// Builds the lever cones of `contacts` about `origin`, all levers scaled by
+/// one exact power of two. Returns how many were written.
+pub(crate) fn lever_cones(
+    contacts: &[Contact],
+    origin: Vec3,
+    out: &mut [LeverCone; 4],
+) -> Result<usize, Error> {
+    validate_contacts(contacts)?;
+    if !origin.is_finite() {
+        return Err(Error::NonFiniteOrigin);
+    }
+    let mut levers = [Vec3::ZERO; 4];
+    let mut largest = 0.0f32;
+    for (i, c) in contacts.iter().enumerate().take(4) {
+        let r = c.position - origin;
+        // A difference of finite f32 values can overflow to infinity.
+        if !r.is_finite() {
+            return Err(Error::NonFinite { contact: i });
+        }
+        levers[i] = r;
+        largest = largest.max(r.max_abs());
+    }
+    let scale = scalar::pow2_scale_for(largest);
+    let mut n = 0;
+    for (i, c) in contacts.iter().enumerate().take(4) {
+        let lever = levers[i] * scale;
+        out[i] = LeverCone {
+            lever,
+            lever_norm: lever.norm(),
+            cone: FrictionCone::of_contact(c, i)?,
+        };
+        n = i + 1;
+    }
+    Ok(n)
+}
+
+/// Checks a force certificate the way a user would: does `v` separate the
+/// friction cones of `contacts` (with [`CERTIFICATE_SLACK`])?
+///
+/// ```
+/// use graspspan::{verify_force_certificate, Contact, Vec3};
+/// let c = Contact::new(Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0), 0.5);
+/// assert_eq!(verify_force_certificate(&[c], Vec3::new(0.0, 0.0, 1.0)), Ok(true));
+/// assert_eq!(verify_force_certificate(&[c], Vec3::new(1.0, 0.0, 0.0)), Ok(false));
+/// ```
+pub fn verify_force_certificate(contacts: &[Contact], v: Vec3) -> Result<bool, Error> {
+    validate_contacts(contacts)?;
+    let mut cones = [placeholder_cone(); 4];
+    for (i, c) in contacts.iter().enumerate().take(4) {
+        cones[i] = FrictionCone::of_contact(c, i)?;
+    }
+    let n = contacts.len().min(4);
+    Ok(force_admits(&cones[..n], v.rescaled(), CERTIFICATE_SLACK))
+}
+
+/// Checks a torque certificate the way a user would: does `v` separate the
+/// torque sets of `contacts` about `origin` (with [`CERTIFICATE_SLACK`])?
+pub fn verify_torque_certificate(
+    contacts: &[Contact],
+    origin: Vec3,
+    v: Vec3,
+) -> Result<bool, Error> {
+    let mut levers = [placeholder_lever(); 4];
+    let n = lever_cones(contacts, origin, &mut levers)?;
+    Ok(torque_admits(&levers[..n], v.rescaled(), CERTIFICATE_SLACK))
+}
+
+/// Filler for fixed-size arrays before they are written.
+pub(crate) const fn placeholder_cone() -> FrictionCone {
+    FrictionCone {
+        axis: Vec3::new(0.0, 0.0, 1.0),
+        sin_half_angle: 0.0,
+        cos_half_angle: 1.0,
+    }
+}
+
+/// Filler for fixed-size arrays before they are written.
+pub(crate) const fn placeholder_lever() -> LeverCone {
+    LeverCone {
+        lever: Vec3::ZERO,
+        lever_norm: 0.0,
+        cone: placeholder_cone(),
+    }
+}
+
+/// The answer of one positive-span test.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Span {
+    /// The sets positively span R^3 (or the kernel could not certify the
+    /// contrary: the conservative answer).
+    Spans,
+    /// The sets do not positively span R^3; `certificate` is a unit
+    /// separating direction (see the module docs for what it satisfies).
+    DoesNotSpan {
+        /// The separating direction.
+        certificate: Vec3,
+    },
+}
+
+impl Span {
+    /// True for [`Span::Spans`].
+    #[inline]
+    pub fn spans(&self) -> bool {
+        matches!(self, Span::Spans)
+    }
+
+    /// The certificate of a "does not span" answer.
+    #[inline]
+    pub fn certificate(&self) -> Option<Vec3> {
+        match *self {
+            Span::Spans => None,
+            Span::DoesNotSpan { certificate } => Some(certificate),
+        }
+    }
+}

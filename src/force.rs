@@ -1,0 +1,193 @@
+//! Section IV: do friction cones positively span the force space R^3?
+//!
+//! By Lemma 3.2 and duality, cones `F_i` (axis `n̂_i`, half-angle `θ_i`) fail
+//! to span exactly when their dual cones — caps of angular radius
+//! `90° − θ_i` about `n̂_i` — share a direction `v`, and that `v` is the
+//! certificate. The kernel therefore answers the paper's questions in their
+//! dual form, which yields the certificate directly:
+//!
+//! - Lemma 4.2 (two cones): the caps meet iff `angle(n̂_1, n̂_2) <= π − θ_1 −
+//!   θ_2`, i.e. iff `−F_2` misses the interior of `F_1`. Used as a fast
+//!   "spans" proof for every pair before any search.
+//! - IV-A/IV-B/IV-C (one, two, three cones as the base of the next one): the
+//!   deepest common point of the caps, `max_{|v|=1} min_i (v·n̂_i − sin θ_i)`,
+//!   is fixed by at most three active caps: a single axis `n̂_i` (IV-A), the
+//!   equal-margin point on the arc between two axes (the midline of the
+//!   paper's "racetrack", IV-B), or the equal-margin point of three axes
+//!   (the pyramid of the three axes, IV-C). Every such candidate is built and
+//!   verified; a robust "does not span" has a strictly positive margin, so
+//!   its deepest point is among them.
+//! - Frictionless contacts (rays) can leave only weak separation (margin 0)
+//!   where the span of the others is flat — the case where the paper's
+//!   incremental Lemma 4.1 order misses sets; the planes through two axes,
+//!   `±n̂_i × n̂_j`, are added as candidates for it.
+//!
+//! At most 1 + 4 + 6 + 4 + 12 candidates, each verified with the kernel
+//! margin: constant time, no trigonometry, no loop without a bound.
+
+use crate::certificate::{finalize, force_admits, placeholder_cone, Span, KERNEL_SLACK};
+use crate::cone::FrictionCone;
+use crate::contact::{validate_contacts, Contact};
+use crate::error::Error;
+use crate::math::{scalar, Vec3};
+
+/// Do the friction cones of 1 to 4 contacts positively span R^3?
+///
+/// ```
+/// use graspspan::{forces_span, Contact, Vec3};
+/// let c = |n: Vec3| Contact::new(Vec3::ZERO, n, 0.3);
+/// // Four normals along the directions of a regular tetrahedron span:
+/// let t = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
+///          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
+/// assert!(forces_span(&[c(t[0]), c(t[1]), c(t[2]), c(t[3])]).unwrap().spans());
+/// // Three normals in one half-space do not; the certificate separates them:
+/// let r = forces_span(&[c(t[0]), c(t[1]), c(t[2])]).unwrap();
+/// assert!(!r.spans());
+/// ```
+pub fn forces_span(contacts: &[Contact]) -> Result<Span, Error> {
+    validate_contacts(contacts)?;
+    let mut cones = [placeholder_cone(); 4];
+    for (i, c) in contacts.iter().enumerate().take(4) {
+        cones[i] = FrictionCone::of_contact(c, i)?;
+    }
+    Ok(cones_span(&cones[..contacts.len().min(4)]))
+}
+
+/// Section IV on validated cones (1 to 4 of them).
+pub fn cones_span(cones: &[FrictionCone]) -> Span {
+    if some_pair_spans(cones) {
+        return Span::Spans;
+    }
+    match find_separating_direction(cones) {
+        Some(certificate) => Span::DoesNotSpan { certificate },
+        None => Span::Spans,
+    }
+}
+
+/// Lemma 4.2 for every pair: `n̂_i·n̂_j < −cos(θ_i + θ_j)` proves the pair —
+/// hence the whole set — spans.
+#[inline]
+fn some_pair_spans(cones: &[FrictionCone]) -> bool {
+    for (i, a) in cones.iter().enumerate() {
+        for b in cones.iter().skip(i + 1) {
+            let cos_sum =
+                a.cos_half_angle * b.cos_half_angle - a.sin_half_angle * b.sin_half_angle;
+            if a.axis.dot(b.axis) < -cos_sum {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+/// Searches the candidate deepest points (module docs); the first one that
+/// verifies is returned, normalised and re-verified.
+fn find_separating_direction(cones: &[FrictionCone]) -> Option<Vec3> {
+    let admits = |v: Vec3| force_admits(cones, v, KERNEL_SLACK);
+    let accept = |v: Vec3| {
+        if admits(v) {
+            finalize(v, admits)
+        } else {
+            None
+        }
+    };
+    // The sum of the axes: the deepest point of symmetric sets, and the most
+    // common certificate of random ones.
+    let sum = cones.iter().fold(Vec3::ZERO, |acc, c| acc + c.axis);
+    if let Some(v) = accept(sum) {
+        return Some(v);
+    }
+    // IV-A: one active cap.
+    for c in cones {
+        if let Some(v) = accept(c.axis) {
+            return Some(v);
+        }
+    }
+    // IV-B: two active caps.
+    for (i, a) in cones.iter().enumerate() {
+        for b in cones.iter().skip(i + 1) {
+            if let Some(v) = two_cap_point(a, b).and_then(accept) {
+                return Some(v);
+            }
+        }
+    }
+    // IV-C: three active caps.
+    for triple in TRIPLES {
+        if let Some(three) = pick_three(cones, triple) {
+            if let Some(v) = three_cap_point(&three).and_then(accept) {
+                return Some(v);
+            }
+        }
+    }
+    // Weak separation by a plane through two axes (frictionless contacts).
+    for (i, a) in cones.iter().enumerate() {
+        for b in cones.iter().skip(i + 1) {
+            let w = a.axis.cross(b.axis);
+            if let Some(v) = accept(w).or_else(|| accept(-w)) {
+                return Some(v);
+            }
+        }
+    }
+    None
+}
+
+/// The index triples of four sets (any triple of three sets is `[0, 1, 2]`).
+const TRIPLES: [[usize; 3]; 4] = [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]];
+
+/// The cones named by `triple`, if all three exist.
+#[inline]
+fn pick_three(cones: &[FrictionCone], triple: [usize; 3]) -> Option<[FrictionCone; 3]> {
+    Some([
+        *cones.get(triple[0])?,
+        *cones.get(triple[1])?,
+        *cones.get(triple[2])?,
+    ])
+}
+
+/// The point on the great circle through `n̂_a`, `n̂_b`, toward their
+/// bisector, where both caps have the same margin:
+/// `v·n̂_a − sin θ_a = v·n̂_b − sin θ_b`.
+#[inline]
+fn two_cap_point(a: &FrictionCone, b: &FrictionCone) -> Option<Vec3> {
+    let diff = a.axis - b.axis;
+    let bisector = a.axis + b.axis;
+    let diff_norm = diff.norm();
+    let bisector_norm = bisector.norm();
+    if !(diff_norm > 1e-6) || !(bisector_norm > 1e-6) {
+        return None; // coincident or opposite axes: covered by other candidates
+    }
+    let sin_phi = (a.sin_half_angle - b.sin_half_angle) / diff_norm;
+    let cos_phi_sq = 1.0 - sin_phi * sin_phi;
+    if !(cos_phi_sq >= 0.0) {
+        return None;
+    }
+    let cos_phi = scalar::sqrt(cos_phi_sq);
+    Some(bisector * (cos_phi / bisector_norm) + diff * (sin_phi / diff_norm))
+}
+
+/// The unit point with equal margin `t` on three caps, the larger of the two
+/// roots: `v = N⁻¹(s + t·1)`, `|v| = 1`, with `N⁻¹` written through the
+/// cross products of the axes.
+#[inline]
+fn three_cap_point(c: &[FrictionCone; 3]) -> Option<Vec3> {
+    let c23 = c[1].axis.cross(c[2].axis);
+    let c31 = c[2].axis.cross(c[0].axis);
+    let c12 = c[0].axis.cross(c[1].axis);
+    let det = c[0].axis.dot(c23);
+    if !(det.abs() > 1e-6) {
+        return None; // coplanar axes: the weak candidates cover this
+    }
+    let a = c23 * c[0].sin_half_angle + c31 * c[1].sin_half_angle + c12 * c[2].sin_half_angle;
+    let b = c23 + c31 + c12;
+    // |a + t b|² = det²
+    let bb = b.norm_squared();
+    let ab = a.dot(b);
+    let cc = a.norm_squared() - det * det;
+    let disc = ab * ab - bb * cc;
+    if !(bb > 0.0) || !(disc >= 0.0) {
+        return None;
+    }
+    let t = (-ab + scalar::sqrt(disc)) / bb;
+    let v = a + b * t;
+    Some(if det > 0.0 { v } else { -v })
+}

@@ -1,0 +1,56 @@
+//! # graspspan
+//!
+//! Decides, in constant time and without linearizing the friction cones,
+//! whether a four-fingered 3D grasp can possibly be force closure — and
+//! proves it when it cannot. It implements the method of "Positive Span of
+//! Force and Torque Components of Four-Fingered Three-Dimensional
+//! Force-Closure Grasps": a force-closure grasp must have friction cones that
+//! positively span the force space R^3 ([`forces_span`], Section IV), and for
+//! each contact `K` torque sets of the other contacts about `p_K` that
+//! positively span R^3 ([`torques_span`], Section V). [`filter`] runs the five
+//! tests (Section III).
+//!
+//! Every "no" carries a certificate: a separating direction anyone can check
+//! ([`verify_force_certificate`], [`verify_torque_certificate`]). The kernel
+//! verifies each certificate before it answers, with a margin that covers its
+//! own rounding; whatever it cannot certify it answers "spans", so the filter
+//! never rejects a force-closure grasp.
+//!
+//! The kernel is `no_std`, allocation-free, panic-free, uses `f32` and no
+//! trigonometry.
+//!
+//! ```
+//! use graspspan::{filter_report, Contact, Grasp, Vec3};
+//! let p = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
+//!          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
+//! // Fingers pressing along the same direction: forces cannot span.
+//! let grasp = Grasp::new(p.map(|p| Contact::new(p, Vec3::new(0.0, 0.0, 1.0), 0.5)));
+//! let report = filter_report(&grasp).unwrap();
+//! assert!(!report.passes());
+//! let v = report.forces.certificate().unwrap();
+//! assert!(graspspan::verify_force_certificate(&grasp.contacts, v).unwrap());
+//! ```
+#![cfg_attr(not(test), no_std)]
+#![deny(missing_docs)]
+#![deny(unsafe_code)]
+#![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::indexing_slicing)]
+
+pub mod certificate;
+pub mod cone;
+pub mod contact;
+pub mod error;
+pub mod filter;
+pub mod force;
+pub mod math;
+pub mod torque;
+
+pub use certificate::{
+    verify_force_certificate, verify_torque_certificate, Span, CERTIFICATE_SLACK,
+};
+pub use cone::FrictionCone;
+pub use contact::{Contact, Grasp};
+pub use error::Error;
+pub use filter::{filter, filter_report, FilterReport};
+pub use force::forces_span;
+pub use math::Vec3;
+pub use torque::{torques_span, TorqueSet};

@@ -1,0 +1,100 @@
+//! Scalar functions the kernel needs that `core` does not provide: the square
+//! root (from `libm`, or from `micromath` refined by Newton steps) and exact
+//! power-of-two rescaling.
+//!
+//! Error bounds:
+//! - [`sqrt`] with the `libm` backend is correctly rounded (error <= 0.5 ulp).
+//!   With the `micromath` backend, micromath's approximation (a few percent)
+//!   is refined by three Newton steps, which brings it to within 2 ulp; the
+//!   kernel's certificate margin (half of [`crate::CERTIFICATE_SLACK`], about
+//!   80 ulp of a unit quantity) covers that, so soundness is unchanged and
+//!   only the width of the rounding band differs.
+//! - [`pow2_scale_for`] is exact: it returns a power of two, so multiplying by
+//!   it never rounds (barring underflow to subnormals, which it avoids).
+
+/// Square root of a non-negative finite `x`; returns 0 for `x <= 0` and NaN
+/// for NaN (callers treat NaN as "cannot certify").
+#[inline]
+pub fn sqrt(x: f32) -> f32 {
+    if x <= 0.0 {
+        return 0.0;
+    }
+    backend_sqrt(x)
+}
+
+#[cfg(feature = "libm")]
+#[inline]
+fn backend_sqrt(x: f32) -> f32 {
+    libm::sqrtf(x)
+}
+
+#[cfg(all(feature = "micromath", not(feature = "libm")))]
+#[inline]
+fn backend_sqrt(x: f32) -> f32 {
+    use micromath::F32Ext;
+    // micromath's estimate is within a few percent; three Newton steps
+    // (quadratic convergence: 3e-2 -> 5e-4 -> 1e-7 -> ulp) make it accurate.
+    let mut y = F32Ext::sqrt(x);
+    if !(y > 0.0) {
+        return y;
+    }
+    let mut step = 0;
+    while step < 3 {
+        y = 0.5 * (y + x / y);
+        step += 1;
+    }
+    y
+}
+
+#[cfg(not(any(feature = "libm", feature = "micromath")))]
+compile_error!("graspspan needs a math backend: enable the `libm` (default) or `micromath` feature");
+
+/// A power of two `s` such that `m * s` lies in `[1, 2)`, for finite `m > 0`
+/// (subnormals included). Returns 1 for zero, NaN or infinity.
+///
+/// Scaling a vector by `s` is exact and keeps squared norms far from overflow
+/// and underflow, which is why every direction is rescaled before it is
+/// normalised.
+#[inline]
+pub fn pow2_scale_for(m: f32) -> f32 {
+    if !(m > 0.0) || !m.is_finite() {
+        return 1.0;
+    }
+    // Bring subnormals into the normal range first (2^64 is exact).
+    let (m, pre) = if m < f32::MIN_POSITIVE {
+        (m * TWO_POW_64, TWO_POW_64)
+    } else {
+        (m, 1.0)
+    };
+    let exponent = ((m.to_bits() >> 23) & 0xff) as i32 - 127;
+    // 2^-exponent, with -exponent in [-127, 126]; clamp keeps it normal.
+    let neg = (-exponent).clamp(-126, 127);
+    let s = f32::from_bits(((neg + 127) as u32) << 23);
+    s * pre
+}
+
+const TWO_POW_64: f32 = 18_446_744_073_709_551_616.0;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sqrt_matches_known_values() {
+        assert_eq!(sqrt(4.0), 2.0);
+        assert_eq!(sqrt(0.0), 0.0);
+        assert_eq!(sqrt(-1.0), 0.0);
+        assert!((sqrt(2.0) - core::f32::consts::SQRT_2).abs() <= f32::EPSILON);
+    }
+
+    #[test]
+    fn pow2_scale_brings_into_unit_range() {
+        for &m in &[1e-45f32, 1e-40, 1e-20, 0.3, 1.0, 1.5, 7.0, 1e20, 3e38] {
+            let s = pow2_scale_for(m);
+            let scaled = m * s;
+            assert!((1.0..2.0).contains(&scaled), "m={m} s={s} scaled={scaled}");
+        }
+        assert_eq!(pow2_scale_for(0.0), 1.0);
+        assert_eq!(pow2_scale_for(f32::NAN), 1.0);
+    }
+}
