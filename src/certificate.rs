@@ -108,30 +108,47 @@ pub(crate) fn lever_cones(
     out: &mut [LeverCone; 4],
 ) -> Result<usize, Error> {
     validate_contacts(contacts)?;
+    let mut cones = [placeholder_cone(); 4];
+    let mut positions = [Vec3::ZERO; 4];
+    for (i, c) in contacts.iter().enumerate().take(4) {
+        cones[i] = FrictionCone::of_contact(c, i)?;
+        positions[i] = c.position;
+    }
+    let n = contacts.len().min(4);
+    levers_about(&cones[..n], &positions[..n], origin, out)
+}
+
+/// The lever cones of validated cones at `positions` about `origin`.
+pub(crate) fn levers_about(
+    cones: &[FrictionCone],
+    positions: &[Vec3],
+    origin: Vec3,
+    out: &mut [LeverCone; 4],
+) -> Result<usize, Error> {
     if !origin.is_finite() {
         return Err(Error::NonFiniteOrigin);
     }
     let mut levers = [Vec3::ZERO; 4];
     let mut largest = 0.0f32;
-    for (i, c) in contacts.iter().enumerate().take(4) {
-        let r = c.position - origin;
+    for (i, (lever, p)) in levers.iter_mut().zip(positions).enumerate() {
+        let r = *p - origin;
         // A difference of finite f32 values can overflow to infinity.
         if !r.is_finite() {
             return Err(Error::NonFinite { contact: i });
         }
-        levers[i] = r;
+        *lever = r;
         largest = largest.max(r.max_abs());
     }
     let scale = scalar::pow2_scale_for(largest);
     let mut n = 0;
-    for (i, c) in contacts.iter().enumerate().take(4) {
-        let lever = levers[i] * scale;
-        out[i] = LeverCone {
+    for ((slot, lever), cone) in out.iter_mut().zip(levers).zip(cones) {
+        let lever = lever * scale;
+        *slot = LeverCone {
             lever,
             lever_norm: lever.norm(),
-            cone: FrictionCone::of_contact(c, i)?,
+            cone: *cone,
         };
-        n = i + 1;
+        n += 1;
     }
     Ok(n)
 }

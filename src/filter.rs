@@ -6,7 +6,7 @@
 //! A grasp failing any of the five tests is certainly not force closure, and
 //! every failure comes with its certificate.
 
-use crate::certificate::{lever_cones, placeholder_cone, placeholder_lever, LeverCone, Span};
+use crate::certificate::{levers_about, placeholder_cone, placeholder_lever, LeverCone, Span};
 use crate::cone::FrictionCone;
 use crate::contact::Grasp;
 use crate::error::Error;
@@ -70,32 +70,56 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
 }
 
 /// A validated grasp with its cones built once.
-struct Prepared<'a> {
-    grasp: &'a Grasp,
+struct Prepared {
+    positions: [Vec3; 4],
     cones: [FrictionCone; 4],
 }
 
-impl<'a> Prepared<'a> {
-    fn new(grasp: &'a Grasp) -> Result<Prepared<'a>, Error> {
+impl Prepared {
+    fn new(grasp: &Grasp) -> Result<Prepared, Error> {
         grasp.validate()?;
         let mut cones = [placeholder_cone(); 4];
         for (i, (cone, c)) in cones.iter_mut().zip(grasp.contacts.iter()).enumerate() {
             *cone = FrictionCone::of_contact(c, i)?;
         }
-        Ok(Prepared { grasp, cones })
+        Ok(Prepared {
+            positions: grasp.contacts.map(|c| c.position),
+            cones,
+        })
     }
 
     /// Section V about contact `k`: the other three sets (contact `k`'s own
     /// is `{0}` and drops out).
     fn torques_about(&self, k: usize) -> Result<Span, Error> {
-        let origin: Vec3 = self
-            .grasp
-            .contacts
-            .get(k)
-            .map(|c| c.position)
-            .unwrap_or(Vec3::ZERO);
+        let origin = self.positions.get(k).copied().unwrap_or(Vec3::ZERO);
         let mut levers: [LeverCone; 4] = [placeholder_lever(); 4];
-        let n = lever_cones(&self.grasp.contacts, origin, &mut levers)?;
+        let n = levers_about(&self.cones, &self.positions, origin, &mut levers)?;
         Ok(lever_cones_span(levers.get(..n).unwrap_or(&[])))
+    }
+}
+
+/// The filter over many grasps: `passes[i]` answers for `grasps[i]`. Every
+/// grasp is processed; an invalid grasp gets `false` and the first error is
+/// returned after the whole batch. Slices of different lengths are refused
+/// with [`Error::InvalidCount`] before anything is written.
+pub fn filter_batch(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
+    if grasps.len() != passes.len() {
+        return Err(Error::InvalidCount {
+            count: passes.len(),
+        });
+    }
+    let mut first_error = None;
+    for (grasp, pass) in grasps.iter().zip(passes.iter_mut()) {
+        *pass = match filter(grasp) {
+            Ok(p) => p,
+            Err(e) => {
+                first_error = first_error.or(Some(e));
+                false
+            }
+        };
+    }
+    match first_error {
+        Some(e) => Err(e),
+        None => Ok(()),
     }
 }
