@@ -1,0 +1,12 @@
+/* QEMU riscv32 `virt` with `-bios none`: execution starts at the base of
+   DRAM (0x8000_0000, 128 MiB by default); everything runs from RAM. */
+MEMORY
+{
+  RAM : ORIGIN = 0x80000000, LENGTH = 16M
+}
+REGION_ALIAS("REGION_TEXT", RAM);
+REGION_ALIAS("REGION_RODATA", RAM);
+REGION_ALIAS("REGION_DATA", RAM);
+REGION_ALIAS("REGION_BSS", RAM);
+REGION_ALIAS("REGION_HEAP", RAM);
+REGION_ALIAS("REGION_STACK", RAM);

@@ -1,0 +1,133 @@
+//! The checks run on every reference case. A case passes when
+//! - the kernel accepts the grasp (it is valid);
+//! - each of the five filter answers equals its label wherever the label is
+//!   0 or 1 (the independent ground truth), and equals the host's answer;
+//! - every "does not span" certificate passes both the kernel's published
+//!   checker and the independent f64 check in [`crate::oracle`];
+//! - the early-exit `filter` agrees with `filter_report`;
+//! - a grasp labelled force closure passes the filter (the filter is a
+//!   necessary condition).
+//!
+//! Every grasp of `bad.txt` must be refused by every entry point.
+
+use core::hint::black_box;
+
+use graspspan::{filter, filter_report, verify_force_certificate, verify_torque_certificate};
+use graspspan::{forces_span, torques_span, FilterReport, Grasp, Span, Vec3};
+
+use crate::oracle;
+use crate::stack::stack_used;
+use crate::table::{grasp_from_bits, Case, CLOSURE, EITHER};
+
+/// Why a case failed.
+#[derive(Clone, Copy, Debug)]
+pub enum Failure {
+    /// The kernel refused a valid grasp.
+    Refused,
+    /// Answer of test `t` (0 forces, 1..=4 torques) differs from its label.
+    Label(usize),
+    /// Answer of test `t` differs from the host's.
+    Host(usize),
+    /// Certificate of test `t` fails the kernel's checker.
+    KernelCertificate(usize),
+    /// Certificate of test `t` fails the independent f64 check.
+    OracleCertificate(usize),
+    /// `filter` and `filter_report` disagree.
+    EarlyExit,
+    /// A force-closure grasp (label) was rejected by the filter.
+    ClosureRejected,
+    /// A `bad.txt` grasp was accepted by the named entry point.
+    Accepted(&'static str),
+}
+
+/// Worst stack use seen, in bytes.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct StackUse {
+    /// `filter_report` (all five tests).
+    pub filter: usize,
+}
+
+/// Runs every check on one reference case, recording stack use.
+pub fn check_case(case: &Case, stack: &mut StackUse) -> Result<(), Failure> {
+    let grasp = case.grasp();
+    let mut report = None;
+    let used = stack_used(&mut || report = Some(filter_report(black_box(&grasp))));
+    stack.filter = stack.filter.max(used);
+    let report = report.and_then(Result::ok).ok_or(Failure::Refused)?;
+    check_answers(case, &report)?;
+    check_certificates(&grasp, &report)?;
+    if filter(&grasp) != Ok(report.passes()) {
+        return Err(Failure::EarlyExit);
+    }
+    if case.labels[CLOSURE] == 1 && !report.passes() {
+        return Err(Failure::ClosureRejected);
+    }
+    Ok(())
+}
+
+/// The five answers in label order.
+fn answers(report: &FilterReport) -> [Span; 5] {
+    let t = report.torques;
+    [report.forces, t[0], t[1], t[2], t[3]]
+}
+
+fn check_answers(case: &Case, report: &FilterReport) -> Result<(), Failure> {
+    for (t, span) in answers(report).iter().enumerate() {
+        let label = case.labels[t];
+        if label != EITHER && span.spans() != (label == 1) {
+            return Err(Failure::Label(t));
+        }
+        if span.spans() != case.host_spans(t) {
+            return Err(Failure::Host(t));
+        }
+    }
+    Ok(())
+}
+
+fn check_certificates(grasp: &Grasp, report: &FilterReport) -> Result<(), Failure> {
+    let contacts = &grasp.contacts;
+    if let Some(v) = report.forces.certificate() {
+        if verify_force_certificate(contacts, v) != Ok(true) {
+            return Err(Failure::KernelCertificate(0));
+        }
+        if !oracle::force_certificate_holds(contacts, v) {
+            return Err(Failure::OracleCertificate(0));
+        }
+    }
+    for (k, span) in report.torques.iter().enumerate() {
+        let Some(v) = span.certificate() else { continue };
+        let origin = contacts[k].position;
+        if verify_torque_certificate(contacts, origin, v) != Ok(true) {
+            return Err(Failure::KernelCertificate(k + 1));
+        }
+        if !oracle::torque_certificate_holds(contacts, origin, v) {
+            return Err(Failure::OracleCertificate(k + 1));
+        }
+    }
+    Ok(())
+}
+
+/// Every entry point must refuse a `bad.txt` grasp.
+pub fn check_bad(values: &[u32; 28]) -> Result<(), Failure> {
+    let grasp = grasp_from_bits(values);
+    let c = &grasp.contacts;
+    if filter(&grasp).is_ok() {
+        return Err(Failure::Accepted("filter"));
+    }
+    if filter_report(&grasp).is_ok() {
+        return Err(Failure::Accepted("filter_report"));
+    }
+    if forces_span(c).is_ok() {
+        return Err(Failure::Accepted("forces_span"));
+    }
+    if torques_span(c, Vec3::ZERO).is_ok() {
+        return Err(Failure::Accepted("torques_span"));
+    }
+    if verify_force_certificate(c, Vec3::new(0.0, 0.0, 1.0)).is_ok() {
+        return Err(Failure::Accepted("verify_force_certificate"));
+    }
+    if verify_torque_certificate(c, Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0)).is_ok() {
+        return Err(Failure::Accepted("verify_torque_certificate"));
+    }
+    Ok(())
+}
