@@ -1,0 +1,74 @@
+//! Certificate checks exactly as issue 2 (and issue 3 for wrenches) defines
+//! them, in f64 from the f32 inputs: every product of two f32 values is exact
+//! in f64, and the remaining roundings (~1e-16 relative) are far below the
+//! 1e-5 slack. Conditions are multiplied through by `|n|` so that the normal
+//! is never divided.
+
+use super::oracle::{cross3, dot3, norm3, sub3, v64};
+use graspspan::{Contact, Vec3};
+
+/// The published relative slack.
+pub const SLACK: f64 = 1e-5;
+
+/// `sin(atan(mu))` in f64.
+pub fn sin_half_angle(mu: f32) -> f64 {
+    let mu = mu as f64;
+    mu / (1.0 + mu * mu).sqrt()
+}
+
+/// Force certificate: `v ≠ 0` and `v·n̂ >= |v| sin θ − 1e-5|v|` for every
+/// contact.
+pub fn force_certificate_ok(contacts: &[Contact], v: Vec3) -> bool {
+    let v = v64(v);
+    let vn = norm3(v);
+    if !(vn > 0.0) || !vn.is_finite() {
+        return false;
+    }
+    contacts.iter().all(|c| {
+        let n = v64(c.normal);
+        dot3(v, n) >= norm3(n) * (vn * sin_half_angle(c.mu) - SLACK * vn)
+    })
+}
+
+/// Torque certificate about `o`: `v ≠ 0` and, with `u = v × (p_i − o)`,
+/// `u·n̂ >= |u| sin θ − 1e-5|v||p_i − o|` for every contact.
+pub fn torque_certificate_ok(contacts: &[Contact], origin: Vec3, v: Vec3) -> bool {
+    let v = v64(v);
+    let vn = norm3(v);
+    if !(vn > 0.0) || !vn.is_finite() {
+        return false;
+    }
+    let o = v64(origin);
+    contacts.iter().all(|c| {
+        let r = sub3(v64(c.position), o);
+        let u = cross3(v, r);
+        let n = v64(c.normal);
+        dot3(u, n) >= norm3(n) * (norm3(u) * sin_half_angle(c.mu) - SLACK * vn * norm3(r))
+    })
+}
+
+/// Wrench certificate (issue 3) about `o`: `(force, torque) ≠ 0` and, with
+/// `g_i = force + torque × (p_i − o)`,
+/// `g_i·n̂ >= |g_i| sin θ_i − 1e-5(|force| + |torque||p_i − o|)`.
+pub fn wrench_certificate_ok(
+    contacts: &[Contact],
+    origin: Vec3,
+    force: Vec3,
+    torque: Vec3,
+) -> bool {
+    let f = v64(force);
+    let t = v64(torque);
+    let (fnorm, tnorm) = (norm3(f), norm3(t));
+    if !(fnorm + tnorm > 0.0) || !(fnorm + tnorm).is_finite() {
+        return false;
+    }
+    let o = v64(origin);
+    contacts.iter().all(|c| {
+        let r = sub3(v64(c.position), o);
+        let tr = cross3(t, r);
+        let g = [f[0] + tr[0], f[1] + tr[1], f[2] + tr[2]];
+        let n = v64(c.normal);
+        dot3(g, n)
+            >= norm3(n) * (norm3(g) * sin_half_angle(c.mu) - SLACK * (fnorm + tnorm * norm3(r)))
+    })
+}
