@@ -1,0 +1,596 @@
+//! The C ABI (`src/capi.rs`) called directly from Rust: layouts, every NULL
+//! argument, counts, misaligned pointers, bad input, outputs untouched on
+//! error, and the reference set of `tests/data/` (labels computed by LP, see
+//! its README) through the C entry points.
+//!
+//! Everything except the reference-set test is small and does no I/O, so
+//! the file runs under Miri (`cargo +nightly miri test --features capi
+//! --test capi`); the reference set is embedded with `include_str!` and its
+//! test is skipped under Miri for time.
+#![cfg(feature = "capi")]
+
+use core::ffi::CStr;
+use core::mem::{align_of, offset_of, size_of};
+use core::ptr;
+
+use graspspan::capi::*;
+
+use graspspan_status::*;
+
+const ORIGIN: graspspan_vec3 = v(0.0, 0.0, 0.0);
+
+const fn v(x: f32, y: f32, z: f32) -> graspspan_vec3 {
+    graspspan_vec3 { x, y, z }
+}
+
+fn contact(p: graspspan_vec3, n: graspspan_vec3, mu: f32) -> graspspan_contact {
+    graspspan_contact {
+        position: p,
+        normal: n,
+        mu,
+    }
+}
+
+/// Vertices of a regular tetrahedron centred at the origin.
+const TETRA: [graspspan_vec3; 4] = [
+    v(1.0, 1.0, 1.0),
+    v(1.0, -1.0, -1.0),
+    v(-1.0, 1.0, -1.0),
+    v(-1.0, -1.0, 1.0),
+];
+
+/// Fingers on a regular tetrahedron pushing toward its centre with mu = 0.5:
+/// force closure (the normals alone positively span R^3 and every torque
+/// test spans by symmetry), so all five tests span.
+fn closure_grasp() -> graspspan_grasp {
+    graspspan_grasp {
+        contacts: TETRA.map(|p| contact(p, v(-p.x, -p.y, -p.z), 0.5)),
+    }
+}
+
+/// The same fingers all pushing along +z: every force has f_z > 0, so the
+/// force test fails (certificate along +z); not force closure.
+fn same_direction_grasp() -> graspspan_grasp {
+    graspspan_grasp {
+        contacts: TETRA.map(|p| contact(p, v(0.0, 0.0, 1.0), 0.5)),
+    }
+}
+
+fn sin_half_angle(mu: f32) -> f64 {
+    let mu = mu as f64;
+    mu / (1.0 + mu * mu).sqrt()
+}
+
+fn f64s(a: graspspan_vec3) -> [f64; 3] {
+    [a.x as f64, a.y as f64, a.z as f64]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// Issue 2's force certificate, in f64 from the f32 values (products of two
+/// f32 are exact in f64): `v·n̂ >= |v| sin θ − 1e-5|v|` for every contact.
+fn force_certificate_ok(contacts: &[graspspan_contact], cert: graspspan_vec3) -> bool {
+    let c = f64s(cert);
+    let cn = norm(c);
+    cn > 0.0
+        && contacts.iter().all(|k| {
+            let n = f64s(k.normal);
+            dot(c, n) >= norm(n) * cn * (sin_half_angle(k.mu) - 1e-5)
+        })
+}
+
+/// Issue 2's torque certificate about `o`: with `u = v × (p_i − o)`,
+/// `u·n̂ >= |u| sin θ − 1e-5|v||p_i − o|` for every contact.
+fn torque_certificate_ok(
+    contacts: &[graspspan_contact],
+    o: graspspan_vec3,
+    cert: graspspan_vec3,
+) -> bool {
+    let c = f64s(cert);
+    let cn = norm(c);
+    let o = f64s(o);
+    cn > 0.0
+        && contacts.iter().all(|k| {
+            let p = f64s(k.position);
+            let r = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
+            let u = cross(c, r);
+            let n = f64s(k.normal);
+            dot(u, n) >= norm(n) * (norm(u) * sin_half_angle(k.mu) - 1e-5 * cn * norm(r))
+        })
+}
+
+fn filter(g: &graspspan_grasp) -> (graspspan_status, bool) {
+    let mut passes = false;
+    // SAFETY: valid pointers.
+    let s = unsafe { graspspan_filter(g, &mut passes) };
+    (s, passes)
+}
+
+fn report(g: &graspspan_grasp) -> (graspspan_status, graspspan_report) {
+    let mut r = graspspan_report::default();
+    // SAFETY: valid pointers.
+    let s = unsafe { graspspan_filter_report(g, &mut r) };
+    (s, r)
+}
+
+fn forces(c: &[graspspan_contact]) -> (graspspan_status, bool) {
+    let mut spans = false;
+    // SAFETY: valid pointers, `c.len()` contacts.
+    let s = unsafe { graspspan_forces_span(c.as_ptr(), c.len(), &mut spans) };
+    (s, spans)
+}
+
+fn torques(c: &[graspspan_contact], o: graspspan_vec3) -> (graspspan_status, bool) {
+    let mut spans = false;
+    // SAFETY: valid pointers, `c.len()` contacts.
+    let s = unsafe { graspspan_torques_span(c.as_ptr(), c.len(), o, &mut spans) };
+    (s, spans)
+}
+
+fn status_text(code: u32) -> &'static str {
+    let p = graspspan_status_str(code);
+    assert!(!p.is_null());
+    // SAFETY: the library returns static NUL-terminated strings.
+    unsafe { CStr::from_ptr(p) }.to_str().unwrap()
+}
+
+#[test]
+fn layouts_match_the_header_contract() {
+    assert_eq!(
+        (size_of::<graspspan_vec3>(), align_of::<graspspan_vec3>()),
+        (12, 4)
+    );
+    assert_eq!(
+        (
+            size_of::<graspspan_contact>(),
+            align_of::<graspspan_contact>()
+        ),
+        (28, 4)
+    );
+    assert_eq!(offset_of!(graspspan_contact, normal), 12);
+    assert_eq!(offset_of!(graspspan_contact, mu), 24);
+    assert_eq!(
+        (size_of::<graspspan_grasp>(), align_of::<graspspan_grasp>()),
+        (112, 4)
+    );
+    assert_eq!(
+        (
+            size_of::<graspspan_report>(),
+            align_of::<graspspan_report>()
+        ),
+        (68, 4)
+    );
+    assert_eq!(offset_of!(graspspan_report, torques_span), 1);
+    assert_eq!(offset_of!(graspspan_report, passes), 5);
+    assert_eq!(offset_of!(graspspan_report, force_certificate), 8);
+    assert_eq!(offset_of!(graspspan_report, torque_certificates), 20);
+    assert_eq!(size_of::<graspspan_status>(), 4);
+}
+
+#[test]
+fn version_matches_cargo_toml() {
+    // SAFETY: static NUL-terminated string.
+    let s = unsafe { CStr::from_ptr(graspspan_version()) };
+    assert_eq!(s.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
+    let parse = |x: &str| x.parse::<u32>().unwrap();
+    assert_eq!(
+        GRASPSPAN_VERSION_MAJOR,
+        parse(env!("CARGO_PKG_VERSION_MAJOR"))
+    );
+    assert_eq!(
+        GRASPSPAN_VERSION_MINOR,
+        parse(env!("CARGO_PKG_VERSION_MINOR"))
+    );
+    assert_eq!(
+        GRASPSPAN_VERSION_PATCH,
+        parse(env!("CARGO_PKG_VERSION_PATCH"))
+    );
+}
+
+#[test]
+fn status_strings_are_distinct_and_never_null() {
+    let known: Vec<&str> = (0..=5).map(status_text).collect();
+    for (i, a) in known.iter().enumerate() {
+        assert!(!a.is_empty());
+        assert!(known.iter().skip(i + 1).all(|b| a != b), "{a}");
+    }
+    let unknown = status_text(6);
+    assert!(!known.contains(&unknown));
+    for code in [7, 100, 0x8000_0000, u32::MAX] {
+        assert_eq!(status_text(code), unknown);
+    }
+    assert_eq!(GRASPSPAN_STATUS_INVALID_ARGUMENT as u32, 5);
+}
+
+#[test]
+fn hand_derived_grasps() {
+    let g = closure_grasp();
+    assert_eq!(filter(&g), (GRASPSPAN_STATUS_OK, true));
+    let (s, r) = report(&g);
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    assert!(r.passes && r.forces_span && r.torques_span.iter().all(|&t| t));
+    assert_eq!(r.force_certificate, ORIGIN);
+    assert_eq!(forces(&g.contacts), (GRASPSPAN_STATUS_OK, true));
+
+    let g = same_direction_grasp();
+    assert_eq!(filter(&g), (GRASPSPAN_STATUS_OK, false));
+    let (s, r) = report(&g);
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    assert!(!r.passes && !r.forces_span);
+    assert!(force_certificate_ok(&g.contacts, r.force_certificate));
+    assert_eq!(forces(&g.contacts), (GRASPSPAN_STATUS_OK, false));
+
+    // Contacts on the x axis: every torque about the origin is orthogonal
+    // to x, so the torque sets cannot span.
+    let on_line = [
+        contact(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), 0.5),
+        contact(v(2.0, 0.0, 0.0), v(0.0, 0.0, 1.0), 0.5),
+        contact(v(-1.0, 0.0, 0.0), v(0.0, -1.0, 1.0), 0.5),
+    ];
+    assert_eq!(torques(&on_line, ORIGIN), (GRASPSPAN_STATUS_OK, false));
+    // A single cone never spans R^3; 1 contact is a valid count.
+    assert_eq!(forces(&on_line[..1]), (GRASPSPAN_STATUS_OK, false));
+}
+
+#[test]
+fn null_pointers_are_refused_and_nothing_is_written() {
+    let g = closure_grasp();
+    let mut passes = true;
+    let mut r = graspspan_report {
+        passes: true,
+        ..Default::default()
+    };
+    // SAFETY: NULL pointers are part of the contract; others are valid.
+    unsafe {
+        assert_eq!(
+            graspspan_filter(ptr::null(), &mut passes),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_filter(&g, ptr::null_mut()),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_filter_report(ptr::null(), &mut r),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_filter_report(&g, ptr::null_mut()),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_filter_batch(ptr::null(), 1, &mut passes),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_filter_batch(&g, 1, ptr::null_mut()),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        let c = g.contacts.as_ptr();
+        assert_eq!(
+            graspspan_forces_span(ptr::null(), 4, &mut passes),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_forces_span(c, 4, ptr::null_mut()),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_torques_span(ptr::null(), 4, ORIGIN, &mut passes),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_torques_span(c, 4, ORIGIN, ptr::null_mut()),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+    }
+    assert!(passes && r.passes && !r.forces_span);
+}
+
+#[test]
+fn counts() {
+    let g = closure_grasp();
+    let mut spans = true;
+    // SAFETY: NULL only with count 0; otherwise `g` holds 4 contacts, and
+    // counts above 4 must be refused before anything is read.
+    unsafe {
+        // Batch: count 0 is a valid empty batch, with or without arrays.
+        assert_eq!(
+            graspspan_filter_batch(ptr::null(), 0, ptr::null_mut()),
+            GRASPSPAN_STATUS_OK
+        );
+        assert_eq!(
+            graspspan_filter_batch(&g, 0, &mut spans),
+            GRASPSPAN_STATUS_OK
+        );
+        // Byte size overflowing isize: refused without reading.
+        assert_eq!(
+            graspspan_filter_batch(&g, usize::MAX, &mut spans),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        for count in [0, 5, 6, usize::MAX] {
+            let c = if count == 0 {
+                ptr::null()
+            } else {
+                g.contacts.as_ptr()
+            };
+            assert_eq!(
+                graspspan_forces_span(c, count, &mut spans),
+                GRASPSPAN_STATUS_INVALID_ARGUMENT
+            );
+            assert_eq!(
+                graspspan_torques_span(c, count, ORIGIN, &mut spans),
+                GRASPSPAN_STATUS_INVALID_ARGUMENT
+            );
+        }
+    }
+    assert!(spans);
+}
+
+#[test]
+fn misaligned_pointers_are_refused() {
+    #[repr(C, align(8))]
+    struct Buffer([u8; 256]);
+    let mut buf = Buffer([0; 256]);
+    let base = buf.0.as_mut_ptr();
+    let mut passes = true;
+    // SAFETY: the misaligned pointers stay inside `buf` and must be refused
+    // before they are dereferenced.
+    unsafe {
+        let g = base.add(1) as *const graspspan_grasp;
+        let r = base.add(2) as *mut graspspan_report;
+        assert_eq!(
+            graspspan_filter(g, &mut passes),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        assert_eq!(
+            graspspan_filter_batch(g, 1, &mut passes),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        let ok = closure_grasp();
+        assert_eq!(
+            graspspan_filter_report(&ok, r),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        let c = base.add(3) as *const graspspan_contact;
+        assert_eq!(
+            graspspan_forces_span(c, 2, &mut passes),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        assert_eq!(
+            graspspan_torques_span(c, 2, ORIGIN, &mut passes),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+    }
+    assert!(passes);
+    assert!(buf.0.iter().all(|&b| b == 0));
+}
+
+/// One bad field per case, with the status it must produce.
+fn bad_cases() -> Vec<(graspspan_grasp, graspspan_status)> {
+    let mut cases = Vec::new();
+    let fields = 7 * 4;
+    for field in 0..fields {
+        for (value, status) in [
+            (f32::NAN, GRASPSPAN_STATUS_NON_FINITE),
+            (f32::INFINITY, GRASPSPAN_STATUS_NON_FINITE),
+            (f32::NEG_INFINITY, GRASPSPAN_STATUS_NON_FINITE),
+        ] {
+            let mut g = closure_grasp();
+            *field_mut(&mut g, field) = value;
+            cases.push((g, status));
+        }
+    }
+    for k in 0..4 {
+        let mut g = closure_grasp();
+        g.contacts[k].normal = ORIGIN;
+        cases.push((g, GRASPSPAN_STATUS_ZERO_NORMAL));
+        let mut g = closure_grasp();
+        g.contacts[k].mu = -0.1;
+        cases.push((g, GRASPSPAN_STATUS_NEGATIVE_FRICTION));
+    }
+    cases
+}
+
+fn field_mut(g: &mut graspspan_grasp, field: usize) -> &mut f32 {
+    let c = &mut g.contacts[field / 7];
+    match field % 7 {
+        0 => &mut c.position.x,
+        1 => &mut c.position.y,
+        2 => &mut c.position.z,
+        3 => &mut c.normal.x,
+        4 => &mut c.normal.y,
+        5 => &mut c.normal.z,
+        _ => &mut c.mu,
+    }
+}
+
+#[test]
+fn bad_input_gets_its_status_from_every_entry_point() {
+    for (g, expected) in bad_cases() {
+        let mut passes = true;
+        let mut r = graspspan_report {
+            passes: true,
+            ..Default::default()
+        };
+        // SAFETY: valid pointers.
+        unsafe {
+            assert_eq!(graspspan_filter(&g, &mut passes), expected);
+            assert_eq!(graspspan_filter_report(&g, &mut r), expected);
+            assert_eq!(
+                graspspan_forces_span(g.contacts.as_ptr(), 4, &mut passes),
+                expected
+            );
+            assert_eq!(
+                graspspan_torques_span(g.contacts.as_ptr(), 4, ORIGIN, &mut passes),
+                expected
+            );
+        }
+        assert!(passes && r.passes, "outputs must be untouched on error");
+        let mut batch = [true];
+        // SAFETY: one grasp, one bool.
+        assert_eq!(
+            unsafe { graspspan_filter_batch(&g, 1, batch.as_mut_ptr()) },
+            expected
+        );
+        assert_eq!(batch, [false]);
+    }
+}
+
+#[test]
+fn non_finite_origin() {
+    let g = closure_grasp();
+    for o in [
+        v(f32::NAN, 0.0, 0.0),
+        v(0.0, f32::INFINITY, 0.0),
+        v(0.0, 0.0, f32::NEG_INFINITY),
+    ] {
+        assert_eq!(torques(&g.contacts, o).0, GRASPSPAN_STATUS_NON_FINITE);
+    }
+}
+
+#[test]
+fn batch_processes_every_grasp_and_returns_the_first_error() {
+    let mut zero_normal = closure_grasp();
+    zero_normal.contacts[2].normal = ORIGIN;
+    let mut nan = closure_grasp();
+    nan.contacts[0].mu = f32::NAN;
+    let grasps = [
+        closure_grasp(),
+        zero_normal,
+        same_direction_grasp(),
+        nan,
+        closure_grasp(),
+    ];
+    let mut passes = [false, true, true, true, false];
+    // SAFETY: five grasps, five bools.
+    let s = unsafe { graspspan_filter_batch(grasps.as_ptr(), 5, passes.as_mut_ptr()) };
+    assert_eq!(s, GRASPSPAN_STATUS_ZERO_NORMAL);
+    assert_eq!(passes, [true, false, false, false, true]);
+}
+
+fn parse_grasp(line: &str) -> graspspan_grasp {
+    let x: Vec<f32> = line
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
+    assert_eq!(x.len(), 28, "{line}");
+    let mut g = graspspan_grasp::default();
+    for (k, c) in g.contacts.iter_mut().enumerate() {
+        let f = &x[7 * k..7 * k + 7];
+        *c = contact(v(f[0], f[1], f[2]), v(f[3], f[4], f[5]), f[6]);
+    }
+    g
+}
+
+/// `expected` is a 0/1/2 label; 2 (the tolerance band) accepts anything.
+fn agrees(label: u8, answer: bool) -> bool {
+    label == 2 || (label == 1) == answer
+}
+
+#[test]
+fn bad_reference_grasps_are_refused_by_every_entry_point() {
+    let grasps: Vec<graspspan_grasp> = include_str!("data/bad.txt")
+        .lines()
+        .map(parse_grasp)
+        .collect();
+    assert_eq!(grasps.len(), 92);
+    for g in &grasps {
+        assert_ne!(filter(g).0, GRASPSPAN_STATUS_OK);
+        assert_ne!(report(g).0, GRASPSPAN_STATUS_OK);
+        assert_ne!(forces(&g.contacts).0, GRASPSPAN_STATUS_OK);
+        assert_ne!(torques(&g.contacts, ORIGIN).0, GRASPSPAN_STATUS_OK);
+    }
+    let mut passes = vec![true; grasps.len()];
+    // SAFETY: equal lengths.
+    let s = unsafe { graspspan_filter_batch(grasps.as_ptr(), grasps.len(), passes.as_mut_ptr()) };
+    assert_ne!(s, GRASPSPAN_STATUS_OK);
+    assert!(passes.iter().all(|&p| !p));
+}
+
+#[test]
+#[cfg_attr(miri, ignore = "2,800 grasps: too slow under Miri")]
+fn reference_labels_through_the_c_entry_points() {
+    let grasps: Vec<graspspan_grasp> = include_str!("data/grasps.txt")
+        .lines()
+        .map(parse_grasp)
+        .collect();
+    let labels: Vec<Vec<u8>> = include_str!("data/labels.txt")
+        .lines()
+        .map(|l| {
+            l.split_whitespace()
+                .skip(1)
+                .map(|t| t.parse().unwrap())
+                .collect()
+        })
+        .collect();
+    assert_eq!((grasps.len(), labels.len()), (2800, 2800));
+    let mut batch = vec![false; grasps.len()];
+    // SAFETY: equal lengths.
+    let s = unsafe { graspspan_filter_batch(grasps.as_ptr(), grasps.len(), batch.as_mut_ptr()) };
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    let mut disagreements = 0;
+    for (i, ((g, l), &from_batch)) in grasps.iter().zip(&labels).zip(&batch).enumerate() {
+        let (s, r) = report(g);
+        assert_eq!(s, GRASPSPAN_STATUS_OK);
+        let ok = agrees(l[0], r.forces_span)
+            && (0..4).all(|k| agrees(l[1 + k], r.torques_span[k]))
+            && r.passes == (r.forces_span && r.torques_span.iter().all(|&t| t))
+            && filter(g) == (GRASPSPAN_STATUS_OK, r.passes)
+            && from_batch == r.passes
+            && forces(&g.contacts) == (GRASPSPAN_STATUS_OK, r.forces_span);
+        if !ok {
+            disagreements += 1;
+            eprintln!("grasp {}: labels {l:?}, report {r:?}", i + 1);
+        }
+        // Certificates of every rejection, checked independently.
+        if !r.forces_span {
+            assert!(
+                force_certificate_ok(&g.contacts, r.force_certificate),
+                "grasp {}",
+                i + 1
+            );
+        } else {
+            assert_eq!(r.force_certificate, ORIGIN);
+        }
+        for k in 0..4 {
+            let origin = g.contacts[k].position;
+            let others: Vec<graspspan_contact> =
+                (0..4).filter(|&j| j != k).map(|j| g.contacts[j]).collect();
+            // The label is about the other three; contact k itself adds {0}.
+            assert_eq!(
+                torques(&others, origin),
+                (GRASPSPAN_STATUS_OK, r.torques_span[k])
+            );
+            assert_eq!(
+                torques(&g.contacts, origin),
+                (GRASPSPAN_STATUS_OK, r.torques_span[k])
+            );
+            let cert = r.torque_certificates[k];
+            if !r.torques_span[k] {
+                assert!(
+                    torque_certificate_ok(&g.contacts, origin, cert),
+                    "grasp {}",
+                    i + 1
+                );
+            } else {
+                assert_eq!(cert, ORIGIN);
+            }
+        }
+    }
+    assert_eq!(disagreements, 0);
+}
