@@ -32,3 +32,47 @@ macro_rules! println {
         let _ = writeln!($crate::Console, $($arg)*);
     }};
 }
+
+/// The no-panic proof's panic handler: it calls a function that exists
+/// nowhere, so an image in which any panic is reachable fails to link
+/// (`undefined symbol: graspspan_reachable_panic`). Only images that never
+/// run use it (the no-panic proof and the size probes).
+#[macro_export]
+macro_rules! unlinkable_panic_handler {
+    () => {
+        #[panic_handler]
+        fn panic(_: &core::panic::PanicInfo) -> ! {
+            extern "C" {
+                fn graspspan_reachable_panic() -> !;
+            }
+            // SAFETY: never runs: the symbol does not exist, so this only
+            // links when the optimizer proved no panic reachable.
+            unsafe { graspspan_reachable_panic() }
+        }
+    };
+}
+
+/// A grasp the optimizer cannot see through: images that only link (the
+/// no-panic proof, the size probes) read their input from here with a
+/// volatile load.
+pub static OPAQUE_GRASP: graspspan::Grasp = graspspan::Grasp::new(
+    [graspspan::Contact::new(
+        graspspan::Vec3::new(1.0, 0.0, 0.0),
+        graspspan::Vec3::new(-1.0, 0.0, 0.0),
+        0.5,
+    ); 4],
+);
+
+/// Reads [`OPAQUE_GRASP`] so that nothing about it is known at compile time.
+#[inline(always)]
+pub fn opaque_grasp() -> graspspan::Grasp {
+    // SAFETY: a valid, aligned static.
+    unsafe { core::ptr::read_volatile(&OPAQUE_GRASP) }
+}
+
+/// An f32 the optimizer cannot see through.
+#[inline(always)]
+pub fn opaque<T: Copy>(x: &T) -> T {
+    // SAFETY: a valid, aligned reference.
+    unsafe { core::ptr::read_volatile(x) }
+}
