@@ -39,16 +39,21 @@
 #[allow(unsafe_code)]
 pub mod capi;
 pub mod certificate;
+pub mod closure;
 pub mod cone;
 pub mod contact;
 pub mod error;
 pub mod filter;
 pub mod force;
 pub mod math;
+pub mod separation;
 pub mod torque;
 
 pub use certificate::{
     verify_force_certificate, verify_torque_certificate, Span, CERTIFICATE_SLACK,
+};
+pub use closure::{
+    force_closure, force_closure_gjk, verify_wrench_certificate, Closure, WrenchCertificate,
 };
 pub use cone::FrictionCone;
 pub use contact::{Contact, Grasp};

@@ -1,0 +1,539 @@
+//! GJK in wrench space R^6 (issue 3; the seed's complete test, Section VI,
+//! runs GJK on primitive wrenches): the minimum-norm point of the convex hull
+//! of a set given only by its support map, by Wolfe's method (a GJK whose
+//! sub-algorithm is an affine least-norm solve on the current simplex with
+//! line-search "minor cycles" that drop points leaving the simplex).
+//!
+//! The simplex is a fixed array of at most 7 affinely independent points
+//! (7 is the most R^6 admits; 7 with the origin strictly inside proves the
+//! origin interior to the hull). No heap, no recursion, no panic path: every
+//! index goes through an iterator or `get`, every loop has a cap, and every
+//! way out is a named [`GjkExit`].
+//!
+//! The engine only *proposes*: a separating direction is accepted solely when
+//! the caller's certificate check returns true (see [`super::wrench`]), so
+//! rounding inside the engine can cost completeness near the boundary but
+//! never soundness.
+
+/// A point (or direction) of wrench space: three force components, then
+/// three (scaled) torque components.
+pub type Vec6 = [f32; 6];
+
+/// Most points of an affinely independent set in R^6.
+pub const MAX_SIMPLEX: usize = 7;
+
+/// Why the engine stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum GjkExit {
+    /// The origin is strictly inside a 7-point simplex of hull points, hence
+    /// interior to the hull: the wrenches positively span R^6.
+    Inside,
+    /// The current iterate `x` has `x·w > 0`-type separation and the
+    /// caller's certificate check accepted it.
+    Separated,
+    /// No progress: the support point does not lower `|x|` by more than the
+    /// relative tolerance (or `x` is numerically zero on a face of fewer than
+    /// 7 points), and `x` could not be certified. The origin is on, or
+    /// within rounding of, the hull's boundary.
+    Stalled,
+    /// The iteration cap was reached without a decision.
+    Capped,
+    /// The sub-algorithm met an affinely dependent simplex or a non-finite
+    /// value (rounding made a support point fall into the current affine
+    /// hull).
+    Degenerate,
+}
+
+/// Limits and tolerances of one run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GjkConfig {
+    /// Cap on major iterations (support-map queries).
+    pub max_iterations: u32,
+    /// Relative progress tolerance: stop when `|x|² − x·s <= tol·|x|²`.
+    pub relative_tolerance: f32,
+    /// An iterate with `|x| <= zero_tolerance·(largest support point norm)`
+    /// counts as the origin itself.
+    pub zero_tolerance: f32,
+    /// A Cholesky pivot below `pivot_tolerance` times its diagonal entry
+    /// means the simplex is affinely dependent.
+    pub pivot_tolerance: f32,
+}
+
+impl GjkConfig {
+    /// The tolerances the library uses.
+    pub const DEFAULT: GjkConfig = GjkConfig {
+        max_iterations: 64,
+        relative_tolerance: 1e-6,
+        zero_tolerance: 1e-6,
+        pivot_tolerance: 1e-10,
+    };
+}
+
+impl Default for GjkConfig {
+    fn default() -> GjkConfig {
+        GjkConfig::DEFAULT
+    }
+}
+
+/// What the engine needs from a convex set.
+pub trait SupportMap {
+    /// A point of the set minimising `x·w` (the support point in direction
+    /// `−x`).
+    fn lowest_point(&self, x: &Vec6) -> Vec6;
+    /// A point of the set to start from.
+    fn start_point(&self) -> Vec6;
+}
+
+/// The engine's result: the exit, the last iterate (a candidate separating
+/// direction, `x·w > 0` on the hull when separated) and the iteration count.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GjkResult {
+    /// Why the engine stopped.
+    pub exit: GjkExit,
+    /// The last iterate.
+    pub direction: Vec6,
+    /// Support-map queries made.
+    pub iterations: u32,
+}
+
+/// Dot product in R^6.
+#[inline]
+pub fn dot6(a: &Vec6, b: &Vec6) -> f32 {
+    a.iter().zip(b.iter()).map(|(x, y)| x * y).sum()
+}
+
+#[inline]
+fn sub6(a: &Vec6, b: &Vec6) -> Vec6 {
+    let mut out = [0.0; 6];
+    for ((o, x), y) in out.iter_mut().zip(a.iter()).zip(b.iter()) {
+        *o = x - y;
+    }
+    out
+}
+
+#[inline]
+fn is_finite6(a: &Vec6) -> bool {
+    a.iter().all(|v| v.is_finite())
+}
+
+/// The current simplex with barycentric weights.
+struct Simplex {
+    points: [Vec6; MAX_SIMPLEX],
+    weights: [f32; MAX_SIMPLEX],
+    len: usize,
+}
+
+/// Outcome of one affine least-norm solve.
+enum AffineSolve {
+    /// Affine weights (summing to one) of the least-norm point of the
+    /// simplex's affine hull.
+    Weights([f32; MAX_SIMPLEX]),
+    /// The points are (numerically) affinely dependent.
+    Dependent,
+}
+
+impl Simplex {
+    fn new(first: Vec6) -> Simplex {
+        let mut s = Simplex {
+            points: [[0.0; 6]; MAX_SIMPLEX],
+            weights: [0.0; MAX_SIMPLEX],
+            len: 1,
+        };
+        s.points[0] = first;
+        s.weights[0] = 1.0;
+        s
+    }
+
+    fn push(&mut self, p: Vec6) -> bool {
+        match (
+            self.points.get_mut(self.len),
+            self.weights.get_mut(self.len),
+        ) {
+            (Some(slot), Some(w)) => {
+                *slot = p;
+                *w = 0.0;
+                self.len += 1;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// The point `Σ weights·points`.
+    fn combination(&self, weights: &[f32; MAX_SIMPLEX]) -> Vec6 {
+        let mut x = [0.0f32; 6];
+        for (p, w) in self.points.iter().zip(weights.iter()).take(self.len) {
+            for (xi, pi) in x.iter_mut().zip(p.iter()) {
+                *xi += w * pi;
+            }
+        }
+        x
+    }
+
+    /// Removes the points whose weight is not positive, keeping order.
+    fn drop_nonpositive(&mut self) {
+        let mut kept = 0;
+        for i in 0..self.len {
+            let (p, w) = match (self.points.get(i), self.weights.get(i)) {
+                (Some(p), Some(w)) => (*p, *w),
+                _ => break,
+            };
+            if w > 0.0 {
+                if let (Some(ps), Some(ws)) =
+                    (self.points.get_mut(kept), self.weights.get_mut(kept))
+                {
+                    *ps = p;
+                    *ws = w;
+                }
+                kept += 1;
+            }
+        }
+        self.len = kept;
+    }
+
+    /// Least-norm point of the affine hull: with base `b = p_0` and
+    /// differences `e_j = p_j − b`, solve `(EᵀE) α = −Eᵀ b` by Cholesky.
+    fn affine_least_norm(&self, pivot_tolerance: f32) -> AffineSolve {
+        let n = self.len.saturating_sub(1);
+        let base = self.points[0];
+        let mut diffs = [[0.0f32; 6]; MAX_SIMPLEX - 1];
+        for (d, p) in diffs.iter_mut().zip(self.points.iter().skip(1)).take(n) {
+            *d = sub6(p, &base);
+        }
+        // Gram matrix of the differences (lower triangle) and right side.
+        let mut m = [[0.0f32; MAX_SIMPLEX - 1]; MAX_SIMPLEX - 1];
+        let mut rhs = [0.0f32; MAX_SIMPLEX - 1];
+        for (i, (row, di)) in m.iter_mut().zip(diffs.iter()).enumerate().take(n) {
+            for (mij, dj) in row.iter_mut().zip(diffs.iter()).take(i + 1) {
+                *mij = dot6(di, dj);
+            }
+        }
+        for (r, d) in rhs.iter_mut().zip(diffs.iter()).take(n) {
+            *r = -dot6(d, &base);
+        }
+        if !cholesky_in_place(&mut m, n, pivot_tolerance) {
+            return AffineSolve::Dependent;
+        }
+        let alpha = cholesky_solve(&m, n, rhs);
+        let mut weights = [0.0f32; MAX_SIMPLEX];
+        let mut rest = 1.0f32;
+        for (w, a) in weights.iter_mut().skip(1).zip(alpha.iter()).take(n) {
+            *w = *a;
+            rest -= a;
+        }
+        weights[0] = rest;
+        if weights.iter().take(self.len).all(|w| w.is_finite()) {
+            AffineSolve::Weights(weights)
+        } else {
+            AffineSolve::Dependent
+        }
+    }
+}
+
+const N: usize = MAX_SIMPLEX - 1;
+
+#[inline]
+fn at(m: &[[f32; N]; N], i: usize, j: usize) -> f32 {
+    m.get(i).and_then(|r| r.get(j)).copied().unwrap_or(0.0)
+}
+
+#[inline]
+fn set(m: &mut [[f32; N]; N], i: usize, j: usize, v: f32) {
+    if let Some(slot) = m.get_mut(i).and_then(|r| r.get_mut(j)) {
+        *slot = v;
+    }
+}
+
+/// In-place Cholesky `M = L Lᵀ` of the leading `n × n` block (lower
+/// triangle used). False when a pivot falls below `tol` times its diagonal
+/// entry (an affinely dependent simplex).
+fn cholesky_in_place(m: &mut [[f32; N]; N], n: usize, tol: f32) -> bool {
+    for j in 0..n {
+        let diag = at(m, j, j);
+        let mut pivot = diag;
+        for k in 0..j {
+            let l = at(m, j, k);
+            pivot -= l * l;
+        }
+        if !(exceeds(pivot, tol * diag) && exceeds(diag, 0.0)) {
+            return false;
+        }
+        let root = crate::math::scalar::sqrt(pivot);
+        set(m, j, j, root);
+        for i in (j + 1)..n {
+            let mut v = at(m, i, j);
+            for k in 0..j {
+                v -= at(m, i, k) * at(m, j, k);
+            }
+            set(m, i, j, v / root);
+        }
+    }
+    true
+}
+
+/// Solves `L Lᵀ α = rhs` with the factor from [`cholesky_in_place`].
+fn cholesky_solve(l: &[[f32; N]; N], n: usize, rhs: [f32; N]) -> [f32; N] {
+    let mut y = rhs;
+    for i in 0..n {
+        let mut v = y.get(i).copied().unwrap_or(0.0);
+        for k in 0..i {
+            v -= at(l, i, k) * y.get(k).copied().unwrap_or(0.0);
+        }
+        if let Some(slot) = y.get_mut(i) {
+            *slot = v / at(l, i, i);
+        }
+    }
+    for i in (0..n).rev() {
+        let mut v = y.get(i).copied().unwrap_or(0.0);
+        for k in (i + 1)..n {
+            v -= at(l, k, i) * y.get(k).copied().unwrap_or(0.0);
+        }
+        if let Some(slot) = y.get_mut(i) {
+            *slot = v / at(l, i, i);
+        }
+    }
+    y
+}
+
+/// Most minor cycles per major iteration: each drops at least one point.
+const MAX_MINOR: usize = MAX_SIMPLEX + 1;
+
+/// Outcome of the minor cycles after a point was added.
+enum Minor {
+    /// New iterate found on a simplex of fewer than 7 points.
+    Moved,
+    /// 7 points with the origin strictly inside.
+    Inside,
+    /// Affinely dependent simplex or no progress possible.
+    Degenerate,
+}
+
+/// Wolfe's minor cycles: move the iterate toward the affine least-norm
+/// point, dropping the points whose weight reaches zero on the way.
+fn minor_cycles(s: &mut Simplex, x: &mut Vec6, pivot_tolerance: f32) -> Minor {
+    for _ in 0..MAX_MINOR {
+        let alpha = match s.affine_least_norm(pivot_tolerance) {
+            AffineSolve::Weights(a) => a,
+            AffineSolve::Dependent => return Minor::Degenerate,
+        };
+        if alpha.iter().take(s.len).all(|&a| a > 0.0) {
+            s.weights = alpha;
+            if s.len == MAX_SIMPLEX {
+                return Minor::Inside;
+            }
+            *x = s.combination(&alpha);
+            return Minor::Moved;
+        }
+        // Largest step from the current weights toward alpha that keeps
+        // every weight non-negative.
+        let mut step = 1.0f32;
+        let mut blocking = usize::MAX;
+        for (i, (&l, &a)) in s.weights.iter().zip(alpha.iter()).take(s.len).enumerate() {
+            if a <= 0.0 {
+                let t = if l - a > 0.0 { l / (l - a) } else { 0.0 };
+                if t < step {
+                    step = t;
+                    blocking = i;
+                }
+            }
+        }
+        let newest = s.len - 1;
+        if blocking == newest && step <= 0.0 {
+            // The point just added would leave at once: rounding put it in
+            // the current affine hull.
+            return Minor::Degenerate;
+        }
+        let mut next = [0.0f32; MAX_SIMPLEX];
+        for (i, (n, (&l, &a))) in next
+            .iter_mut()
+            .zip(s.weights.iter().zip(alpha.iter()))
+            .enumerate()
+            .take(s.len)
+        {
+            *n = if i == blocking {
+                0.0
+            } else {
+                l + step * (a - l)
+            };
+        }
+        s.weights = next;
+        s.drop_nonpositive();
+        if s.len == 0 {
+            return Minor::Degenerate;
+        }
+        *x = s.combination(&s.weights);
+    }
+    Minor::Degenerate
+}
+
+/// Runs GJK (Wolfe's method) on `set`. `certify(x, lower)` is called with an
+/// iterate `x` and `lower = min over the set of x·w` whenever `lower > 0`
+/// or the engine is about to give up; returning true ends the run with
+/// [`GjkExit::Separated`].
+pub fn run<S: SupportMap>(
+    set: &S,
+    config: &GjkConfig,
+    mut certify: impl FnMut(&Vec6) -> bool,
+) -> GjkResult {
+    let first = set.start_point();
+    let mut scale2 = dot6(&first, &first);
+    let mut simplex = Simplex::new(first);
+    let mut x = first;
+    let mut iterations = 0u32;
+    let finish = |exit: GjkExit, x: Vec6, iterations: u32| GjkResult {
+        exit,
+        direction: x,
+        iterations,
+    };
+    while iterations < config.max_iterations {
+        if !is_finite6(&x) {
+            return finish(GjkExit::Degenerate, x, iterations);
+        }
+        let x2 = dot6(&x, &x);
+        let zero = config.zero_tolerance;
+        if x2 <= zero * zero * scale2 {
+            return finish(GjkExit::Stalled, x, iterations);
+        }
+        let s = set.lowest_point(&x);
+        iterations += 1;
+        scale2 = scale2.max(dot6(&s, &s));
+        let lower = dot6(&x, &s);
+        if !lower.is_finite() {
+            return finish(GjkExit::Degenerate, x, iterations);
+        }
+        if lower > 0.0 && certify(&x) {
+            return finish(GjkExit::Separated, x, iterations);
+        }
+        if x2 - lower <= config.relative_tolerance * x2 {
+            return finish(give_up(GjkExit::Stalled, &x, &mut certify), x, iterations);
+        }
+        if !simplex.push(s) {
+            return finish(
+                give_up(GjkExit::Degenerate, &x, &mut certify),
+                x,
+                iterations,
+            );
+        }
+        match minor_cycles(&mut simplex, &mut x, config.pivot_tolerance) {
+            Minor::Moved => {}
+            Minor::Inside => return finish(GjkExit::Inside, x, iterations),
+            Minor::Degenerate => {
+                return finish(
+                    give_up(GjkExit::Degenerate, &x, &mut certify),
+                    x,
+                    iterations,
+                )
+            }
+        }
+    }
+    finish(give_up(GjkExit::Capped, &x, &mut certify), x, iterations)
+}
+
+/// Before an uncertain exit, one last attempt to certify the iterate (the
+/// certificate check has a slack, so a touching-but-separable iterate may
+/// still pass).
+fn give_up(exit: GjkExit, x: &Vec6, certify: &mut impl FnMut(&Vec6) -> bool) -> GjkExit {
+    if certify(x) {
+        GjkExit::Separated
+    } else {
+        exit
+    }
+}
+
+/// `a > b` (false when either is NaN).
+#[inline]
+fn exceeds(a: f32, b: f32) -> bool {
+    a > b
+}
+
+/// Is `v` lower than `best`, or NaN (so that a NaN reaches the engine's
+/// finiteness checks instead of being skipped)?
+#[inline]
+pub fn lower_or_nan(v: f32, best: f32) -> bool {
+    v < best || v.is_nan()
+}
+
+#[cfg(test)]
+#[allow(clippy::indexing_slicing)]
+mod tests {
+    use super::*;
+
+    /// A finite point set.
+    struct Points<'a>(&'a [Vec6]);
+
+    impl SupportMap for Points<'_> {
+        fn lowest_point(&self, x: &Vec6) -> Vec6 {
+            let mut best = self.0[0];
+            for p in self.0 {
+                if dot6(x, p) < dot6(x, &best) {
+                    best = *p;
+                }
+            }
+            best
+        }
+        fn start_point(&self) -> Vec6 {
+            self.0[0]
+        }
+    }
+
+    fn unit(i: usize, s: f32) -> Vec6 {
+        let mut v = [0.0; 6];
+        v[i] = s;
+        v
+    }
+
+    /// A cross-polytope, sheared so no two points are antipodal (the origin
+    /// is then reached only by a full 7-point simplex).
+    fn sheared_cross_polytope(shift: f32) -> Vec<Vec6> {
+        (0..12)
+            .map(|k| {
+                let mut v = unit(k % 6, if k < 6 { 1.0 } else { -1.0 });
+                for (j, c) in v.iter_mut().enumerate() {
+                    *c += 0.05 * ((k * 7 + j * 3) % 5) as f32 + if j == 0 { shift } else { 0.0 };
+                }
+                v
+            })
+            .collect()
+    }
+
+    #[test]
+    fn sheared_cross_polytope_contains_origin() {
+        let pts = sheared_cross_polytope(0.0);
+        let r = run(&Points(&pts), &GjkConfig::DEFAULT, |_| false);
+        assert_eq!(r.exit, GjkExit::Inside);
+    }
+
+    #[test]
+    fn antipodal_points_stall_on_a_segment_through_the_origin() {
+        // e1 and −e1: the origin is reached on a 2-point face, which the
+        // engine cannot tell from a boundary touch.
+        let pts: Vec<Vec6> = (0..12)
+            .map(|k| unit(k % 6, if k < 6 { 1.0 } else { -1.0 }))
+            .collect();
+        let r = run(&Points(&pts), &GjkConfig::DEFAULT, |_| false);
+        assert_eq!(r.exit, GjkExit::Stalled);
+    }
+
+    #[test]
+    fn shifted_cross_polytope_is_separated_at_the_closest_point() {
+        let pts = sheared_cross_polytope(2.0);
+        // Accept only a converged direction: x·p >= 0.99|x|² on every point.
+        let r = run(&Points(&pts), &GjkConfig::DEFAULT, |x| {
+            pts.iter().all(|p| dot6(x, p) >= 0.99 * dot6(x, x))
+        });
+        assert_eq!(r.exit, GjkExit::Separated);
+        assert!(r.iterations > 1);
+        assert!(pts.iter().all(|p| dot6(&r.direction, p) > 0.0));
+    }
+
+    #[test]
+    fn cap_of_one_iteration_is_reached() {
+        let pts = sheared_cross_polytope(0.0);
+        let config = GjkConfig {
+            max_iterations: 1,
+            ..GjkConfig::DEFAULT
+        };
+        let r = run(&Points(&pts), &config, |_| false);
+        assert_eq!((r.exit, r.iterations), (GjkExit::Capped, 1));
+    }
+}

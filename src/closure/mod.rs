@@ -1,0 +1,246 @@
+//! The complete force-closure test (issue 3; the seed's Sections I and VI:
+//! a grasp is force closure when its contact wrenches positively span R^6,
+//! which the seed decides by GJK on linearized cones).
+//!
+//! [`force_closure`] is exact on the circular cones: it runs the filter
+//! (Section III) first — a certified rejection is final — and otherwise asks
+//! GJK in wrench space ([`gjk`]) whether the origin is interior to the convex
+//! hull of the four wrench disks, using their analytic support map
+//! ([`wrench`]). [`force_closure_gjk`] is the seed's baseline: the same GJK
+//! on the primitive wrenches of pyramids inscribed in the cones
+//! ([`baseline`]).
+//!
+//! # What the answers mean
+//!
+//! - [`Closure::NotForceClosure`] from [`force_closure`] always carries a
+//!   [`WrenchCertificate`] the kernel verified (in f32, with half of
+//!   [`crate::CERTIFICATE_SLACK`], the other half covering its rounding): a
+//!   direction `(force, torque)` about `origin` with, for every contact `i`
+//!   and every force `f` of its cone, `force·f + torque·((p_i − o) × f) >= 0`
+//!   — checked as `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − o|)`
+//!   with `g_i = force + torque × (p_i − o)`. Anyone can re-check it with
+//!   [`verify_wrench_certificate`]. A force rejection of the filter becomes
+//!   `(v, 0, centroid)`; a torque rejection about contact `k` becomes
+//!   `(0, v, p_k)`.
+//! - [`Closure::ForceClosure`] from [`force_closure`] is the answer whenever
+//!   no certificate could be verified (GJK found the origin inside, or
+//!   stalled on the boundary, hit its cap, or met a degenerate simplex): the
+//!   conservative side, like the filter's. Outside a band of 1e-3 rad of
+//!   cone half-angle around the boundary the answer is the exact truth.
+//! - [`force_closure_gjk`] (the linearization) answers
+//!   [`Closure::ForceClosure`] only when GJK found the origin strictly
+//!   inside a 7-point simplex of primitive wrenches, which implies force
+//!   closure of the true cones. Every other exit answers
+//!   [`Closure::NotForceClosure`] with GJK's last direction as certificate:
+//!   it separates the pyramids, and it proves non-closure of the true cones
+//!   exactly when [`verify_wrench_certificate`] accepts it (which the
+//!   baseline does not promise: a grasp can be force closure yet fail the
+//!   linearized test).
+//!
+//! ```
+//! use graspspan::{force_closure, verify_wrench_certificate, Contact, Grasp, Vec3};
+//! // Fingers at the vertices of a regular tetrahedron pressing toward its
+//! // centre with mu = 0.5: force closure.
+//! let p = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
+//!          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
+//! let grasp = Grasp::new(p.map(|p| Contact::new(p, -p, 0.5)));
+//! assert!(force_closure(&grasp).unwrap().is_force_closure());
+//! // Frictionless fingers cannot resist every wrench; the answer proves it.
+//! let slippery = Grasp::new(p.map(|p| Contact::new(p, -p, 0.0)));
+//! let answer = force_closure(&slippery).unwrap();
+//! let certificate = answer.certificate().unwrap();
+//! assert_eq!(verify_wrench_certificate(&slippery, &certificate), Ok(true));
+//! ```
+
+pub mod baseline;
+pub mod gjk;
+pub mod wrench;
+
+use crate::certificate::{Span, CERTIFICATE_SLACK};
+use crate::contact::Grasp;
+use crate::error::Error;
+use crate::filter::filter_report;
+use crate::math::{scalar, Vec3};
+pub use gjk::{GjkConfig, GjkExit};
+
+/// A wrench-space separating direction: `force·f + torque·((p_i − origin) ×
+/// f) >= 0` for every force `f` of every contact's cone (see the module
+/// docs for the exact check).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WrenchCertificate {
+    /// Force part of the direction.
+    pub force: Vec3,
+    /// Torque part of the direction (paired with torques about `origin`).
+    pub torque: Vec3,
+    /// The point torques are taken about.
+    pub origin: Vec3,
+}
+
+impl WrenchCertificate {
+    /// A certificate from its parts.
+    pub const fn new(force: Vec3, torque: Vec3, origin: Vec3) -> WrenchCertificate {
+        WrenchCertificate {
+            force,
+            torque,
+            origin,
+        }
+    }
+
+    /// Force and torque multiplied by the one exact power of two that brings
+    /// their largest component into `[1, 2)` (the check is homogeneous, so
+    /// this changes no verdict).
+    pub fn rescaled(&self) -> WrenchCertificate {
+        let largest = self.force.max_abs().max(self.torque.max_abs());
+        let s = scalar::pow2_scale_for(largest);
+        WrenchCertificate::new(self.force * s, self.torque * s, self.origin)
+    }
+}
+
+/// The answer of a complete force-closure test.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Closure {
+    /// The grasp is force closure (for [`force_closure`]: or no certificate
+    /// of the contrary could be verified — the conservative answer).
+    ForceClosure,
+    /// The grasp is not force closure; `certificate` proves it (see the
+    /// module docs for the baseline's weaker promise).
+    NotForceClosure {
+        /// The separating direction.
+        certificate: WrenchCertificate,
+    },
+}
+
+impl Closure {
+    /// True for [`Closure::ForceClosure`].
+    #[inline]
+    pub fn is_force_closure(&self) -> bool {
+        matches!(self, Closure::ForceClosure)
+    }
+
+    /// The certificate of a "not force closure" answer.
+    #[inline]
+    pub fn certificate(&self) -> Option<WrenchCertificate> {
+        match *self {
+            Closure::ForceClosure => None,
+            Closure::NotForceClosure { certificate } => Some(certificate),
+        }
+    }
+}
+
+/// A GJK run with its diagnostics.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GjkRun {
+    /// The answer the run lands on.
+    pub closure: Closure,
+    /// Why GJK stopped.
+    pub exit: GjkExit,
+    /// Support-map queries made.
+    pub iterations: u32,
+}
+
+/// The exact complete test: is the grasp force closure?
+///
+/// Runs the filter first (a rejection is final and its certificate becomes a
+/// [`WrenchCertificate`]); otherwise GJK on the exact wrench disks. A "not
+/// force closure" answer always carries a certificate verified by the
+/// kernel; see the [module docs](self) for the guarantees.
+///
+/// ```
+/// use graspspan::{force_closure, Contact, Grasp, Vec3};
+/// let p = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
+///          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
+/// let grasp = Grasp::new(p.map(|p| Contact::new(p, -p, 0.5)));
+/// assert!(force_closure(&grasp).unwrap().is_force_closure());
+/// // All four fingers pushing the same way: the filter's force test rejects.
+/// let pushed = Grasp::new(p.map(|p| Contact::new(p, Vec3::new(0.0, 0.0, 1.0), 0.5)));
+/// assert!(!force_closure(&pushed).unwrap().is_force_closure());
+/// ```
+pub fn force_closure(grasp: &Grasp) -> Result<Closure, Error> {
+    if let Some(certificate) = filter_rejection(grasp)? {
+        return Ok(Closure::NotForceClosure { certificate });
+    }
+    Ok(exact_gjk(grasp, &GjkConfig::DEFAULT)?.closure)
+}
+
+/// The filter's first rejection as a wrench certificate, if any.
+fn filter_rejection(grasp: &Grasp) -> Result<Option<WrenchCertificate>, Error> {
+    let report = filter_report(grasp)?;
+    if let Span::DoesNotSpan { certificate } = report.forces {
+        let centroid = wrench::centroid(grasp);
+        return Ok(Some(WrenchCertificate::new(
+            certificate,
+            Vec3::ZERO,
+            centroid,
+        )));
+    }
+    for (span, contact) in report.torques.iter().zip(grasp.contacts.iter()) {
+        if let Span::DoesNotSpan { certificate } = *span {
+            return Ok(Some(WrenchCertificate::new(
+                Vec3::ZERO,
+                certificate,
+                contact.position,
+            )));
+        }
+    }
+    Ok(None)
+}
+
+/// GJK on the exact wrench disks, without the filter, with explicit limits
+/// (for diagnostics and tests; [`force_closure`] uses
+/// [`GjkConfig::DEFAULT`]). [`GjkExit::Separated`] answers
+/// [`Closure::NotForceClosure`] with the verified certificate; every other
+/// exit answers [`Closure::ForceClosure`].
+pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun, Error> {
+    let disks = wrench::WrenchDisks::of_grasp(grasp)?;
+    let result = gjk::run(&disks, config, |x| {
+        wrench::kernel_admits(grasp, &disks.certificate_of(x))
+    });
+    let closure = match result.exit {
+        GjkExit::Separated => Closure::NotForceClosure {
+            certificate: disks.certificate_of(&result.direction),
+        },
+        _ => Closure::ForceClosure,
+    };
+    Ok(GjkRun {
+        closure,
+        exit: result.exit,
+        iterations: result.iterations,
+    })
+}
+
+/// The seed's linearized complete test: GJK on the `4 × facets` primitive
+/// wrenches of pyramids inscribed in the friction cones (`facets` in
+/// `3..=64`; the seed uses 32), no filter. "Force closure" from it implies
+/// force closure; see the [module docs](self) for its "not" answers.
+pub fn force_closure_gjk(grasp: &Grasp, facets: u32) -> Result<Closure, Error> {
+    Ok(baseline_gjk(grasp, facets, &GjkConfig::DEFAULT)?.closure)
+}
+
+/// [`force_closure_gjk`] with explicit limits and diagnostics. Here
+/// [`GjkExit::Separated`] means GJK separated the pyramids.
+pub fn baseline_gjk(grasp: &Grasp, facets: u32, config: &GjkConfig) -> Result<GjkRun, Error> {
+    let pyramids = baseline::Pyramids::of_grasp(grasp, facets)?;
+    let result = gjk::run(&pyramids, config, |x| {
+        use gjk::SupportMap;
+        gjk::dot6(x, &pyramids.lowest_point(x)) > 0.0
+    });
+    let closure = match result.exit {
+        GjkExit::Inside => Closure::ForceClosure,
+        _ => Closure::NotForceClosure {
+            certificate: pyramids.disks.certificate_of(&result.direction),
+        },
+    };
+    Ok(GjkRun {
+        closure,
+        exit: result.exit,
+        iterations: result.iterations,
+    })
+}
+
+/// Checks a wrench certificate the way a user would: for every contact,
+/// with `g = force + torque × (p − origin)`,
+/// `g·n̂ >= |g| sin θ − CERTIFICATE_SLACK·(|force| + |torque|·|p − origin|)`
+/// (in f32; a zero or non-finite certificate is refused).
+pub fn verify_wrench_certificate(grasp: &Grasp, c: &WrenchCertificate) -> Result<bool, Error> {
+    wrench::certificate_admits(grasp, c, CERTIFICATE_SLACK)
+}

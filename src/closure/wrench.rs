@@ -1,0 +1,221 @@
+//! Wrench space (Section II of the seed: a grasp is force closure when its
+//! contact wrenches positively span R^6). The wrench of force `f` at contact
+//! `i` about the centroid `c` is `(f, r_i × f)` with `r_i = (p_i − c)·σ`,
+//! `σ` an exact power of two that brings the largest lever component into
+//! `[1, 2)` (force and torque on one scale; no answer depends on `c` or `σ`).
+//!
+//! The cone of contact `i` is cut at height `cos θ_i` along `n̂_i`, which
+//! leaves a disk of radius `sin θ_i` (bounded for every `mu`). The grasp is
+//! force closure exactly when the origin is interior to the convex hull of
+//! the four wrench disks. For a direction `d = (d_f, d_τ)`,
+//! `d·(f, r × f) = f·(d_f + d_τ × r) = f·g` (scalar triple product), so the
+//! disk's lowest value in direction `d` is `cos θ·g·n̂ − sin θ·|g − (g·n̂)n̂|`,
+//! attained at `f = cos θ·n̂ − sin θ·ĝ_⊥`: the support map is analytic, no
+//! linearization.
+//!
+//! Certificates: `d` with `f·g_i >= 0` on every cone is the published
+//! [`super::WrenchCertificate`] `(force = d_f, torque = d_τ·σ, origin = c)`,
+//! since `torque·((p_i − c) × f) = d_τ·(r_i × f)`.
+
+use super::gjk::{SupportMap, Vec6};
+use super::WrenchCertificate;
+use crate::certificate::KERNEL_SLACK;
+use crate::cone::FrictionCone;
+use crate::contact::Grasp;
+use crate::error::Error;
+use crate::math::{scalar, Vec3};
+
+/// One contact seen from the centroid: its cone and scaled lever.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WrenchDisk {
+    /// The friction cone.
+    pub cone: FrictionCone,
+    /// `(p − c)·σ`.
+    pub lever: Vec3,
+}
+
+impl WrenchDisk {
+    /// The wrench of force `f` at this contact.
+    #[inline]
+    pub fn wrench(&self, f: Vec3) -> Vec6 {
+        let t = self.lever.cross(f);
+        [f.x, f.y, f.z, t.x, t.y, t.z]
+    }
+
+    /// `g = d_f + d_τ × r`: the force-space direction that `d` sees at this
+    /// contact.
+    #[inline]
+    pub fn force_direction(&self, d: &Vec6) -> Vec3 {
+        let df = Vec3::new(d[0], d[1], d[2]);
+        let dt = Vec3::new(d[3], d[4], d[5]);
+        df + dt.cross(self.lever)
+    }
+
+    /// The disk point minimising `d·w`.
+    #[inline]
+    pub fn lowest_point(&self, d: &Vec6) -> Vec6 {
+        let g = self.force_direction(d);
+        let n = self.cone.axis;
+        let tangential = g - n * g.dot(n);
+        let centre = n * self.cone.cos_half_angle;
+        let f = match tangential.normalized() {
+            Some(u) => centre - u * self.cone.sin_half_angle,
+            None => centre,
+        };
+        self.wrench(f)
+    }
+
+    /// The disk's centre wrench (`f = cos θ·n̂`).
+    #[inline]
+    pub fn centre(&self) -> Vec6 {
+        self.wrench(self.cone.axis * self.cone.cos_half_angle)
+    }
+}
+
+/// The four wrench disks of a grasp, about its centroid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WrenchDisks {
+    /// The disks, in contact order.
+    pub disks: [WrenchDisk; 4],
+    /// The centroid `c` the levers are taken about (f32).
+    pub origin: Vec3,
+    /// The exact power of two `σ` the levers were scaled by.
+    pub lever_scale: f32,
+}
+
+impl WrenchDisks {
+    /// Validates the grasp and builds its disks.
+    pub fn of_grasp(grasp: &Grasp) -> Result<WrenchDisks, Error> {
+        grasp.validate()?;
+        let origin = centroid(grasp);
+        let mut levers = [Vec3::ZERO; 4];
+        let mut largest = 0.0f32;
+        for (i, (l, c)) in levers.iter_mut().zip(grasp.contacts.iter()).enumerate() {
+            *l = c.position - origin;
+            if !l.is_finite() {
+                return Err(Error::NonFinite { contact: i });
+            }
+            largest = largest.max(l.max_abs());
+        }
+        let lever_scale = scalar::pow2_scale_for(largest);
+        let mut disks = [WrenchDisk {
+            cone: crate::certificate::placeholder_cone(),
+            lever: Vec3::ZERO,
+        }; 4];
+        for (i, ((d, l), c)) in disks
+            .iter_mut()
+            .zip(levers.iter())
+            .zip(grasp.contacts.iter())
+            .enumerate()
+        {
+            *d = WrenchDisk {
+                cone: FrictionCone::of_contact(c, i)?,
+                lever: *l * lever_scale,
+            };
+        }
+        Ok(WrenchDisks {
+            disks,
+            origin,
+            lever_scale,
+        })
+    }
+
+    /// The certificate that direction `d` stands for (rescaled by an exact
+    /// power of two so its largest component is in `[1, 2)`).
+    pub fn certificate_of(&self, d: &Vec6) -> WrenchCertificate {
+        let force = Vec3::new(d[0], d[1], d[2]);
+        let torque = Vec3::new(d[3], d[4], d[5]) * self.lever_scale;
+        WrenchCertificate::new(force, torque, self.origin).rescaled()
+    }
+}
+
+impl SupportMap for WrenchDisks {
+    #[inline]
+    fn lowest_point(&self, x: &Vec6) -> Vec6 {
+        let mut best = [0.0f32; 6];
+        let mut best_value = f32::INFINITY;
+        for disk in &self.disks {
+            let p = disk.lowest_point(x);
+            let v = super::gjk::dot6(x, &p);
+            // `!(v >= best)` also takes a NaN, which the engine then sees.
+            if super::gjk::lower_or_nan(v, best_value) {
+                best = p;
+                best_value = v;
+            }
+        }
+        best
+    }
+
+    fn start_point(&self) -> Vec6 {
+        self.disks[0].centre()
+    }
+}
+
+/// The centroid of the four positions (summed at half scale so that huge
+/// finite positions cannot overflow).
+pub fn centroid(grasp: &Grasp) -> Vec3 {
+    let mut s = Vec3::ZERO;
+    for c in &grasp.contacts {
+        s = s + c.position * 0.25;
+    }
+    s
+}
+
+/// Norm without overflow or underflow (exact power-of-two rescaling).
+#[inline]
+fn safe_norm(v: Vec3) -> f32 {
+    let s = scalar::pow2_scale_for(v.max_abs());
+    (v * s).norm() / s
+}
+
+/// Does `c` separate every friction cone of `grasp` with relative `slack`?
+/// For each contact, with `r = p − o` and `g = force + torque × r`:
+/// `g·n̂ >= |g| sin θ − slack·(|force| + |torque|·|r|)`, in f32 (NaN or
+/// overflow anywhere answers false).
+pub fn certificate_admits(grasp: &Grasp, c: &WrenchCertificate, slack: f32) -> Result<bool, Error> {
+    grasp.validate()?;
+    if !c.force.is_finite() || !c.torque.is_finite() || !c.origin.is_finite() {
+        return Ok(false);
+    }
+    // A common power of two on force and torque changes nothing (the check
+    // is homogeneous) and keeps the products in range.
+    let c = c.rescaled();
+    let force_norm = safe_norm(c.force);
+    let torque_norm = safe_norm(c.torque);
+    if !(force_norm > 0.0 || torque_norm > 0.0) {
+        return Ok(false);
+    }
+    for (i, contact) in grasp.contacts.iter().enumerate() {
+        let cone = FrictionCone::of_contact(contact, i)?;
+        let r = contact.position - c.origin;
+        let g = c.force + c.torque.cross(r);
+        let bound = force_norm + torque_norm * safe_norm(r);
+        if !contact_admits(&cone, g, slack * bound) {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+/// `g·n̂ + allowance >= |g| sin θ`, compared after an exact rescaling (so
+/// squares neither overflow nor underflow).
+#[inline]
+fn contact_admits(cone: &FrictionCone, g: Vec3, allowance: f32) -> bool {
+    if !g.is_finite() || !allowance.is_finite() {
+        return false;
+    }
+    let s = scalar::pow2_scale_for(g.max_abs().max(allowance));
+    let g = g * s;
+    let lhs = g.dot(cone.axis) + allowance * s;
+    if lhs.is_nan() || lhs < 0.0 {
+        return false;
+    }
+    let sin = cone.sin_half_angle;
+    lhs * lhs >= sin * sin * g.norm_squared()
+}
+
+/// The kernel's own check: [`certificate_admits`] with half the published
+/// slack, the other half covering this f32 evaluation's rounding.
+pub fn kernel_admits(grasp: &Grasp, c: &WrenchCertificate) -> bool {
+    matches!(certificate_admits(grasp, c, KERNEL_SLACK), Ok(true))
+}
