@@ -132,16 +132,17 @@ pub fn wild_grasp<R: Rng>(rng: &mut R) -> Grasp {
     Grasp::new([contact(rng), contact(rng), contact(rng), contact(rng)])
 }
 
-/// Contacts sampled on a triangle mesh: `sample` returns (point, outward
-/// normal); the inward normal is tilted by up to 10°.
+/// Contacts sampled on a triangle mesh (e.g. `examples/support/mesh.rs`):
+/// `sample` returns (point, unit inward normal); the normal is tilted by up
+/// to 10°.
 pub fn mesh_grasp<R: Rng>(
     rng: &mut R,
     mut sample: impl FnMut(&mut R) -> ([f64; 3], [f64; 3]),
     mu: impl Fn(&mut R) -> f32,
 ) -> Grasp {
     let mut contact = |rng: &mut R| {
-        let (p, n_out) = sample(rng);
-        let n = perturbed(rng, n_out.map(|x| -x), 10f64.to_radians());
+        let (p, n_in) = sample(rng);
+        let n = perturbed(rng, n_in, 10f64.to_radians());
         Contact::new(v32(p), scaled_normal(rng, n), mu(rng))
     };
     Grasp::new([contact(rng), contact(rng), contact(rng), contact(rng)])

@@ -97,55 +97,27 @@ fn frame(n: [f64; 3]) -> ([f64; 3], [f64; 3]) {
     (e1, e2)
 }
 
-/// The generators of one pyramid of a contact's friction cone.
+/// The generators of one pyramid of a contact's friction cone (computes its
+/// own angle table; [`Oracle::generators`] reuses one).
 pub fn cone_generators(c: &Contact, side: Side, sides: usize) -> Vec<[f64; 3]> {
-    let n = unit3(v64(c.normal));
-    let theta = (c.mu as f64).atan();
-    let alpha = match side {
-        Side::Inner => theta - BAND,
-        Side::Outer => theta + BAND,
-    };
-    if alpha <= 0.0 {
-        return vec![n];
-    }
-    if alpha >= std::f64::consts::FRAC_PI_2 {
-        // A cone of half-angle >= 90° has R^3 as positive hull.
-        return vec![
-            [1.0, 0.0, 0.0],
-            [-1.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0],
-            [0.0, -1.0, 0.0],
-            [0.0, 0.0, 1.0],
-            [0.0, 0.0, -1.0],
-        ];
-    }
-    let (e1, e2) = frame(n);
-    // Inscribed: generators on the cone. Circumscribed: the polygon's
-    // vertices at radius tan α / cos(π/K), so its edges touch the circle.
-    let radial = match side {
-        Side::Inner => alpha.sin(),
-        Side::Outer => alpha.sin() / (std::f64::consts::PI / sides as f64).cos(),
-    };
-    let axial = alpha.cos();
-    (0..sides)
-        .map(|k| {
-            let phi = 2.0 * std::f64::consts::PI * k as f64 / sides as f64;
-            let (s, co) = phi.sin_cos();
-            [0, 1, 2].map(|i| axial * n[i] + radial * (co * e1[i] + s * e2[i]))
-        })
-        .collect()
+    Oracle::new(sides).generators(c, side)
 }
 
 /// The polyhedral bracketing oracle with `sides` generators per pyramid.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Oracle {
     /// Generators per pyramid (e.g. 48).
-    pub sides: usize,
+    sides: usize,
+    /// `(cos φ_k, sin φ_k)` for `φ_k = 2πk/sides`.
+    circle: Vec<[f64; 2]>,
+    /// `1 / cos(π/sides)`: circumscribed polygon vertex radius.
+    outer_stretch: f64,
 }
 
 impl Default for Oracle {
+    /// 48 sides, as the reference set was labelled.
     fn default() -> Self {
-        Oracle { sides: 48 }
+        Oracle::new(48)
     }
 }
 
@@ -153,10 +125,84 @@ fn decide<const D: usize>(what: &str, w: &[[f64; D]]) -> bool {
     positively_spans(w).unwrap_or_else(|| panic!("LP iteration cap hit ({what}): {w:?}"))
 }
 
+/// Generators of every contact's pyramid, for one side.
+type PerContact = Vec<Vec<[f64; 3]>>;
+
+/// Torque generators `(p_i − o) × f` of contacts whose force generators are
+/// given.
+fn torques_of(contacts: &[Contact], gens: &[Vec<[f64; 3]>], origin: [f64; 3]) -> Vec<[f64; 3]> {
+    contacts
+        .iter()
+        .zip(gens)
+        .flat_map(|(c, g)| {
+            let r = sub3(v64(c.position), origin);
+            g.iter().map(move |f| cross3(r, *f))
+        })
+        .collect()
+}
+
 impl Oracle {
     /// An oracle with `sides` generators per pyramid.
     pub fn new(sides: usize) -> Oracle {
-        Oracle { sides }
+        assert!(sides >= 3, "a pyramid needs at least 3 sides");
+        let step = 2.0 * std::f64::consts::PI / sides as f64;
+        let circle = (0..sides)
+            .map(|k| {
+                let (s, c) = (step * k as f64).sin_cos();
+                [c, s]
+            })
+            .collect();
+        let outer_stretch = 1.0 / (std::f64::consts::PI / sides as f64).cos();
+        Oracle {
+            sides,
+            circle,
+            outer_stretch,
+        }
+    }
+
+    /// Generators per pyramid.
+    pub fn sides(&self) -> usize {
+        self.sides
+    }
+
+    /// The generators of one pyramid of a contact's friction cone.
+    pub fn generators(&self, c: &Contact, side: Side) -> Vec<[f64; 3]> {
+        let n = unit3(v64(c.normal));
+        let theta = (c.mu as f64).atan();
+        let alpha = match side {
+            Side::Inner => theta - BAND,
+            Side::Outer => theta + BAND,
+        };
+        if alpha <= 0.0 {
+            return vec![n];
+        }
+        if alpha >= std::f64::consts::FRAC_PI_2 {
+            // A cone of half-angle >= 90° has R^3 as positive hull.
+            return vec![
+                [1.0, 0.0, 0.0],
+                [-1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, -1.0, 0.0],
+                [0.0, 0.0, 1.0],
+                [0.0, 0.0, -1.0],
+            ];
+        }
+        let (e1, e2) = frame(n);
+        // Inscribed: generators on the cone. Circumscribed: the polygon's
+        // vertices stretched by 1/cos(π/K), so its edges touch the circle.
+        let (sin_a, axial) = alpha.sin_cos();
+        let radial = match side {
+            Side::Inner => sin_a,
+            Side::Outer => sin_a * self.outer_stretch,
+        };
+        self.circle
+            .iter()
+            .map(|[co, s]| [0, 1, 2].map(|i| axial * n[i] + radial * (co * e1[i] + s * e2[i])))
+            .collect()
+    }
+
+    fn per_contact(&self, contacts: &[Contact], side: Side) -> PerContact {
+        contacts.iter().map(|c| self.generators(c, side)).collect()
     }
 
     fn bracket(&self, spans: impl Fn(Side) -> bool) -> Truth {
@@ -173,7 +219,7 @@ impl Oracle {
     pub fn force_vectors(&self, contacts: &[Contact], side: Side) -> Vec<[f64; 3]> {
         contacts
             .iter()
-            .flat_map(|c| cone_generators(c, side, self.sides))
+            .flat_map(|c| self.generators(c, side))
             .collect()
     }
 
@@ -184,15 +230,7 @@ impl Oracle {
         origin: [f64; 3],
         side: Side,
     ) -> Vec<[f64; 3]> {
-        contacts
-            .iter()
-            .flat_map(|c| {
-                let r = sub3(v64(c.position), origin);
-                cone_generators(c, side, self.sides)
-                    .into_iter()
-                    .map(move |f| cross3(r, f))
-            })
-            .collect()
+        torques_of(contacts, &self.per_contact(contacts, side), origin)
     }
 
     /// Wrench generators `(f, (p_i − c) × f / L)`, `c` the centroid and `L`
@@ -211,12 +249,10 @@ impl Oracle {
             .zip(&ps)
             .flat_map(|(c, p)| {
                 let r = sub3(*p, centroid).map(|x| x / l);
-                cone_generators(c, side, self.sides)
-                    .into_iter()
-                    .map(move |f| {
-                        let t = cross3(r, f);
-                        [f[0], f[1], f[2], t[0], t[1], t[2]]
-                    })
+                self.generators(c, side).into_iter().map(move |f| {
+                    let t = cross3(r, f);
+                    [f[0], f[1], f[2], t[0], t[1], t[2]]
+                })
             })
             .collect()
     }
@@ -237,15 +273,34 @@ impl Oracle {
         self.bracket(|s| decide("closure", &self.wrench_vectors(grasp, s)))
     }
 
-    /// The five filter questions: force, then torques about each contact.
+    /// The five filter questions: force, then torques about each contact
+    /// (pyramids built once per side and shared by the five questions).
     pub fn filter_truths(&self, grasp: &Grasp) -> [Truth; 5] {
         let c = &grasp.contacts;
+        let inner = self.per_contact(c, Side::Inner);
+        let mut outer: Option<PerContact> = None;
+        let mut answer = |vectors: &dyn Fn(&PerContact) -> Vec<[f64; 3]>, what: &str| {
+            if decide(what, &vectors(&inner)) {
+                return Truth::Yes;
+            }
+            let outer = outer.get_or_insert_with(|| self.per_contact(c, Side::Outer));
+            if decide(what, &vectors(outer)) {
+                Truth::Band
+            } else {
+                Truth::No
+            }
+        };
+        let force = answer(&|g: &PerContact| g.concat(), "force");
+        let torque = |k: usize| {
+            let o = v64(c[k].position);
+            move |g: &PerContact| torques_of(c, g, o)
+        };
         [
-            self.force_truth(c),
-            self.torque_truth(c, c[0].position),
-            self.torque_truth(c, c[1].position),
-            self.torque_truth(c, c[2].position),
-            self.torque_truth(c, c[3].position),
+            force,
+            answer(&torque(0), "torque 0"),
+            answer(&torque(1), "torque 1"),
+            answer(&torque(2), "torque 2"),
+            answer(&torque(3), "torque 3"),
         ]
     }
 }
