@@ -18,25 +18,14 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/**
- * Major version of the library (from `Cargo.toml`; a test checks it).
- */
+/** Major version of the library (Cargo.toml). */
 #define GRASPSPAN_VERSION_MAJOR 0
-
-/**
- * Minor version of the library (from `Cargo.toml`; a test checks it).
- */
+/** Minor version of the library (Cargo.toml). */
 #define GRASPSPAN_VERSION_MINOR 1
-
-/**
- * Patch version of the library (from `Cargo.toml`; a test checks it).
- */
+/** Patch version of the library (Cargo.toml). */
 #define GRASPSPAN_VERSION_PATCH 0
-
-/**
- * Most points of an affinely independent set in R^6.
- */
-#define MAX_SIMPLEX 7
+/** "MAJOR.MINOR.PATCH", equal to what graspspan_version() returns. */
+#define GRASPSPAN_VERSION_STRING "0.1.0"
 
 /**
  * Result of every entry point. `GRASPSPAN_STATUS_OK` (0) means the outputs
@@ -82,11 +71,6 @@ typedef enum graspspan_status graspspan_status;
 typedef uint32_t graspspan_status;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
-
-/**
- * Limits and tolerances of one run.
- */
-typedef struct GjkConfig GjkConfig;
 
 /**
  * A vector of R^3 in single precision: a position (any length unit, the
@@ -171,7 +155,34 @@ typedef struct graspspan_report {
   struct graspspan_vec3 torque_certificates[4];
 } graspspan_report;
 
-
+/**
+ * The answer of a complete force-closure test. When `force_closure` is
+ * false the certificate is a wrench-space direction `(force, torque)` about
+ * `origin` with `force·f + torque·((p_i − origin) × f) >= 0` for every
+ * contact `i` and every force `f` of its friction cone, checked with
+ * `g_i = force + torque × (p_i − origin)` as
+ * `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − origin|)`.
+ * When `force_closure` is true all three vectors are zero.
+ */
+typedef struct graspspan_closure {
+  /**
+   * Is the grasp force closure (do its wrenches positively span R^6)?
+   */
+  bool force_closure;
+  /**
+   * Force part of the separating direction (zero when force closure).
+   */
+  struct graspspan_vec3 certificate_force;
+  /**
+   * Torque part of the separating direction, paired with torques about
+   * `certificate_origin` (zero when force closure).
+   */
+  struct graspspan_vec3 certificate_torque;
+  /**
+   * The point torques are taken about (zero when force closure).
+   */
+  struct graspspan_vec3 certificate_origin;
+} graspspan_closure;
 
 #ifdef __cplusplus
 extern "C" {
@@ -247,6 +258,38 @@ graspspan_status graspspan_torques_span(const struct graspspan_contact *contacts
                                         bool *spans);
 
 /**
+ * The complete, exact force-closure test on the circular cones (the
+ * filter first, then GJK in wrench space). `result->force_closure` false
+ * comes with a verified certificate (see `graspspan_closure`); true is the
+ * exact truth outside a band of 1e-3 rad of cone half-angle (and the
+ * conservative answer inside it). `*result` is written only on
+ * `GRASPSPAN_STATUS_OK`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for a read of one grasp / a write of one
+ * `graspspan_closure`.
+ */
+graspspan_status graspspan_force_closure(const struct graspspan_grasp *grasp,
+                                         struct graspspan_closure *result);
+
+/**
+ * The paper's baseline: GJK on the `4 × facets` primitive wrenches of
+ * pyramids inscribed in the friction cones (`facets` in 3..64; the paper
+ * uses 32), no filter. `force_closure` true implies force closure of the
+ * true cones; false comes with GJK's last direction, which separates the
+ * pyramids but need not prove non-closure of the true cones. `facets`
+ * outside 3..64 gives `GRASPSPAN_STATUS_INVALID_ARGUMENT`. `*result` is
+ * written only on `GRASPSPAN_STATUS_OK`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for a read of one grasp / a write of one
+ * `graspspan_closure`.
+ */
+graspspan_status graspspan_force_closure_gjk(const struct graspspan_grasp *grasp,
+                                             uint32_t facets,
+                                             struct graspspan_closure *result);
+
+/**
  * A static, NUL-terminated English description of `status`; never NULL,
  * also for codes that are not a `graspspan_status` value.
  */
@@ -254,8 +297,8 @@ const char *graspspan_status_str(graspspan_status status);
 
 /**
  * The library version as a static, NUL-terminated string
- * `"MAJOR.MINOR.PATCH"` (equal to the `GRASPSPAN_VERSION_*` macros of the
- * header it was built with); never NULL.
+ * `"MAJOR.MINOR.PATCH"`, equal to `GRASPSPAN_VERSION_STRING` of the header
+ * it was built with; never NULL.
  */
 const char *graspspan_version(void);
 

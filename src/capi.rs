@@ -23,14 +23,7 @@ extern crate std;
 use core::ffi::c_char;
 use core::ffi::CStr;
 
-use crate::{Contact, Error, FilterReport, Grasp, Span, Vec3};
-
-/// Major version of the library (from `Cargo.toml`; a test checks it).
-pub const GRASPSPAN_VERSION_MAJOR: u32 = 0;
-/// Minor version of the library (from `Cargo.toml`; a test checks it).
-pub const GRASPSPAN_VERSION_MINOR: u32 = 1;
-/// Patch version of the library (from `Cargo.toml`; a test checks it).
-pub const GRASPSPAN_VERSION_PATCH: u32 = 0;
+use crate::{Closure, Contact, Error, FilterReport, Grasp, Span, Vec3};
 
 /// Result of every entry point. `GRASPSPAN_STATUS_OK` (0) means the outputs
 /// were written; any other value means the input was refused and (except for
@@ -123,6 +116,44 @@ pub struct graspspan_report {
     /// `torque_certificates[k]`: separating direction of the torque test
     /// about contact `k`'s position (zero when it spans).
     pub torque_certificates: [graspspan_vec3; 4],
+}
+
+/// The answer of a complete force-closure test. When `force_closure` is
+/// false the certificate is a wrench-space direction `(force, torque)` about
+/// `origin` with `force·f + torque·((p_i − origin) × f) >= 0` for every
+/// contact `i` and every force `f` of its friction cone, checked with
+/// `g_i = force + torque × (p_i − origin)` as
+/// `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − origin|)`.
+/// When `force_closure` is true all three vectors are zero.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct graspspan_closure {
+    /// Is the grasp force closure (do its wrenches positively span R^6)?
+    pub force_closure: bool,
+    /// Force part of the separating direction (zero when force closure).
+    pub certificate_force: graspspan_vec3,
+    /// Torque part of the separating direction, paired with torques about
+    /// `certificate_origin` (zero when force closure).
+    pub certificate_torque: graspspan_vec3,
+    /// The point torques are taken about (zero when force closure).
+    pub certificate_origin: graspspan_vec3,
+}
+
+impl From<&Closure> for graspspan_closure {
+    fn from(c: &Closure) -> graspspan_closure {
+        match c.certificate() {
+            None => graspspan_closure {
+                force_closure: true,
+                ..Default::default()
+            },
+            Some(w) => graspspan_closure {
+                force_closure: false,
+                certificate_force: w.force.into(),
+                certificate_torque: w.torque.into(),
+                certificate_origin: w.origin.into(),
+            },
+        }
+    }
 }
 
 impl From<graspspan_vec3> for Vec3 {
@@ -476,6 +507,64 @@ unsafe fn torques_span_into(
     Ok(())
 }
 
+/// The complete, exact force-closure test on the circular cones (the
+/// filter first, then GJK in wrench space). `result->force_closure` false
+/// comes with a verified certificate (see `graspspan_closure`); true is the
+/// exact truth outside a band of 1e-3 rad of cone half-angle (and the
+/// conservative answer inside it). `*result` is written only on
+/// `GRASPSPAN_STATUS_OK`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for a read of one grasp / a write of one
+/// `graspspan_closure`.
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_force_closure(
+    grasp: *const graspspan_grasp,
+    result: *mut graspspan_closure,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe { closure_into(grasp, result, crate::force_closure) })
+}
+
+/// The paper's baseline: GJK on the `4 × facets` primitive wrenches of
+/// pyramids inscribed in the friction cones (`facets` in 3..64; the paper
+/// uses 32), no filter. `force_closure` true implies force closure of the
+/// true cones; false comes with GJK's last direction, which separates the
+/// pyramids but need not prove non-closure of the true cones. `facets`
+/// outside 3..64 gives `GRASPSPAN_STATUS_INVALID_ARGUMENT`. `*result` is
+/// written only on `GRASPSPAN_STATUS_OK`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for a read of one grasp / a write of one
+/// `graspspan_closure`.
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_force_closure_gjk(
+    grasp: *const graspspan_grasp,
+    facets: u32,
+    result: *mut graspspan_closure,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe { closure_into(grasp, result, |g| crate::force_closure_gjk(g, facets)) })
+}
+
+/// Body of both closure entry points: `test` is the kernel's test.
+///
+/// # Safety
+/// As [`graspspan_force_closure`].
+unsafe fn closure_into(
+    grasp: *const graspspan_grasp,
+    result: *mut graspspan_closure,
+    test: impl FnOnce(&Grasp) -> Result<Closure, Error>,
+) -> Result<(), graspspan_status> {
+    // SAFETY: forwarded contract.
+    let grasp = Grasp::from(unsafe { input(grasp) }?);
+    let result = output(result)?;
+    let answer = test(&grasp).map_err(status_of)?;
+    // SAFETY: checked by `output`, valid by the contract.
+    unsafe { write(result, graspspan_closure::from(&answer)) };
+    Ok(())
+}
+
 /// A static, NUL-terminated English description of `status`; never NULL,
 /// also for codes that are not a `graspspan_status` value.
 #[no_mangle]
@@ -515,8 +604,8 @@ const VERSION: &CStr =
     };
 
 /// The library version as a static, NUL-terminated string
-/// `"MAJOR.MINOR.PATCH"` (equal to the `GRASPSPAN_VERSION_*` macros of the
-/// header it was built with); never NULL.
+/// `"MAJOR.MINOR.PATCH"`, equal to `GRASPSPAN_VERSION_STRING` of the header
+/// it was built with; never NULL.
 #[no_mangle]
 pub extern "C" fn graspspan_version() -> *const c_char {
     VERSION.as_ptr()

@@ -141,6 +141,40 @@ fn torques(c: &[graspspan_contact], o: graspspan_vec3) -> (graspspan_status, boo
     (s, spans)
 }
 
+fn closure(g: &graspspan_grasp) -> (graspspan_status, graspspan_closure) {
+    let mut r = graspspan_closure::default();
+    // SAFETY: valid pointers.
+    let s = unsafe { graspspan_force_closure(g, &mut r) };
+    (s, r)
+}
+
+fn closure_gjk(g: &graspspan_grasp, facets: u32) -> (graspspan_status, graspspan_closure) {
+    let mut r = graspspan_closure::default();
+    // SAFETY: valid pointers.
+    let s = unsafe { graspspan_force_closure_gjk(g, facets, &mut r) };
+    (s, r)
+}
+
+/// Issue 3's wrench certificate: with `g_i = force + torque × (p_i − o)`,
+/// `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − o|)`.
+fn wrench_certificate_ok(g: &graspspan_grasp, c: &graspspan_closure) -> bool {
+    let (f, t, o) = (
+        f64s(c.certificate_force),
+        f64s(c.certificate_torque),
+        f64s(c.certificate_origin),
+    );
+    (norm(f) > 0.0 || norm(t) > 0.0)
+        && g.contacts.iter().all(|k| {
+            let p = f64s(k.position);
+            let r = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
+            let tr = cross(t, r);
+            let gi = [f[0] + tr[0], f[1] + tr[1], f[2] + tr[2]];
+            let n = f64s(k.normal);
+            let slack = 1e-5 * (norm(f) + norm(t) * norm(r));
+            dot(gi, n) >= norm(n) * (norm(gi) * sin_half_angle(k.mu) - slack)
+        })
+}
+
 fn status_text(code: u32) -> &'static str {
     let p = graspspan_status_str(code);
     assert!(!p.is_null());
@@ -186,19 +220,17 @@ fn version_matches_cargo_toml() {
     // SAFETY: static NUL-terminated string.
     let s = unsafe { CStr::from_ptr(graspspan_version()) };
     assert_eq!(s.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
-    let parse = |x: &str| x.parse::<u32>().unwrap();
-    assert_eq!(
-        GRASPSPAN_VERSION_MAJOR,
-        parse(env!("CARGO_PKG_VERSION_MAJOR"))
-    );
-    assert_eq!(
-        GRASPSPAN_VERSION_MINOR,
-        parse(env!("CARGO_PKG_VERSION_MINOR"))
-    );
-    assert_eq!(
-        GRASPSPAN_VERSION_PATCH,
-        parse(env!("CARGO_PKG_VERSION_PATCH"))
-    );
+    // The header's version macros come from cbindgen.toml.
+    let header = include_str!("../include/graspspan.h");
+    for (name, value) in [
+        ("MAJOR", env!("CARGO_PKG_VERSION_MAJOR")),
+        ("MINOR", env!("CARGO_PKG_VERSION_MINOR")),
+        ("PATCH", env!("CARGO_PKG_VERSION_PATCH")),
+        ("STRING", concat!("\"", env!("CARGO_PKG_VERSION"), "\"")),
+    ] {
+        let line = format!("#define GRASPSPAN_VERSION_{name} {value}\n");
+        assert!(header.contains(&line), "include/graspspan.h lacks {line}");
+    }
 }
 
 #[test]
@@ -233,6 +265,32 @@ fn hand_derived_grasps() {
     assert!(!r.passes && !r.forces_span);
     assert!(force_certificate_ok(&g.contacts, r.force_certificate));
     assert_eq!(forces(&g.contacts), (GRASPSPAN_STATUS_OK, false));
+
+    let (s, c) = closure(&closure_grasp());
+    assert_eq!(
+        (s, c),
+        (
+            GRASPSPAN_STATUS_OK,
+            graspspan_closure {
+                force_closure: true,
+                ..Default::default()
+            }
+        )
+    );
+    assert_eq!(closure_gjk(&closure_grasp(), 32).1.force_closure, true);
+    // Frictionless fingers (four wrenches cannot positively span R^6).
+    let mut slippery = closure_grasp();
+    for c in &mut slippery.contacts {
+        c.mu = 0.0;
+    }
+    for (s, c) in [closure(&slippery), closure(&g)] {
+        assert_eq!(s, GRASPSPAN_STATUS_OK);
+        assert!(!c.force_closure);
+        assert!(wrench_certificate_ok(&slippery, &c) || wrench_certificate_ok(&g, &c));
+    }
+    assert!(wrench_certificate_ok(&slippery, &closure(&slippery).1));
+    assert!(wrench_certificate_ok(&g, &closure(&g).1));
+    assert!(!closure_gjk(&slippery, 3).1.force_closure);
 
     // Contacts on the x axis: every torque about the origin is orthogonal
     // to x, so the torque sets cannot span.
@@ -298,6 +356,27 @@ fn null_pointers_are_refused_and_nothing_is_written() {
             GRASPSPAN_STATUS_NULL_POINTER
         );
     }
+    let mut cl = graspspan_closure::default();
+    // SAFETY: as above.
+    unsafe {
+        assert_eq!(
+            graspspan_force_closure(ptr::null(), &mut cl),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_force_closure(&g, ptr::null_mut()),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_force_closure_gjk(ptr::null(), 32, &mut cl),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            graspspan_force_closure_gjk(&g, 32, ptr::null_mut()),
+            GRASPSPAN_STATUS_NULL_POINTER
+        );
+    }
+    assert_eq!(cl, graspspan_closure::default());
     assert!(passes && r.passes && !r.forces_span);
 }
 
@@ -339,6 +418,13 @@ fn counts() {
         }
     }
     assert!(spans);
+    // Facet counts outside 3..=64 are refused.
+    for facets in [0, 1, 2, 65, 1000, u32::MAX] {
+        assert_eq!(closure_gjk(&g, facets).0, GRASPSPAN_STATUS_INVALID_ARGUMENT);
+    }
+    for facets in [3, 64] {
+        assert_eq!(closure_gjk(&g, facets).0, GRASPSPAN_STATUS_OK);
+    }
 }
 
 #[test]
@@ -364,6 +450,24 @@ fn misaligned_pointers_are_refused() {
         let ok = closure_grasp();
         assert_eq!(
             graspspan_filter_report(&ok, r),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        let mut cl = graspspan_closure::default();
+        assert_eq!(
+            graspspan_force_closure(g, &mut cl),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        assert_eq!(
+            graspspan_force_closure_gjk(g, 32, &mut cl),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        let cr = base.add(1) as *mut graspspan_closure;
+        assert_eq!(
+            graspspan_force_closure(&ok, cr),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        assert_eq!(
+            graspspan_force_closure_gjk(&ok, 32, cr),
             GRASPSPAN_STATUS_INVALID_ARGUMENT
         );
         let c = base.add(3) as *const graspspan_contact;
@@ -440,6 +544,17 @@ fn bad_input_gets_its_status_from_every_entry_point() {
                 expected
             );
         }
+        let untouched = graspspan_closure {
+            force_closure: true,
+            ..Default::default()
+        };
+        let mut cl = untouched;
+        // SAFETY: valid pointers.
+        unsafe {
+            assert_eq!(graspspan_force_closure(&g, &mut cl), expected);
+            assert_eq!(graspspan_force_closure_gjk(&g, 32, &mut cl), expected);
+        }
+        assert_eq!(cl, untouched);
         assert!(passes && r.passes, "outputs must be untouched on error");
         let mut batch = [true];
         // SAFETY: one grasp, one bool.
@@ -514,12 +629,54 @@ fn bad_reference_grasps_are_refused_by_every_entry_point() {
         assert_ne!(report(g).0, GRASPSPAN_STATUS_OK);
         assert_ne!(forces(&g.contacts).0, GRASPSPAN_STATUS_OK);
         assert_ne!(torques(&g.contacts, ORIGIN).0, GRASPSPAN_STATUS_OK);
+        assert_ne!(closure(g).0, GRASPSPAN_STATUS_OK);
+        assert_ne!(closure_gjk(g, 32).0, GRASPSPAN_STATUS_OK);
     }
     let mut passes = vec![true; grasps.len()];
     // SAFETY: equal lengths.
     let s = unsafe { graspspan_filter_batch(grasps.as_ptr(), grasps.len(), passes.as_mut_ptr()) };
     assert_ne!(s, GRASPSPAN_STATUS_OK);
     assert!(passes.iter().all(|&p| !p));
+}
+
+/// The complete test through C: its label, its certificate, and the
+/// implications of issue 3 (exact yes ⇒ filter passes; 32-facet baseline
+/// yes ⇒ exact yes). Returns what is wrong.
+fn closure_agrees(g: &graspspan_grasp, label: u8, filter_passes: bool) -> Result<(), String> {
+    let (s, c) = closure(g);
+    let (sb, b) = closure_gjk(g, 32);
+    let checks = [
+        (
+            s == GRASPSPAN_STATUS_OK && sb == GRASPSPAN_STATUS_OK,
+            "status",
+        ),
+        (agrees(label, c.force_closure), "closure label"),
+        (
+            c.force_closure || wrench_certificate_ok(g, &c),
+            "certificate",
+        ),
+        (
+            !c.force_closure
+                || c == graspspan_closure {
+                    force_closure: true,
+                    ..Default::default()
+                },
+            "zero certificate",
+        ),
+        (
+            !c.force_closure || filter_passes,
+            "exact yes but filter rejects",
+        ),
+        (
+            !b.force_closure || c.force_closure,
+            "baseline yes but exact no",
+        ),
+        (!b.force_closure || label != 0, "baseline yes but label 0"),
+    ];
+    match checks.iter().find(|(ok, _)| !ok) {
+        None => Ok(()),
+        Some((_, what)) => Err(format!("{what}: exact {c:?}, baseline {b:?}")),
+    }
 }
 
 #[test]
@@ -556,6 +713,10 @@ fn reference_labels_through_the_c_entry_points() {
         if !ok {
             disagreements += 1;
             eprintln!("grasp {}: labels {l:?}, report {r:?}", i + 1);
+        }
+        if let Err(e) = closure_agrees(g, l[5], r.passes) {
+            disagreements += 1;
+            eprintln!("grasp {}: labels {l:?}, {e}", i + 1);
         }
         // Certificates of every rejection, checked independently.
         if !r.forces_span {

@@ -1,0 +1,13 @@
+# The C example, built against the installed package:
+#   scripts/install.sh "$PREFIX"
+#   cmake -S examples/c -B build/example -DCMAKE_PREFIX_PATH="$PREFIX"
+#   cmake --build build/example && build/example/grasp
+cmake_minimum_required(VERSION 3.16)
+project(graspspan_example LANGUAGES C)
+
+find_package(graspspan 0.1 REQUIRED)
+
+add_executable(grasp grasp.c)
+set_target_properties(grasp PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(grasp PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(grasp PRIVATE graspspan::graspspan)
