@@ -7,7 +7,6 @@
 //! (e.g. 10^6 for a longer campaign).
 mod common;
 
-#[allow(dead_code)]
 #[path = "../examples/support/mesh.rs"]
 mod mesh;
 

@@ -13,10 +13,7 @@ fn oracle_agrees_with_reference_labels() {
         let t = oracle.filter_truths(&g.grasp);
         let labels = g.filter_labels();
         for q in 0..5 {
-            let ok = match (labels[q], t[q]) {
-                (1, Truth::No) | (0, Truth::Yes) => false,
-                _ => true,
-            };
+            let ok = !matches!((labels[q], t[q]), (1, Truth::No) | (0, Truth::Yes));
             n += 1;
             if !ok {
                 bad += 1;

@@ -21,7 +21,7 @@ pub fn sin_half_angle(mu: f32) -> f64 {
 pub fn force_certificate_ok(contacts: &[Contact], v: Vec3) -> bool {
     let v = v64(v);
     let vn = norm3(v);
-    if !(vn > 0.0) || !vn.is_finite() {
+    if vn.is_nan() || vn <= 0.0 || !vn.is_finite() {
         return false;
     }
     contacts.iter().all(|c| {
@@ -35,7 +35,7 @@ pub fn force_certificate_ok(contacts: &[Contact], v: Vec3) -> bool {
 pub fn torque_certificate_ok(contacts: &[Contact], origin: Vec3, v: Vec3) -> bool {
     let v = v64(v);
     let vn = norm3(v);
-    if !(vn > 0.0) || !vn.is_finite() {
+    if vn.is_nan() || vn <= 0.0 || !vn.is_finite() {
         return false;
     }
     let o = v64(origin);
@@ -59,7 +59,8 @@ pub fn wrench_certificate_ok(
     let f = v64(force);
     let t = v64(torque);
     let (fnorm, tnorm) = (norm3(f), norm3(t));
-    if !(fnorm + tnorm > 0.0) || !(fnorm + tnorm).is_finite() {
+    let total = fnorm + tnorm;
+    if total.is_nan() || total <= 0.0 || !total.is_finite() {
         return false;
     }
     let o = v64(origin);
