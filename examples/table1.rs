@@ -25,7 +25,7 @@ use std::time::{Duration, Instant};
 
 use graspspan::{
     filter, filter_report, force_closure, force_closure_gjk, verify_force_certificate,
-    verify_torque_certificate, Grasp,
+    verify_torque_certificate, verify_wrench_certificate, Grasp,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -53,6 +53,7 @@ struct Options {
     seed: u64,
     models: Vec<String>,
     svg: Option<String>,
+    wall_clock: bool,
 }
 
 fn parse_options() -> Result<Options, String> {
@@ -64,6 +65,7 @@ fn parse_options() -> Result<Options, String> {
         seed: 2024,
         models: mesh::MODELS.iter().map(|s| s.to_string()).collect(),
         svg: Some("docs/table1.svg".into()),
+        wall_clock: false,
     };
     let mut args = std::env::args().skip(1);
     while let Some(flag) = args.next() {
@@ -75,6 +77,7 @@ fn parse_options() -> Result<Options, String> {
             "--threads" => o.threads = value()?.parse().map_err(|e| format!("{e}"))?,
             "--seed" => o.seed = value()?.parse().map_err(|e| format!("{e}"))?,
             "--models" => o.models = value()?.split(',').map(str::to_string).collect(),
+            "--clock" => o.wall_clock = value()? == "wall",
             "--svg" => o.svg = Some(value()?).filter(|s| s != "none"),
             "-h" | "--help" => {
                 println!("see the doc comment of examples/table1.rs");
@@ -150,12 +153,12 @@ fn certificates_verify(g: &Grasp) -> bool {
 struct Tally {
     grasps: u64,
     invalid: u64,
-    time_filter: Duration,
-    time_report: Duration,
-    time_baseline: Duration,
-    time_pipeline: Duration,
-    time_exact: Duration,
-    time_floor: Duration,
+    time_filter: Timing,
+    time_report: Timing,
+    time_baseline: Timing,
+    time_pipeline: Timing,
+    time_exact: Timing,
+    time_floor: Timing,
     positives: u64,
     baseline_closure: u64,
     exact_closure: u64,
@@ -169,8 +172,11 @@ struct Tally {
     /// Filter rejected without verifying certificates, baseline said force
     /// closure (must stay 0).
     filter_rejects_baseline_fc_unverified: u64,
-    /// Baseline said force closure, exact said not (must stay 0).
+    /// Baseline said force closure, exact said not.
     baseline_not_exact: u64,
+    /// ... and the filter passed, and the exact test's wrench certificate
+    /// passes `verify_wrench_certificate`: wrong answers of the baseline.
+    baseline_fc_against_wrench_certificate: u64,
     /// Pipeline answer differs from the baseline's (must stay 0).
     pipeline_mismatch: u64,
     first_fail: [u64; 6],
@@ -181,37 +187,86 @@ struct Tally {
 }
 
 impl Tally {
-    fn ns(&self, d: Duration) -> f64 {
-        d.as_secs_f64() * 1e9 / self.grasps as f64
+    /// ns per grasp of a phase, on the clock chosen by `CLOCK_WALL`.
+    fn ns(&self, d: Timing) -> f64 {
+        secs(d) * 1e9 / self.grasps as f64
     }
 }
 
-/// Runs `f` on every grasp into `out`, on `threads` threads; wall time.
+/// Which clock the tables use: set once from `--clock`.
+static CLOCK_WALL: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Seconds of a phase on the chosen clock.
+fn secs(t: Timing) -> f64 {
+    if CLOCK_WALL.load(std::sync::atomic::Ordering::Relaxed) {
+        t.wall.as_secs_f64()
+    } else {
+        t.cpu.as_secs_f64()
+    }
+}
+
+/// CPU time of the calling thread: on a machine shared with other work,
+/// wall time counts the time the thread waits for a core.
+fn thread_cpu_time() -> Duration {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec for the call's duration.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    if rc != 0 {
+        return Duration::ZERO;
+    }
+    Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
+}
+
+/// Wall and CPU time of one timed phase.
+#[derive(Clone, Copy, Default)]
+struct Timing {
+    wall: Duration,
+    /// CPU time summed over the threads that did the work.
+    cpu: Duration,
+}
+
+impl std::ops::AddAssign for Timing {
+    fn add_assign(&mut self, o: Timing) {
+        self.wall += o.wall;
+        self.cpu += o.cpu;
+    }
+}
+
+/// Runs `f` on every grasp into `out`, on `threads` threads.
 fn timed_fill<T: Send>(
     grasps: &[Grasp],
     out: &mut [T],
     threads: usize,
     f: impl Fn(&Grasp) -> T + Sync,
-) -> Duration {
-    let start = Instant::now();
-    if threads <= 1 || grasps.len() < 2 * threads {
-        for (o, g) in out.iter_mut().zip(grasps) {
+) -> Timing {
+    let work = |os: &mut [T], gs: &[Grasp]| {
+        let cpu = thread_cpu_time();
+        for (o, g) in os.iter_mut().zip(gs) {
             *o = f(black_box(g));
         }
+        thread_cpu_time().saturating_sub(cpu)
+    };
+    let start = Instant::now();
+    let cpu = if threads <= 1 || grasps.len() < 2 * threads {
+        work(out, grasps)
     } else {
         let per = grasps.len().div_ceil(threads);
         std::thread::scope(|s| {
-            for (gs, os) in grasps.chunks(per).zip(out.chunks_mut(per)) {
-                let f = &f;
-                s.spawn(move || {
-                    for (o, g) in os.iter_mut().zip(gs) {
-                        *o = f(black_box(g));
-                    }
-                });
-            }
-        });
+            let handles: Vec<_> = grasps
+                .chunks(per)
+                .zip(out.chunks_mut(per))
+                .map(|(gs, os)| s.spawn(|| work(os, gs)))
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).sum()
+        })
+    };
+    Timing {
+        wall: start.elapsed(),
+        cpu,
     }
-    start.elapsed()
 }
 
 fn run_model(mesh: &mesh::Mesh, o: &Options, seed: u64, bar: &ProgressBar) -> Tally {
@@ -293,6 +348,13 @@ fn tally_chunk(
             }
         }
         t.baseline_not_exact += u64::from(b && !e);
+        if p && b && !e {
+            let verified = force_closure(g)
+                .ok()
+                .and_then(|c| c.certificate())
+                .map(|c| verify_wrench_certificate(g, &c) == Ok(true));
+            t.baseline_fc_against_wrench_certificate += u64::from(verified == Some(true));
+        }
         t.pipeline_mismatch += u64::from(pipe[i] != (p && b));
         let mask = masks[i];
         t.invalid += u64::from(mask >> 5 != 0);
@@ -336,20 +398,24 @@ fn pct(a: f64, b: f64) -> String {
 
 fn print_tables(names: &[String], tallies: &[Tally], o: &Options) {
     println!(
-        "\n### Table I on this machine: {} grasps per model, half-angle {}°, {}-sided pyramids, {} thread(s)\n",
-        o.grasps, o.half_angle_deg, o.facets, o.threads
+        "\n### Table I on this machine: {} grasps per model, half-angle {}°, {}-sided pyramids, {} thread(s), {} time\n",
+        o.grasps,
+        o.half_angle_deg,
+        o.facets,
+        o.threads,
+        if o.wall_clock { "wall-clock" } else { "CPU (summed over threads)" }
     );
     println!("| model | GJK (s) | NEW (s) | Ratio | Floor | Positive | False | Ratio | FC (exact) | False (exact) | seed row | seed GJK (s) | seed NEW (s) | seed Ratio | seed Positive | seed False | seed Ratio |");
     println!("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|---|--:|--:|--:|--:|--:|--:|");
     for (i, (name, t)) in names.iter().zip(tallies).enumerate() {
-        let base = t.time_baseline.as_secs_f64();
+        let base = secs(t.time_baseline);
         let seed = SEED_ROWS[i % 4];
         println!(
             "| {name} | {:.3} | {:.3} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {} | {} | {} | {} |",
             base,
-            t.time_pipeline.as_secs_f64(),
-            pct(t.time_pipeline.as_secs_f64(), base),
-            pct(t.time_floor.as_secs_f64(), base),
+            secs(t.time_pipeline),
+            pct(secs(t.time_pipeline), base),
+            pct(secs(t.time_floor), base),
             t.positives,
             t.false_vs_baseline,
             pct(t.false_vs_baseline as f64, t.positives as f64),
@@ -376,13 +442,13 @@ fn print_tables(names: &[String], tallies: &[Tally], o: &Options) {
             t.ns(t.time_pipeline),
             t.ns(t.time_floor),
             t.ns(t.time_exact),
-            pct(t.time_filter.as_secs_f64(), t.time_baseline.as_secs_f64()),
-            t.time_pipeline.as_secs_f64() / t.time_floor.as_secs_f64(),
+            pct(secs(t.time_filter), secs(t.time_baseline)),
+            secs(t.time_pipeline) / secs(t.time_floor),
             median(&t.exact_on_passing_ns),
             median(&t.baseline_on_passing_ns),
         );
     }
-    println!("\nns per grasp over all grasps (wall time / grasps); floor = baseline time on the force-closure grasps / all grasps; medians (ns) are single-call times on up to {MEDIAN_SAMPLES} grasps that pass the filter.\n");
+    println!("\nns per grasp over all grasps (time on the clock named above / grasps); floor = baseline time on the force-closure grasps / all grasps; medians (ns) are single-call times on up to {MEDIAN_SAMPLES} grasps that pass the filter.\n");
     println!("| model | rejected by forces (IV) | first fails torques about p0 | p1 | p2 | p3 | passes | each test alone: forces | p0 | p1 | p2 | p3 |");
     println!("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|");
     for (name, t) in names.iter().zip(tallies) {
@@ -400,22 +466,24 @@ fn print_tables(names: &[String], tallies: &[Tally], o: &Options) {
         let hard = t.invalid
             + t.filter_rejects_exact_fc
             + t.filter_rejects_baseline_fc_unverified
-            + t.baseline_not_exact
-                .saturating_sub(t.baseline_fc_against_certificate)
+            + t.baseline_not_exact.saturating_sub(
+                t.baseline_fc_against_certificate + t.baseline_fc_against_wrench_certificate,
+            )
             + t.pipeline_mismatch;
         all_ok &= hard == 0;
         println!(
-            "Checks on {name}: invalid grasps {}; filter rejected, exact FC {}; filter rejected without verified certificate, baseline FC {}; pipeline != filter && baseline {}; baseline FC but exact not {} (of which the filter's certificates verify: {} = wrong 'force closure' answers of the baseline)",
+            "Checks on {name}: invalid grasps {}; filter rejected, exact FC {}; filter rejected without verified certificate, baseline FC {}; pipeline != filter && baseline {}; baseline FC but exact not {} (filter's certificates verify: {}; filter passed, exact test's wrench certificate verifies: {}; both are wrong 'force closure' answers of the baseline)",
             t.invalid,
             t.filter_rejects_exact_fc,
             t.filter_rejects_baseline_fc_unverified,
             t.pipeline_mismatch,
             t.baseline_not_exact,
             t.baseline_fc_against_certificate,
+            t.baseline_fc_against_wrench_certificate,
         );
     }
     println!(
-        "Cross-checks of the filter (never rejects a grasp without verified certificates; never rejects a grasp the exact test finds force closure): {}\n",
+        "Cross-checks (the filter never rejects a grasp without verified certificates, nor one the exact test finds force closure; every disagreement of the baseline with the exact test is backed by a verified certificate): {}\n",
         if all_ok { "all passed" } else { "FAILED (see above)" }
     );
 }
@@ -451,8 +519,8 @@ fn write_svg(path: &str, names: &[String], tallies: &[Tally], o: &Options) -> st
         .ceil();
     let y = |v: f64| top + plot_h * (1.0 - (v.max(10f64.powf(lo)).log10() - lo) / (hi - lo));
     let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{left}\" y=\"20\" font-size=\"14\">ns per grasp (log scale): {} random grasps per model, {}° half-angle, {}-sided pyramids, {} thread(s)</text>\n",
-        o.grasps, o.half_angle_deg, o.facets, o.threads
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{left}\" y=\"20\" font-size=\"14\">ns per grasp (log scale): {} random grasps per model, {}° half-angle, {}-sided pyramids, {} thread(s), {} time</text>\n",
+        o.grasps, o.half_angle_deg, o.facets, o.threads, if o.wall_clock { "wall-clock" } else { "CPU" }
     );
     for e in (lo as i32)..=(hi as i32) {
         let yy = y(10f64.powi(e));
@@ -506,6 +574,7 @@ fn main() {
             std::process::exit(2);
         }
     };
+    CLOCK_WALL.store(o.wall_clock, std::sync::atomic::Ordering::Relaxed);
     let meshes: Vec<mesh::Mesh> = o
         .models
         .iter()
