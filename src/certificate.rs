@@ -87,19 +87,6 @@ pub(crate) fn torque_admits(levers: &[LeverCone], v: Vec3, slack: f32) -> bool {
         .all(|lc| torque_set_admits(lc, v, v_norm, slack))
 }
 
-/// The certificate the kernel returns for candidate `v`: `v` normalised,
-/// re-verified after normalisation (the returned f32 value is the one that
-/// was checked).
-#[inline]
-pub(crate) fn finalize(v: Vec3, admits: impl Fn(Vec3) -> bool) -> Option<Vec3> {
-    let unit = v.normalized()?;
-    if admits(unit) {
-        Some(unit)
-    } else {
-        None
-    }
-}
-
 /// Builds the lever cones of `contacts` about `origin`, all levers scaled by
 /// one exact power of two. Returns how many were written.
 pub(crate) fn lever_cones(

@@ -25,6 +25,12 @@ impl FrictionCone {
     /// The cone of a contact; `index` names the contact in the error.
     pub fn of_contact(contact: &Contact, index: usize) -> Result<FrictionCone, Error> {
         contact.validate(index)?;
+        FrictionCone::of_valid_contact(contact, index)
+    }
+
+    /// The cone of a contact that passed [`Contact::validate`].
+    #[inline]
+    pub(crate) fn of_valid_contact(contact: &Contact, index: usize) -> Result<FrictionCone, Error> {
         let axis = contact
             .normal
             .normalized()

@@ -80,7 +80,7 @@ impl Prepared {
         grasp.validate()?;
         let mut cones = [placeholder_cone(); 4];
         for (i, (cone, c)) in cones.iter_mut().zip(grasp.contacts.iter()).enumerate() {
-            *cone = FrictionCone::of_contact(c, i)?;
+            *cone = FrictionCone::of_valid_contact(c, i)?;
         }
         Ok(Prepared {
             positions: grasp.contacts.map(|c| c.position),

@@ -25,7 +25,7 @@
 //! At most 1 + 4 + 6 + 4 + 12 candidates, each verified with the kernel
 //! margin: constant time, no trigonometry, no loop without a bound.
 
-use crate::certificate::{finalize, force_admits, placeholder_cone, Span, KERNEL_SLACK};
+use crate::certificate::{force_admits, placeholder_cone, Span, KERNEL_SLACK};
 use crate::cone::FrictionCone;
 use crate::contact::{validate_contacts, Contact};
 use crate::error::Error;
@@ -55,7 +55,7 @@ pub fn forces_span(contacts: &[Contact]) -> Result<Span, Error> {
 
 /// Section IV on validated cones (1 to 4 of them).
 pub fn cones_span(cones: &[FrictionCone]) -> Span {
-    if some_pair_spans(cones) {
+    if some_pair_spans(cones) || axes_span(cones) {
         return Span::Spans;
     }
     match find_separating_direction(cones) {
@@ -70,8 +70,7 @@ pub fn cones_span(cones: &[FrictionCone]) -> Span {
 fn some_pair_spans(cones: &[FrictionCone]) -> bool {
     for (i, a) in cones.iter().enumerate() {
         for b in cones.iter().skip(i + 1) {
-            let cos_sum =
-                a.cos_half_angle * b.cos_half_angle - a.sin_half_angle * b.sin_half_angle;
+            let cos_sum = a.cos_half_angle * b.cos_half_angle - a.sin_half_angle * b.sin_half_angle;
             if a.axis.dot(b.axis) < -cos_sum {
                 return true;
             }
@@ -80,28 +79,56 @@ fn some_pair_spans(cones: &[FrictionCone]) -> bool {
     false
 }
 
+/// Lemma 3.1 on the four axes themselves: they positively span R^3 when the
+/// four signed volumes of the Cramer identity `Σ d_i n̂_i = 0` share a strict
+/// sign; the cones contain their axes, so they span too. The threshold keeps
+/// rounding (below 1e-6 for unit axes) from deciding.
+#[inline]
+fn axes_span(cones: &[FrictionCone]) -> bool {
+    let [a, b, c, d] = match cones {
+        [a, b, c, d] => [a.axis, b.axis, c.axis, d.axis],
+        _ => return false,
+    };
+    const MARGIN: f32 = 1e-5;
+    let bc = b.cross(c);
+    let d1 = d.dot(bc); // det(b, c, d)
+    let d4 = -a.dot(bc); // −det(a, b, c)
+    let ad = a.cross(d);
+    let d2 = c.dot(ad); // −det(a, c, d)
+    let d3 = -b.dot(ad); // det(a, b, d)
+    (d1 > MARGIN && d2 > MARGIN && d3 > MARGIN && d4 > MARGIN)
+        || (d1 < -MARGIN && d2 < -MARGIN && d3 < -MARGIN && d4 < -MARGIN)
+}
+
+/// Relative tolerance of the cheap screen every candidate passes before its
+/// verification: looser than the kernel margin, so it never hides a candidate
+/// that verification would accept.
+const SCREEN: f32 = 4.0 * KERNEL_SLACK;
+
+/// Below this `sin θ` a cone counts as (nearly) frictionless, and the weak
+/// candidates of the module docs are tried.
+const NEARLY_FRICTIONLESS: f32 = 1e-3;
+
 /// Searches the candidate deepest points (module docs); the first one that
-/// verifies is returned, normalised and re-verified.
+/// verifies is returned. Every candidate is a unit vector by construction, so
+/// the cheap screen needs no square root; the value verified is the value
+/// returned.
 fn find_separating_direction(cones: &[FrictionCone]) -> Option<Vec3> {
-    let admits = |v: Vec3| force_admits(cones, v, KERNEL_SLACK);
-    let accept = |v: Vec3| {
-        if admits(v) {
-            finalize(v, admits)
-        } else {
-            None
-        }
+    let accept = |unit: Vec3| {
+        let screened = cones
+            .iter()
+            .all(|c| unit.dot(c.axis) >= c.sin_half_angle - SCREEN);
+        (screened && force_admits(cones, unit, KERNEL_SLACK)).then_some(unit)
     };
     // The sum of the axes: the deepest point of symmetric sets, and the most
     // common certificate of random ones.
     let sum = cones.iter().fold(Vec3::ZERO, |acc, c| acc + c.axis);
-    if let Some(v) = accept(sum) {
+    if let Some(v) = sum.normalized().and_then(accept) {
         return Some(v);
     }
     // IV-A: one active cap.
-    for c in cones {
-        if let Some(v) = accept(c.axis) {
-            return Some(v);
-        }
+    if let Some(v) = cones.iter().find_map(|c| accept(c.axis)) {
+        return Some(v);
     }
     // IV-B: two active caps.
     for (i, a) in cones.iter().enumerate() {
@@ -113,17 +140,28 @@ fn find_separating_direction(cones: &[FrictionCone]) -> Option<Vec3> {
     }
     // IV-C: three active caps.
     for triple in TRIPLES {
-        if let Some(three) = pick_three(cones, triple) {
-            if let Some(v) = three_cap_point(&three).and_then(accept) {
-                return Some(v);
-            }
+        if let Some(v) = pick_three(cones, triple)
+            .and_then(|three| three_cap_point(&three))
+            .and_then(accept)
+        {
+            return Some(v);
         }
     }
-    // Weak separation by a plane through two axes (frictionless contacts).
+    // Weak separation by a plane through two axes: only reachable with
+    // (nearly) frictionless contacts, where the deepest margin can be zero.
+    if cones
+        .iter()
+        .all(|c| c.sin_half_angle >= NEARLY_FRICTIONLESS)
+    {
+        return None;
+    }
     for (i, a) in cones.iter().enumerate() {
         for b in cones.iter().skip(i + 1) {
-            let w = a.axis.cross(b.axis);
-            if let Some(v) = accept(w).or_else(|| accept(-w)) {
+            let w = a.axis.cross(b.axis).normalized();
+            if let Some(v) = w
+                .and_then(accept)
+                .or_else(|| w.map(|w| -w).and_then(accept))
+            {
                 return Some(v);
             }
         }
@@ -144,15 +182,15 @@ fn pick_three(cones: &[FrictionCone], triple: [usize; 3]) -> Option<[FrictionCon
     ])
 }
 
-/// The point on the great circle through `n̂_a`, `n̂_b`, toward their
-/// bisector, where both caps have the same margin:
-/// `v·n̂_a − sin θ_a = v·n̂_b − sin θ_b`.
+/// The unit point on the great circle through `n̂_a`, `n̂_b`, toward their
+/// bisector, where both caps have the same margin
+/// `t = v·n̂_a − sin θ_a = v·n̂_b − sin θ_b`; `None` when there is no such
+/// point or its margin is negative (it then violates its own caps).
 #[inline]
 fn two_cap_point(a: &FrictionCone, b: &FrictionCone) -> Option<Vec3> {
-    let diff = a.axis - b.axis;
-    let bisector = a.axis + b.axis;
-    let diff_norm = diff.norm();
-    let bisector_norm = bisector.norm();
+    let cos_ab = a.axis.dot(b.axis);
+    let diff_norm = scalar::sqrt(2.0 - 2.0 * cos_ab);
+    let bisector_norm = scalar::sqrt(2.0 + 2.0 * cos_ab);
     if !(diff_norm > 1e-6) || !(bisector_norm > 1e-6) {
         return None; // coincident or opposite axes: covered by other candidates
     }
@@ -162,12 +200,18 @@ fn two_cap_point(a: &FrictionCone, b: &FrictionCone) -> Option<Vec3> {
         return None;
     }
     let cos_phi = scalar::sqrt(cos_phi_sq);
-    Some(bisector * (cos_phi / bisector_norm) + diff * (sin_phi / diff_norm))
+    // v·n̂_a = (cos φ |n̂_a + n̂_b| + sin φ |n̂_a − n̂_b|) / 2
+    let margin = 0.5 * (cos_phi * bisector_norm + sin_phi * diff_norm) - a.sin_half_angle;
+    if !(margin >= -SCREEN) {
+        return None;
+    }
+    let bisector = (a.axis + b.axis) * (cos_phi / bisector_norm);
+    Some(bisector + (a.axis - b.axis) * (sin_phi / diff_norm))
 }
 
 /// The unit point with equal margin `t` on three caps, the larger of the two
 /// roots: `v = N⁻¹(s + t·1)`, `|v| = 1`, with `N⁻¹` written through the
-/// cross products of the axes.
+/// cross products of the axes; `None` for coplanar axes or a negative margin.
 #[inline]
 fn three_cap_point(c: &[FrictionCone; 3]) -> Option<Vec3> {
     let c23 = c[1].axis.cross(c[2].axis);
@@ -188,6 +232,9 @@ fn three_cap_point(c: &[FrictionCone; 3]) -> Option<Vec3> {
         return None;
     }
     let t = (-ab + scalar::sqrt(disc)) / bb;
-    let v = a + b * t;
-    Some(if det > 0.0 { v } else { -v })
+    if !(t >= -SCREEN) {
+        return None; // the equal-margin point violates its own caps
+    }
+    // |a + t b| = |det|, so dividing by det gives the unit point (and its sign).
+    Some((a + b * t) * (1.0 / det))
 }

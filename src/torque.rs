@@ -15,28 +15,35 @@
 //!   whether the line meets the cone's interior.
 //!
 //! Section V-A asks whether three (here: up to four) such sets positively
-//! span R^3. As for forces, the kernel solves the dual: the directions `v`
-//! that separate `T` form `V = {v : v·t+ >= 0, v·t− >= 0}` for a fan (a
-//! wedge whose edge is the line of `r`), the line of `r` for a whole plane,
-//! and R^3 for `{0}`. The sets fail to span iff the wedges share a direction,
-//! and the intersection of at most four wedges is a polyhedral cone whose
-//! extreme rays are known in closed form: the wedge edges `±r̂_i` (the only
-//! candidates when some set is a whole plane — the paper's "two vectors on
-//! different sides of that plane" test), and the intersections of two wedge
-//! faces `t_i^± × t_j^±` (the bounding planes of `Ψ(T_1 ∪ T_2)` of the
-//! half-space, plane-and-fan and pyramid cases, Fig. 7). A lineality space
-//! (all sets in one plane, collinear contacts) is covered by the same
-//! candidates. Every candidate is verified against the true sets with the
-//! kernel margin; none verifying means the sets span.
+//! span R^3. Fans and half-planes are finitely generated (by `t±`, and by
+//! `±(r × m), m`), so, as for forces, the kernel solves the dual: the
+//! directions `v` that separate `T` form a wedge whose edge is the line of
+//! `r` (`{v : v·g >= 0}` over the generators `g`), the line of `r` for a
+//! whole plane, and R^3 for `{0}`. The sets fail to span iff the wedges share
+//! a direction:
+//! - a whole-plane set confines it to `±r̂` — the paper's "two vectors on
+//!   different sides of that plane" test;
+//! - otherwise the shared directions form a polyhedral cone whose extreme
+//!   rays are normals of planes through two generators with every generator
+//!   on one side: `t_i^± × t_j^±` (the bounding planes of `Ψ(T_1 ∪ T_2)` in
+//!   the half-space, plane-and-fan and pyramid cases of Fig. 7) and
+//!   `t_i^+ × t_i^− ∝ r_i` (a wedge edge);
+//! - a lineality space (all generators parallel, collinear contacts) is
+//!   covered by the wedge edges.
+//!
+//! Every candidate passes a cheap screen, then is verified against the true
+//! sets with the kernel margin; none verifying means the sets span. At most
+//! 66 generator pairs (15 for three fans): constant time.
 
 use heapless::Vec as BoundedVec;
 
 use crate::certificate::{
-    finalize, lever_cones, placeholder_lever, torque_admits, LeverCone, Span, KERNEL_SLACK,
+    lever_cones, placeholder_lever, torque_admits, LeverCone, Span, KERNEL_SLACK,
 };
 use crate::contact::Contact;
 use crate::error::Error;
 use crate::math::{scalar, Vec3};
+use crate::separation::{dual_of, plane_normals_through_pairs, Dual, MAX_GENERATORS};
 
 /// The shape of one torque set (Section V).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,6 +58,8 @@ pub enum TorqueSet {
     HalfPlane {
         /// Direction of the bounding line (`r × m`).
         boundary: Vec3,
+        /// A direction inside the half-plane (`m`).
+        inner: Vec3,
     },
     /// The fan (a ray when both are parallel) spanned by two tangent torques.
     Fan {
@@ -66,7 +75,7 @@ impl TorqueSet {
     /// [`crate::certificate::LeverCone`]).
     pub fn of(lc: &LeverCone) -> TorqueSet {
         let r = lc.lever;
-        if r.max_abs() == 0.0 {
+        if r == Vec3::ZERO {
             return TorqueSet::Zero;
         }
         let s = lc.cone.sin_half_angle;
@@ -80,7 +89,10 @@ impl TorqueSet {
         if h2 < 0.0 {
             TorqueSet::Plane
         } else if h2 == 0.0 {
-            TorqueSet::HalfPlane { boundary: rm }
+            TorqueSet::HalfPlane {
+                boundary: rm,
+                inner: m,
+            }
         } else {
             let hm = m * scalar::sqrt(h2);
             let side = rm * s;
@@ -91,13 +103,19 @@ impl TorqueSet {
         }
     }
 
-    /// The two face normals of the dual wedge `V`, if it has faces.
+    /// Generators of the set as a finite cone (fans: their two boundary
+    /// torques; half-planes: both directions of the boundary line and the
+    /// inner direction), written to `out`; `Zero` and `Plane` have none here.
     #[inline]
-    fn faces(&self) -> Option<[Vec3; 2]> {
-        match *self {
-            TorqueSet::Fan { plus, minus } => Some([plus, minus]),
-            TorqueSet::HalfPlane { boundary } => Some([boundary, -boundary]),
-            TorqueSet::Zero | TorqueSet::Plane => None,
+    fn push_generators(&self, out: &mut BoundedVec<Vec3, MAX_GENERATORS>) {
+        let (list, n): ([Vec3; 3], usize) = match *self {
+            TorqueSet::Fan { plus, minus } => ([plus, minus, Vec3::ZERO], 2),
+            TorqueSet::HalfPlane { boundary, inner } => ([boundary, -boundary, inner], 3),
+            TorqueSet::Zero | TorqueSet::Plane => return,
+        };
+        for g in list.iter().take(n) {
+            // Capacity covers four sets of three generators.
+            let _ = out.push(*g);
         }
     }
 }
@@ -128,91 +146,45 @@ pub fn lever_cones_span(levers: &[LeverCone]) -> Span {
     }
 }
 
-/// A non-trivial torque set with what its candidates need.
-#[derive(Clone, Copy)]
-struct Wedge {
-    lever: Vec3,
-    faces: Option<[Vec3; 2]>,
-}
-
 fn find_separating_direction(levers: &[LeverCone]) -> Option<Vec3> {
-    let admits = |v: Vec3| torque_admits(levers, v, KERNEL_SLACK);
-    let accept = |v: Vec3| {
-        if admits(v) {
-            finalize(v, admits)
-        } else {
-            None
-        }
-    };
-    let mut wedges: BoundedVec<Wedge, 4> = BoundedVec::new();
+    let mut generators: BoundedVec<Vec3, MAX_GENERATORS> = BoundedVec::new();
     let mut plane_lever = None;
     for lc in levers {
         let set = TorqueSet::of(lc);
-        match set {
-            TorqueSet::Zero => continue,
-            TorqueSet::Plane => plane_lever = plane_lever.or(Some(lc.lever)),
-            _ => {}
+        if set == TorqueSet::Plane {
+            plane_lever = plane_lever.or(Some(lc.lever));
         }
-        // At most four levers, so the push cannot fail.
-        let _ = wedges.push(Wedge {
-            lever: lc.lever,
-            faces: set.faces(),
-        });
+        set.push_generators(&mut generators);
     }
-    if wedges.is_empty() {
-        // Every set is {0}: any direction separates.
-        return accept(Vec3::new(0.0, 0.0, 1.0));
-    }
+    // Candidates are normalised, then verified on the true sets: the value
+    // checked is the value returned.
+    let verify = |v: Vec3| {
+        let unit = v.normalized()?;
+        torque_admits(levers, unit, KERNEL_SLACK).then_some(unit)
+    };
     // A whole-plane set confines every separating direction to its lever.
     if let Some(r) = plane_lever {
-        return accept(r).or_else(|| accept(-r));
+        return verify(r).or_else(|| verify(-r));
     }
-    // Wedge edges.
-    for w in &wedges {
-        if let Some(v) = accept(w.lever).or_else(|| accept(-w.lever)) {
-            return Some(v);
-        }
-    }
-    // Intersections of two wedge faces.
-    for (i, wi) in wedges.iter().enumerate() {
-        for wj in wedges.iter().skip(i + 1) {
-            if let Some(v) = face_intersections(wi, wj, &accept) {
-                return Some(v);
-            }
-        }
-    }
-    None
-}
-
-/// The four rays where a face of `a`'s wedge meets a face of `b`'s. The sign
-/// puts the ray on `a`'s face (the side of `a`'s other face); when that side
-/// cannot be told (rays, half-planes) both signs are tried.
-#[inline]
-fn face_intersections(
-    a: &Wedge,
-    b: &Wedge,
-    accept: &impl Fn(Vec3) -> Option<Vec3>,
-) -> Option<Vec3> {
-    let (fa, fb) = match (a.faces, b.faces) {
-        (Some(fa), Some(fb)) => (fa, fb),
-        _ => return None,
+    let found = match dual_of(&generators) {
+        Dual::Empty => return None,
+        Dual::Polygon(polygon) => core::iter::once(polygon.centre())
+            .chain(polygon.vertices().iter().copied())
+            .find_map(verify),
+        Dual::Degenerate => None,
     };
-    for (k, face_a) in fa.iter().enumerate() {
-        let other_a = if k == 0 { fa[1] } else { fa[0] };
-        for face_b in &fb {
-            let w = face_a.cross(*face_b);
-            let side = w.dot(other_a);
-            let ambiguous = side * side <= 1e-8 * w.norm_squared() * other_a.norm_squared();
-            let oriented = if side >= 0.0 { w } else { -w };
-            let found = if ambiguous {
-                accept(w).or_else(|| accept(-w))
-            } else {
-                accept(oriented)
-            };
-            if found.is_some() {
-                return found;
-            }
-        }
-    }
-    None
+    // Degenerate sets, or a polygon whose vertices all missed verification:
+    // the exhaustive search over generator pairs, then the wedge edges, which
+    // separate when every generator is parallel or every set is {0} (and,
+    // with no edge at all, any direction does).
+    found
+        .or_else(|| plane_normals_through_pairs(&generators, verify))
+        .or_else(|| {
+            levers
+                .iter()
+                .map(|lc| lc.lever)
+                .filter(|r| r.max_abs() > 0.0)
+                .chain(core::iter::once(Vec3::new(0.0, 0.0, 1.0)))
+                .find_map(|r| verify(r).or_else(|| verify(-r)))
+        })
 }

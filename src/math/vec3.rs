@@ -65,6 +65,12 @@ impl Vec3 {
         self.x.abs().max(self.y.abs()).max(self.z.abs())
     }
 
+    /// Sum of absolute components: a cheap bound with `|v| <= l1 <= √3·|v|`.
+    #[inline]
+    pub fn l1_norm(self) -> f32 {
+        self.x.abs() + self.y.abs() + self.z.abs()
+    }
+
     /// True when every component is finite.
     #[inline]
     pub fn is_finite(self) -> bool {
@@ -85,6 +91,11 @@ impl Vec3 {
     pub fn normalized(self) -> Option<Vec3> {
         if !self.is_finite() {
             return None;
+        }
+        // Fast path: the squared norm is a normal float, far from overflow.
+        let n2 = self.norm_squared();
+        if n2 > 1e-30 && n2 < 1e30 {
+            return Some(self * (1.0 / scalar::sqrt(n2)));
         }
         let r = self.rescaled();
         let n2 = r.norm_squared();
