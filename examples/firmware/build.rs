@@ -35,11 +35,21 @@ struct Reference {
 fn read_references(data: &Path) -> Vec<Reference> {
     let grasps = fs::read_to_string(data.join("grasps.txt")).expect("tests/data/grasps.txt");
     let labels = fs::read_to_string(data.join("labels.txt")).expect("tests/data/labels.txt");
-    println!("cargo:rerun-if-changed={}", data.join("grasps.txt").display());
-    println!("cargo:rerun-if-changed={}", data.join("labels.txt").display());
+    println!(
+        "cargo:rerun-if-changed={}",
+        data.join("grasps.txt").display()
+    );
+    println!(
+        "cargo:rerun-if-changed={}",
+        data.join("labels.txt").display()
+    );
     let grasp_lines: Vec<&str> = grasps.lines().collect();
     let label_lines: Vec<&str> = labels.lines().collect();
-    assert_eq!(grasp_lines.len(), label_lines.len(), "grasps/labels line count");
+    assert_eq!(
+        grasp_lines.len(),
+        label_lines.len(),
+        "grasps/labels line count"
+    );
     (0..grasp_lines.len())
         .step_by(STRIDE)
         .map(|i| parse_reference(i, grasp_lines[i], label_lines[i]))
@@ -79,23 +89,31 @@ fn grasp_of(values: &[f32; 28]) -> graspspan::Grasp {
     }))
 }
 
-/// The host's verdicts as bits: 0 forces, 1..=4 torques about contact 0..=3.
+/// The host's verdicts as bits: 0 forces, 1..=4 torques about contact
+/// 0..=3, 5 force closure.
 fn host_answers(values: &[f32; 28]) -> u8 {
-    let report = graspspan::filter_report(&grasp_of(values)).expect("reference grasps are valid");
+    let grasp = grasp_of(values);
+    let report = graspspan::filter_report(&grasp).expect("reference grasps are valid");
+    let closure = graspspan::force_closure(&grasp).expect("reference grasps are valid");
     let mut bits = u8::from(report.forces.spans());
     for (k, t) in report.torques.iter().enumerate() {
         bits |= u8::from(t.spans()) << (k + 1);
     }
-    bits
+    bits | u8::from(closure.is_force_closure()) << 5
 }
 
 fn write_table(data: &Path, out: &Path) {
-    let references = read_references(data);
+    let mut references = read_references(data);
+    flip_label_for_self_test(&mut references);
     let mut src = String::new();
     writeln!(src, "/// Reference cases compiled in by build.rs.").unwrap();
     writeln!(src, "pub static CASES: [Case; {}] = [", references.len()).unwrap();
     for r in &references {
-        let bits: Vec<String> = r.values.iter().map(|x| format!("{:#010x}", x.to_bits())).collect();
+        let bits: Vec<String> = r
+            .values
+            .iter()
+            .map(|x| format!("{:#010x}", x.to_bits()))
+            .collect();
         writeln!(
             src,
             "    Case {{ line: {}, values: [{}], labels: {:?}, host: {:#04x} }},",
@@ -111,6 +129,25 @@ fn write_table(data: &Path, out: &Path) {
     fs::write(out.join("table.rs"), src).expect("write table.rs");
 }
 
+/// `GRASPSPAN_FW_FLIP_LABEL=i` inverts the force label of table case `i`
+/// (when it is 0 or 1): `qemu-test` builds such an image once to show that a
+/// wrong answer is caught and turns into a failing exit status.
+fn flip_label_for_self_test(references: &mut [Reference]) {
+    println!("cargo:rerun-if-env-changed=GRASPSPAN_FW_FLIP_LABEL");
+    let Ok(index) = env::var("GRASPSPAN_FW_FLIP_LABEL") else {
+        return;
+    };
+    let index: usize = index
+        .parse()
+        .expect("GRASPSPAN_FW_FLIP_LABEL: a table index");
+    let label = &mut references[index].labels[0];
+    assert!(
+        *label < 2,
+        "GRASPSPAN_FW_FLIP_LABEL: case {index} has a band label"
+    );
+    *label = 1 - *label;
+}
+
 /// `bad.txt`: grasps every entry point must refuse (NaN/infinity in each
 /// field, zero normals, negative friction).
 fn write_bad(data: &Path, src: &mut String) {
@@ -121,11 +158,20 @@ fn write_bad(data: &Path, src: &mut String) {
         .filter(|l| !l.trim().is_empty())
         .map(|l| {
             l.split_whitespace()
-                .map(|s| format!("{:#010x}", s.parse::<f32>().expect("f32 in bad.txt").to_bits()))
+                .map(|s| {
+                    format!(
+                        "{:#010x}",
+                        s.parse::<f32>().expect("f32 in bad.txt").to_bits()
+                    )
+                })
                 .collect()
         })
         .collect();
-    writeln!(src, "/// Grasps every entry point must refuse (from bad.txt).").unwrap();
+    writeln!(
+        src,
+        "/// Grasps every entry point must refuse (from bad.txt)."
+    )
+    .unwrap();
     writeln!(src, "pub static BAD: [[u32; 28]; {}] = [", rows.len()).unwrap();
     for row in &rows {
         assert_eq!(row.len(), 28, "bad.txt: 28 numbers a line");

@@ -6,14 +6,18 @@
 //!   checker and the independent f64 check in [`crate::oracle`];
 //! - the early-exit `filter` agrees with `filter_report`;
 //! - a grasp labelled force closure passes the filter (the filter is a
-//!   necessary condition).
+//!   necessary condition);
+//! - the complete test `force_closure` equals the closure label wherever it
+//!   is 0 or 1 and the host's answer, and its "not force closure"
+//!   certificate passes `verify_wrench_certificate` and the f64 check.
 //!
 //! Every grasp of `bad.txt` must be refused by every entry point.
 
 use core::hint::black_box;
 
-use graspspan::{filter, filter_report, verify_force_certificate, verify_torque_certificate};
+use graspspan::{filter, filter_report, force_closure, verify_wrench_certificate, Closure};
 use graspspan::{forces_span, torques_span, FilterReport, Grasp, Span, Vec3};
+use graspspan::{verify_force_certificate, verify_torque_certificate};
 
 use crate::oracle;
 use crate::stack::stack_used;
@@ -36,6 +40,16 @@ pub enum Failure {
     EarlyExit,
     /// A force-closure grasp (label) was rejected by the filter.
     ClosureRejected,
+    /// The complete test differs from the closure label.
+    ClosureLabel,
+    /// The complete test differs from the host's.
+    ClosureHost,
+    /// The complete test's certificate fails `verify_wrench_certificate`.
+    KernelWrenchCertificate,
+    /// The complete test's certificate fails the independent f64 check.
+    OracleWrenchCertificate,
+    /// The complete test calls force closure a grasp the filter rejected.
+    ClosureAfterRejection,
     /// A `bad.txt` grasp was accepted by the named entry point.
     Accepted(&'static str),
 }
@@ -45,6 +59,8 @@ pub enum Failure {
 pub struct StackUse {
     /// `filter_report` (all five tests).
     pub filter: usize,
+    /// `force_closure` (the complete test; it runs the filter first).
+    pub complete: usize,
 }
 
 /// Runs every check on one reference case, recording stack use.
@@ -61,6 +77,39 @@ pub fn check_case(case: &Case, stack: &mut StackUse) -> Result<(), Failure> {
     }
     if case.labels[CLOSURE] == 1 && !report.passes() {
         return Err(Failure::ClosureRejected);
+    }
+    let mut closure = None;
+    let used = stack_used(&mut || closure = Some(force_closure(black_box(&grasp))));
+    stack.complete = stack.complete.max(used);
+    let closure = closure.and_then(Result::ok).ok_or(Failure::Refused)?;
+    check_closure(case, &grasp, &report, &closure)
+}
+
+fn check_closure(
+    case: &Case,
+    grasp: &Grasp,
+    report: &FilterReport,
+    closure: &Closure,
+) -> Result<(), Failure> {
+    let label = case.labels[CLOSURE];
+    let yes = closure.is_force_closure();
+    if label != EITHER && yes != (label == 1) {
+        return Err(Failure::ClosureLabel);
+    }
+    if yes != case.host_spans(CLOSURE) {
+        return Err(Failure::ClosureHost);
+    }
+    if yes && !report.passes() {
+        return Err(Failure::ClosureAfterRejection);
+    }
+    if let Some(c) = closure.certificate() {
+        if verify_wrench_certificate(grasp, &c) != Ok(true) {
+            return Err(Failure::KernelWrenchCertificate);
+        }
+        let contacts = &grasp.contacts;
+        if !oracle::wrench_certificate_holds(contacts, c.force, c.torque, c.origin) {
+            return Err(Failure::OracleWrenchCertificate);
+        }
     }
     Ok(())
 }
@@ -95,7 +144,9 @@ fn check_certificates(grasp: &Grasp, report: &FilterReport) -> Result<(), Failur
         }
     }
     for (k, span) in report.torques.iter().enumerate() {
-        let Some(v) = span.certificate() else { continue };
+        let Some(v) = span.certificate() else {
+            continue;
+        };
         let origin = contacts[k].position;
         if verify_torque_certificate(contacts, origin, v) != Ok(true) {
             return Err(Failure::KernelCertificate(k + 1));
@@ -128,6 +179,14 @@ pub fn check_bad(values: &[u32; 28]) -> Result<(), Failure> {
     }
     if verify_torque_certificate(c, Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0)).is_ok() {
         return Err(Failure::Accepted("verify_torque_certificate"));
+    }
+    if force_closure(&grasp).is_ok() {
+        return Err(Failure::Accepted("force_closure"));
+    }
+    let certificate =
+        graspspan::WrenchCertificate::new(Vec3::new(0.0, 0.0, 1.0), Vec3::ZERO, Vec3::ZERO);
+    if verify_wrench_certificate(&grasp, &certificate).is_ok() {
+        return Err(Failure::Accepted("verify_wrench_certificate"));
     }
     Ok(())
 }

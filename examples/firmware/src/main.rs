@@ -1,5 +1,6 @@
 //! The test firmware: runs the compiled-in reference table through the
-//! kernel (Section III filter, Sections IV and V tests), checks every answer
+//! kernel (Section III filter, Sections IV and V tests, and the complete
+//! force-closure test), checks every answer
 //! and certificate, prints `N passed, M failed` and the measured worst-case
 //! stack, and exits with the status (semihosting on Arm, the test device on
 //! RISC-V `virt`).
@@ -31,16 +32,28 @@ fn main() -> ! {
         }
     };
     for case in CASES.iter() {
-        record("grasps.txt", usize::from(case.line), check_case(case, &mut stack));
+        record(
+            "grasps.txt",
+            usize::from(case.line),
+            check_case(case, &mut stack),
+        );
     }
     for (line, bad) in BAD.iter().enumerate() {
         record("bad.txt", line, check_bad(bad));
     }
-    let over = |b: usize| if b >= PAINTED { " (painted area exhausted)" } else { "" };
+    let over = |b: usize| {
+        if b >= PAINTED {
+            " (painted area exhausted)"
+        } else {
+            ""
+        }
+    };
     println!(
-        "stack: filter_report {} bytes{}",
+        "stack: filter_report {} bytes{}, force_closure {} bytes{}",
         stack.filter,
-        over(stack.filter)
+        over(stack.filter),
+        stack.complete,
+        over(stack.complete)
     );
     println!("{} reference grasps, {} bad grasps", CASES.len(), BAD.len());
     println!("{} passed, {} failed", passed, failed);

@@ -39,7 +39,10 @@ fn cone(c: &Contact) -> (V, f64) {
     let n = wide(c.normal);
     let len = norm(n);
     let mu = f64::from(c.mu);
-    ([n[0] / len, n[1] / len, n[2] / len], mu / libm::sqrt(1.0 + mu * mu))
+    (
+        [n[0] / len, n[1] / len, n[2] / len],
+        mu / libm::sqrt(1.0 + mu * mu),
+    )
 }
 
 /// Does `v` separate the friction cones of `contacts`?
@@ -65,5 +68,29 @@ pub fn torque_certificate_holds(contacts: &[Contact], origin: Vec3, v: Vec3) -> 
             let u = cross(v, r);
             let (n, s) = cone(c);
             dot(u, n) >= norm(u) * s - SLACK * v_norm * norm(r)
+        })
+}
+
+/// Does the wrench certificate `(force, torque)` about `origin` separate
+/// every contact's wrench cone? For every force `f` of cone `i`,
+/// `force·f + torque·(r_i × f) = f·g_i` with `g_i = force + torque × r_i`
+/// and `r_i = p_i − origin`, so `g_i` must lie in the dual cone:
+/// `g_i·n̂ >= |g_i| sin θ − 1e-5·(|force| + |torque|·|r_i|)`.
+pub fn wrench_certificate_holds(
+    contacts: &[Contact],
+    force: Vec3,
+    torque: Vec3,
+    origin: Vec3,
+) -> bool {
+    let (f, t, o) = (wide(force), wide(torque), wide(origin));
+    let scale = norm(f) + norm(t);
+    scale > 0.0
+        && contacts.iter().all(|c| {
+            let p = wide(c.position);
+            let r = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
+            let tr = cross(t, r);
+            let g = [f[0] + tr[0], f[1] + tr[1], f[2] + tr[2]];
+            let (n, s) = cone(c);
+            dot(g, n) >= norm(g) * s - SLACK * (norm(f) + norm(t) * norm(r))
         })
 }

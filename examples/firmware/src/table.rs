@@ -14,7 +14,7 @@ pub struct Case {
     /// Labels: force, torques about contacts 0..=3, closure.
     pub labels: [u8; 6],
     /// The host's verdicts: bit 0 forces span, bit `1 + k` torques about
-    /// contact `k` span.
+    /// contact `k` span, bit 5 force closure.
     pub host: u8,
 }
 
@@ -30,7 +30,7 @@ impl Case {
         grasp_from_bits(&self.values)
     }
 
-    /// Does the host say test `t` (0 forces, 1..=4 torques) spans?
+    /// Does the host say test `t` (0 forces, 1..=4 torques, 5 closure) holds?
     pub fn host_spans(&self, t: usize) -> bool {
         self.host & (1 << t) != 0
     }

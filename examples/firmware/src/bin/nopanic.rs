@@ -36,6 +36,8 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
 /// Opaque scalars, and a count that is not known to be in 1..=4.
 static NUMBERS: [f32; 4] = [0.5, 1.0, -2.0, 3.0];
 static COUNT: usize = 4;
+static FACETS: u32 = 8;
+static CONFIG: graspspan::closure::GjkConfig = graspspan::closure::GjkConfig::DEFAULT;
 static INDEX: usize = 0;
 
 const fn same(a: &str, b: &str) -> bool {
@@ -86,6 +88,10 @@ fn main() -> ! {
             cones,
             torque_sets,
             math,
+            force_closure,
+            closure_gjk,
+            verify_wrench_certificate,
+            wrench_disks,
             #[cfg(feature = "capi")]
             c_api,
         );
@@ -93,11 +99,19 @@ fn main() -> ! {
 }
 
 fn vec_a() -> Vec3 {
-    Vec3::new(opaque(&NUMBERS[0]), opaque(&NUMBERS[1]), opaque(&NUMBERS[2]))
+    Vec3::new(
+        opaque(&NUMBERS[0]),
+        opaque(&NUMBERS[1]),
+        opaque(&NUMBERS[2]),
+    )
 }
 
 fn vec_b() -> Vec3 {
-    Vec3::new(opaque(&NUMBERS[3]), opaque(&NUMBERS[2]), opaque(&NUMBERS[1]))
+    Vec3::new(
+        opaque(&NUMBERS[3]),
+        opaque(&NUMBERS[2]),
+        opaque(&NUMBERS[1]),
+    )
 }
 
 fn count() -> usize {
@@ -142,13 +156,19 @@ fn forces_span() {
 
 #[inline(never)]
 fn torques_span() {
-    let _ = black_box(graspspan::torques_span(contacts_of(&opaque_grasp()), vec_a()));
+    let _ = black_box(graspspan::torques_span(
+        contacts_of(&opaque_grasp()),
+        vec_a(),
+    ));
 }
 
 #[inline(never)]
 fn verify_force_certificate() {
     let g = opaque_grasp();
-    let _ = black_box(graspspan::verify_force_certificate(contacts_of(&g), vec_b()));
+    let _ = black_box(graspspan::verify_force_certificate(
+        contacts_of(&g),
+        vec_b(),
+    ));
 }
 
 #[inline(never)]
@@ -172,10 +192,12 @@ fn cones() {
     if let Ok(cone) = FrictionCone::of_contact(&g.contacts[0], opaque(&INDEX)) {
         black_box(cones_span(some(&[cone; 4])));
     }
-    black_box(Span::DoesNotSpan {
-        certificate: vec_a(),
-    }
-    .spans());
+    black_box(
+        Span::DoesNotSpan {
+            certificate: vec_a(),
+        }
+        .spans(),
+    );
 }
 
 #[inline(never)]
@@ -198,9 +220,80 @@ fn torque_sets() {
 fn math() {
     let (a, b) = (vec_a(), vec_b());
     let s = opaque(&NUMBERS[2]);
-    black_box((a.dot(b), a.cross(b), a.norm_squared(), a.norm(), a.max_abs()));
-    black_box((a.is_finite(), a.rescaled(), a.normalized(), a + b, a - b, -a, a * s));
-    black_box((scalar::sqrt(s), scalar::pow2_scale_for(s), sin_cos_of_atan(s)));
+    black_box((
+        a.dot(b),
+        a.cross(b),
+        a.norm_squared(),
+        a.norm(),
+        a.max_abs(),
+    ));
+    black_box((
+        a.is_finite(),
+        a.rescaled(),
+        a.normalized(),
+        a + b,
+        a - b,
+        -a,
+        a * s,
+    ));
+    black_box((
+        scalar::sqrt(s),
+        scalar::pow2_scale_for(s),
+        sin_cos_of_atan(s),
+    ));
+}
+
+fn opaque_certificate() -> graspspan::WrenchCertificate {
+    graspspan::WrenchCertificate::new(vec_a(), vec_b(), vec_a())
+}
+
+#[inline(never)]
+fn force_closure() {
+    if let Ok(c) = black_box(graspspan::force_closure(&opaque_grasp())) {
+        black_box(c.is_force_closure());
+        black_box(c.certificate().map(|c| c.rescaled()));
+    }
+}
+
+#[inline(never)]
+fn closure_gjk() {
+    use graspspan::closure::{baseline_gjk, exact_gjk, force_closure_gjk};
+    let g = opaque_grasp();
+    let config = opaque(&CONFIG);
+    let _ = black_box(force_closure_gjk(&g, opaque(&FACETS)));
+    let _ = black_box(exact_gjk(&g, &config));
+    let _ = black_box(baseline_gjk(&g, opaque(&FACETS), &config));
+}
+
+#[inline(never)]
+fn verify_wrench_certificate() {
+    let g = opaque_grasp();
+    let _ = black_box(graspspan::verify_wrench_certificate(
+        &g,
+        &opaque_certificate(),
+    ));
+}
+
+#[inline(never)]
+fn wrench_disks() {
+    use graspspan::closure::{baseline, gjk, wrench};
+    let g = opaque_grasp();
+    let c = opaque_certificate();
+    let s = opaque(&NUMBERS[1]);
+    let d = [opaque(&NUMBERS[0]), s, s, s, s, s];
+    black_box(wrench::centroid(&g));
+    let _ = black_box(wrench::certificate_admits(&g, &c, s));
+    black_box(wrench::kernel_admits(&g, &c));
+    black_box((gjk::dot6(&d, &d), gjk::lower_or_nan(s, d[0])));
+    if let Ok(disks) = wrench::WrenchDisks::of_grasp(&g) {
+        black_box(disks.certificate_of(&d));
+        let disk = disks.disks[0];
+        black_box((disk.wrench(vec_a()), disk.force_direction(&d)));
+        black_box((disk.lowest_point(&d), disk.centre()));
+    }
+    if let Ok(pyramids) = baseline::Pyramids::of_grasp(&g, opaque(&FACETS)) {
+        black_box(pyramids.disks.origin);
+    }
 }
 
 #[cfg(feature = "capi")]
@@ -227,7 +320,10 @@ fn c_api() {
     // SAFETY: every pointer is NULL or valid for `n <= 4` elements.
     unsafe {
         black_box(graspspan_filter(grasp_ptr, opaque(&passes.as_mut_ptr())));
-        black_box(graspspan_filter_report(grasp_ptr, opaque(&report.as_mut_ptr())));
+        black_box(graspspan_filter_report(
+            grasp_ptr,
+            opaque(&report.as_mut_ptr()),
+        ));
         black_box(graspspan_filter_batch(grasp_ptr, n, passes.as_mut_ptr()));
         black_box(graspspan_forces_span(contacts_ptr, n, &mut spans));
         let origin = c_vec(vec_a());
