@@ -57,6 +57,10 @@ pub struct GjkConfig {
     /// A Cholesky pivot below `pivot_tolerance` times its diagonal entry
     /// means the simplex is affinely dependent.
     pub pivot_tolerance: f32,
+    /// [`GjkExit::Inside`] needs the origin farther than
+    /// `inside_tolerance·(largest support point norm)` from every facet of
+    /// the 7-point simplex (nearer counts as touching: [`GjkExit::Stalled`]).
+    pub inside_tolerance: f32,
 }
 
 impl GjkConfig {
@@ -66,6 +70,7 @@ impl GjkConfig {
         relative_tolerance: 1e-6,
         zero_tolerance: 1e-6,
         pivot_tolerance: 1e-10,
+        inside_tolerance: 1e-5,
     };
 }
 
@@ -126,8 +131,9 @@ struct Simplex {
 /// Outcome of one affine least-norm solve.
 enum AffineSolve {
     /// Affine weights (summing to one) of the least-norm point of the
-    /// simplex's affine hull.
-    Weights([f32; MAX_SIMPLEX]),
+    /// simplex's affine hull, and the Cholesky factor of the difference
+    /// Gram matrix.
+    Weights([f32; MAX_SIMPLEX], [[f32; N]; N]),
     /// The points are (numerically) affinely dependent.
     Dependent,
 }
@@ -191,6 +197,38 @@ impl Simplex {
         self.len = kept;
     }
 
+    /// One step of iterative refinement of the weights of the origin in a
+    /// full 7-point simplex (`factor` from [`Simplex::affine_least_norm`]):
+    /// with residual `ρ = Σ α_j p_j`, solve `(EᵀE) δ = −Eᵀρ`. Returns the
+    /// refined weights and their residual (the origin is within `|ρ|` of
+    /// the point they describe).
+    fn refined(
+        &self,
+        factor: &[[f32; N]; N],
+        alpha: [f32; MAX_SIMPLEX],
+    ) -> ([f32; MAX_SIMPLEX], Vec6) {
+        let residual = self.combination(&alpha);
+        let base = self.points[0];
+        let mut rhs = [0.0f32; N];
+        for (r, p) in rhs.iter_mut().zip(self.points.iter().skip(1)) {
+            *r = -dot6(&sub6(p, &base), &residual);
+        }
+        let delta = cholesky_solve(factor, N, rhs);
+        let mut refined = alpha;
+        let mut shift = 0.0f32;
+        for (w, d) in refined.iter_mut().skip(1).zip(delta.iter()) {
+            *w += d;
+            shift += d;
+        }
+        refined[0] -= shift;
+        let refined_residual = self.combination(&refined);
+        if dot6(&refined_residual, &refined_residual) <= dot6(&residual, &residual) {
+            (refined, refined_residual)
+        } else {
+            (alpha, residual)
+        }
+    }
+
     /// Least-norm point of the affine hull: with base `b = p_0` and
     /// differences `e_j = p_j − b`, solve `(EᵀE) α = −Eᵀ b` by Cholesky.
     fn affine_least_norm(&self, pivot_tolerance: f32) -> AffineSolve {
@@ -223,7 +261,7 @@ impl Simplex {
         }
         weights[0] = rest;
         if weights.iter().take(self.len).all(|w| w.is_finite()) {
-            AffineSolve::Weights(weights)
+            AffineSolve::Weights(weights, m)
         } else {
             AffineSolve::Dependent
         }
@@ -273,20 +311,52 @@ fn cholesky_in_place(m: &mut [[f32; N]; N], n: usize, tol: f32) -> bool {
 
 /// Solves `L Lᵀ α = rhs` with the factor from [`cholesky_in_place`].
 fn cholesky_solve(l: &[[f32; N]; N], n: usize, rhs: [f32; N]) -> [f32; N] {
-    let mut y = rhs;
-    for i in 0..n {
+    let mut y = forward_substitution(l, n, rhs);
+    for i in (0..n).rev() {
         let mut v = y.get(i).copied().unwrap_or(0.0);
-        for k in 0..i {
-            v -= at(l, i, k) * y.get(k).copied().unwrap_or(0.0);
+        for k in (i + 1)..n {
+            v -= at(l, k, i) * y.get(k).copied().unwrap_or(0.0);
         }
         if let Some(slot) = y.get_mut(i) {
             *slot = v / at(l, i, i);
         }
     }
-    for i in (0..n).rev() {
+    y
+}
+
+/// Is the origin farther than `distance` from every facet of the 7-point
+/// simplex? Its barycentric coordinate `λ_j` is an affine function with
+/// gradient norm `1/h_j` (`h_j` the height of vertex `j`), so the distance to
+/// facet `j` is `λ_j·h_j`. With `M = EᵀE = L Lᵀ` (differences from vertex 0),
+/// `|∇λ_j|² = (M⁻¹)_jj = |L⁻¹e_j|²` for `j >= 1` and `|∇λ_0|² = |L⁻¹1|²`.
+fn clear_of_every_facet(factor: &[[f32; N]; N], alpha: &[f32; MAX_SIMPLEX], distance: f32) -> bool {
+    let d2 = distance * distance;
+    for (j, &a) in alpha.iter().enumerate() {
+        let mut rhs = [0.0f32; N];
+        match j.checked_sub(1) {
+            None => rhs = [1.0; N],
+            Some(i) => {
+                if let Some(slot) = rhs.get_mut(i) {
+                    *slot = 1.0;
+                }
+            }
+        }
+        let y = forward_substitution(factor, N, rhs);
+        let gradient2: f32 = y.iter().map(|v| v * v).sum();
+        if !exceeds(a * a, d2 * gradient2) {
+            return false;
+        }
+    }
+    true
+}
+
+/// Solves `L y = rhs` for lower-triangular `L`.
+fn forward_substitution(l: &[[f32; N]; N], n: usize, rhs: [f32; N]) -> [f32; N] {
+    let mut y = rhs;
+    for i in 0..n {
         let mut v = y.get(i).copied().unwrap_or(0.0);
-        for k in (i + 1)..n {
-            v -= at(l, k, i) * y.get(k).copied().unwrap_or(0.0);
+        for k in 0..i {
+            v -= at(l, i, k) * y.get(k).copied().unwrap_or(0.0);
         }
         if let Some(slot) = y.get_mut(i) {
             *slot = v / at(l, i, i);
@@ -302,24 +372,40 @@ const MAX_MINOR: usize = MAX_SIMPLEX + 1;
 enum Minor {
     /// New iterate found on a simplex of fewer than 7 points.
     Moved,
-    /// 7 points with the origin strictly inside.
+    /// 7 points with the origin strictly inside, clear of every facet.
     Inside,
+    /// 7 points with the origin inside but within the inside tolerance of a
+    /// facet: on, or within rounding of, the hull's boundary.
+    OnFacet,
     /// Affinely dependent simplex or no progress possible.
     Degenerate,
 }
 
 /// Wolfe's minor cycles: move the iterate toward the affine least-norm
 /// point, dropping the points whose weight reaches zero on the way.
-fn minor_cycles(s: &mut Simplex, x: &mut Vec6, pivot_tolerance: f32) -> Minor {
+fn minor_cycles(
+    s: &mut Simplex,
+    x: &mut Vec6,
+    pivot_tolerance: f32,
+    inside_distance: f32,
+) -> Minor {
     for _ in 0..MAX_MINOR {
         let alpha = match s.affine_least_norm(pivot_tolerance) {
-            AffineSolve::Weights(a) => a,
+            AffineSolve::Weights(a, factor) => (a, factor),
             AffineSolve::Dependent => return Minor::Degenerate,
         };
+        let (alpha, factor) = alpha;
         if alpha.iter().take(s.len).all(|&a| a > 0.0) {
             s.weights = alpha;
             if s.len == MAX_SIMPLEX {
-                return Minor::Inside;
+                let (alpha, residual) = s.refined(&factor, alpha);
+                let margin =
+                    inside_distance + crate::math::scalar::sqrt(dot6(&residual, &residual));
+                return if clear_of_every_facet(&factor, &alpha, margin) {
+                    Minor::Inside
+                } else {
+                    Minor::OnFacet
+                };
             }
             *x = s.combination(&alpha);
             return Minor::Moved;
@@ -414,9 +500,18 @@ pub fn run<S: SupportMap>(
                 iterations,
             );
         }
-        match minor_cycles(&mut simplex, &mut x, config.pivot_tolerance) {
+        let inside_distance = config.inside_tolerance * crate::math::scalar::sqrt(scale2);
+        match minor_cycles(
+            &mut simplex,
+            &mut x,
+            config.pivot_tolerance,
+            inside_distance,
+        ) {
             Minor::Moved => {}
             Minor::Inside => return finish(GjkExit::Inside, x, iterations),
+            Minor::OnFacet => {
+                return finish(give_up(GjkExit::Stalled, &x, &mut certify), x, iterations)
+            }
             Minor::Degenerate => {
                 return finish(
                     give_up(GjkExit::Degenerate, &x, &mut certify),
