@@ -47,33 +47,32 @@ fn backend_sqrt(x: f32) -> f32 {
 }
 
 #[cfg(not(any(feature = "libm", feature = "micromath")))]
-compile_error!("graspspan needs a math backend: enable the `libm` (default) or `micromath` feature");
+compile_error!(
+    "graspspan needs a math backend: enable the `libm` (default) or `micromath` feature"
+);
 
-/// A power of two `s` such that `m * s` lies in `[1, 2)`, for finite `m > 0`
-/// (subnormals included). Returns 1 for zero, NaN or infinity.
+/// A power of two `s` such that `m * s` lies in `[1, 2)`, for normal finite
+/// `m > 0`. Returns 1 for zero, subnormals, NaN and infinity (subnormals are
+/// first brought into range by [`TWO_POW_64`], see `Vec3::rescaled`).
 ///
 /// Scaling a vector by `s` is exact and keeps squared norms far from overflow
-/// and underflow, which is why every direction is rescaled before it is
+/// and underflow, which is why directions are rescaled before they are
 /// normalised.
 #[inline]
 pub fn pow2_scale_for(m: f32) -> f32 {
-    if !(m > 0.0) || !m.is_finite() {
+    if !(m >= f32::MIN_POSITIVE) || !m.is_finite() {
         return 1.0;
     }
-    // Bring subnormals into the normal range first (2^64 is exact).
-    let (m, pre) = if m < f32::MIN_POSITIVE {
-        (m * TWO_POW_64, TWO_POW_64)
-    } else {
-        (m, 1.0)
-    };
-    let exponent = ((m.to_bits() >> 23) & 0xff) as i32 - 127;
-    // 2^-exponent, with -exponent in [-127, 126]; clamp keeps it normal.
-    let neg = (-exponent).clamp(-126, 127);
-    let s = f32::from_bits(((neg + 127) as u32) << 23);
-    s * pre
+    let exponent = ((m.to_bits() >> 23) & 0xff) as i32 - 127; // in [-126, 127]
+    if exponent == 127 {
+        // 2^-127 is subnormal: build it as 2^-126 / 2 (exact).
+        return f32::from_bits(1 << 23) * 0.5;
+    }
+    f32::from_bits(((127 - exponent) as u32) << 23)
 }
 
-const TWO_POW_64: f32 = 18_446_744_073_709_551_616.0;
+/// 2^64, exact; lifts any subnormal into the normal range.
+pub const TWO_POW_64: f32 = 18_446_744_073_709_551_616.0;
 
 #[cfg(test)]
 mod tests {
@@ -89,12 +88,13 @@ mod tests {
 
     #[test]
     fn pow2_scale_brings_into_unit_range() {
-        for &m in &[1e-45f32, 1e-40, 1e-20, 0.3, 1.0, 1.5, 7.0, 1e20, 3e38] {
+        for &m in &[1.2e-38f32, 1e-20, 0.3, 1.0, 1.5, 7.0, 1e20, 1.7e38, 3e38] {
             let s = pow2_scale_for(m);
             let scaled = m * s;
             assert!((1.0..2.0).contains(&scaled), "m={m} s={s} scaled={scaled}");
         }
         assert_eq!(pow2_scale_for(0.0), 1.0);
         assert_eq!(pow2_scale_for(f32::NAN), 1.0);
+        assert_eq!(pow2_scale_for(1e-45), 1.0);
     }
 }

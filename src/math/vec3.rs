@@ -81,7 +81,14 @@ impl Vec3 {
     /// largest component into `[1, 2)`; zero stays zero.
     #[inline]
     pub fn rescaled(self) -> Vec3 {
-        self * scalar::pow2_scale_for(self.max_abs())
+        let m = self.max_abs();
+        // Subnormal: lift by 2^64 first (exact), then scale.
+        let v = if m > 0.0 && m < f32::MIN_POSITIVE {
+            self * scalar::TWO_POW_64
+        } else {
+            self
+        };
+        v * scalar::pow2_scale_for(v.max_abs())
     }
 
     /// The unit vector in this direction, or `None` for the zero vector and
@@ -152,7 +159,7 @@ mod tests {
     #[test]
     fn normalizes_tiny_and_huge() {
         for &s in &[1e-40f32, 1e-20, 1.0, 1e20, 3e38] {
-            let n = Vec3::new(3.0 * s / 4.0, 0.0, s).normalized().unwrap();
+            let n = Vec3::new(0.75 * s, 0.0, s).normalized().unwrap();
             assert!((n.norm() - 1.0).abs() < 1e-6, "{s}: {n:?}");
         }
         assert!(Vec3::ZERO.normalized().is_none());
