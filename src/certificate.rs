@@ -57,9 +57,7 @@ pub(crate) fn force_admits(cones: &[FrictionCone], v: Vec3, slack: f32) -> bool 
     if !(v_norm > 0.0) || !v_norm.is_finite() {
         return false;
     }
-    cones
-        .iter()
-        .all(|c| dual_cone_admits(c, v, v_norm, slack))
+    cones.iter().all(|c| dual_cone_admits(c, v, v_norm, slack))
 }
 
 /// Does `v` separate the torque set of one lever cone?
@@ -126,7 +124,13 @@ pub(crate) fn levers_about(
         *lever = r;
         largest = largest.max(r.max_abs());
     }
-    let scale = scalar::pow2_scale_for(largest);
+    // Levers of moderate size are used as they are; others are rescaled by
+    // one exact power of two (every test is homogeneous in the levers).
+    let scale = if largest > 1e-12 && largest < 1e12 {
+        1.0
+    } else {
+        scalar::pow2_scale_for(largest)
+    };
     let mut n = 0;
     for ((slot, lever), cone) in out.iter_mut().zip(levers).zip(cones) {
         let lever = lever * scale;

@@ -30,16 +30,32 @@ impl Contact {
 
     /// Checks the contact; `index` names it in the error.
     pub fn validate(&self, index: usize) -> Result<(), Error> {
-        if !self.position.is_finite() || !self.normal.is_finite() || !self.mu.is_finite() {
-            return Err(Error::NonFinite { contact: index });
-        }
-        if self.normal.max_abs() == 0.0 {
-            return Err(Error::ZeroNormal { contact: index });
-        }
-        if self.mu < 0.0 {
-            return Err(Error::NegativeFriction { contact: index });
+        if !self.looks_valid() {
+            return Err(self.first_problem(index));
         }
         Ok(())
+    }
+
+    /// Branch-light check of all three rules at once: `x·0` is 0 exactly for
+    /// finite `x` and NaN otherwise, so one sum tests every component.
+    #[inline]
+    fn looks_valid(&self) -> bool {
+        let (p, n) = (self.position, self.normal);
+        let zero_if_finite = (p.x * 0.0 + p.y * 0.0 + p.z * 0.0)
+            + (n.x * 0.0 + n.y * 0.0 + n.z * 0.0 + self.mu * 0.0);
+        zero_if_finite == 0.0 && n.l1_norm() > 0.0 && self.mu >= 0.0
+    }
+
+    /// The error naming what is wrong (called only when something is).
+    #[cold]
+    fn first_problem(&self, index: usize) -> Error {
+        if !self.position.is_finite() || !self.normal.is_finite() || !self.mu.is_finite() {
+            return Error::NonFinite { contact: index };
+        }
+        if self.normal.max_abs() == 0.0 {
+            return Error::ZeroNormal { contact: index };
+        }
+        Error::NegativeFriction { contact: index }
     }
 }
 
