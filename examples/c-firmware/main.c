@@ -2,7 +2,7 @@
  * (Cortex-M4F) that links the graspspan staticlib (built for
  * thumbv7em-none-eabihf with the `capi` feature) through include/graspspan.h,
  * runs the reference table (the same selection as the Rust firmware) through
- * the C entry points, checks every answer against the independent labels and
+ * the C entry points (the filter and the complete force-closure test), checks every answer against the independent labels and
  * every certificate with its own double-precision check, measures the stack
  * of the entry points by painting, and prints "N passed, M failed" over
  * semihosting. */
@@ -95,6 +95,25 @@ static bool torque_certificate_holds(const graspspan_grasp *g, graspspan_vec3 or
     return true;
 }
 
+/* Wrench certificate (force, torque) about origin: for every contact,
+ * g = force + torque x (p - o) must satisfy
+ * g.n^ >= |g| sin(t) - 1e-5 (|force| + |torque| |p - o|). */
+static bool wrench_certificate_holds(const graspspan_grasp *g, const graspspan_closure *c)
+{
+    d3 f = wide(c->certificate_force), t = wide(c->certificate_torque), o = wide(c->certificate_origin);
+    if (!(len(f) + len(t) > 0.0))
+        return false;
+    for (int i = 0; i < 4; i++) {
+        d3 p = wide(g->contacts[i].position);
+        d3 r = {p.x - o.x, p.y - o.y, p.z - o.z};
+        d3 tr = cross(t, r);
+        d3 w = {f.x + tr.x, f.y + tr.y, f.z + tr.z};
+        if (!dual_cone_holds(&g->contacts[i], w, SLACK * (len(f) + len(t) * len(r))))
+            return false;
+    }
+    return true;
+}
+
 static bool is_zero(graspspan_vec3 v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
 
 /* ---- Stack painting: fill the free stack below the current stack pointer,
@@ -105,6 +124,7 @@ static bool is_zero(graspspan_vec3 v) { return v.x == 0.0f && v.y == 0.0f && v.z
 static const graspspan_grasp *volatile stack_probe_grasp;
 static graspspan_report stack_probe_report;
 static bool stack_probe_passes;
+static graspspan_closure stack_probe_closure;
 static graspspan_status stack_probe_status;
 
 static void call_filter_report(void)
@@ -115,6 +135,11 @@ static void call_filter_report(void)
 static void call_filter(void)
 {
     stack_probe_status = graspspan_filter(stack_probe_grasp, &stack_probe_passes);
+}
+
+static void call_force_closure(void)
+{
+    stack_probe_status = graspspan_force_closure(stack_probe_grasp, &stack_probe_closure);
 }
 
 __attribute__((noinline)) static unsigned stack_used(void (*volatile call)(void))
@@ -132,7 +157,10 @@ __attribute__((noinline)) static unsigned stack_used(void (*volatile call)(void)
     return (unsigned)((uintptr_t)top - (uintptr_t)a);
 }
 
-static unsigned stack_filter, stack_filter_report;
+static unsigned stack_filter, stack_filter_report, stack_force_closure;
+
+/* Baseline facets for graspspan_force_closure_gjk (the seed's linearization). */
+#define GJK_FACETS 8u
 
 /* ---- The checks. Each returns NULL on success or what went wrong. */
 static const char *check_case(const struct reference_case *rc, const graspspan_grasp *g)
@@ -176,6 +204,23 @@ static const char *check_case(const struct reference_case *rc, const graspspan_g
     }
     if (rc->labels[5] == 1 && !r.passes)
         return "a force-closure grasp (label) was rejected by the filter";
+    used = stack_used(call_force_closure);
+    stack_force_closure = used > stack_force_closure ? used : stack_force_closure;
+    if (stack_probe_status != GRASPSPAN_STATUS_OK)
+        return "graspspan_force_closure refused a valid grasp";
+    graspspan_closure c = stack_probe_closure;
+    if (rc->labels[5] != EITHER && c.force_closure != (rc->labels[5] == 1))
+        return "graspspan_force_closure differs from the closure label";
+    if (c.force_closure && !r.passes)
+        return "graspspan_force_closure accepted a grasp the filter rejected";
+    if (!c.force_closure && !wrench_certificate_holds(g, &c))
+        return "graspspan_force_closure certificate";
+    graspspan_closure lin;
+    if (graspspan_force_closure_gjk(g, GJK_FACETS, &lin) != GRASPSPAN_STATUS_OK)
+        return "graspspan_force_closure_gjk refused a valid grasp";
+    /* The linearized (inscribed pyramid) test only says yes when it proves it. */
+    if (lin.force_closure && rc->labels[5] == 0)
+        return "graspspan_force_closure_gjk called a non-closure grasp force closure";
     return NULL;
 }
 
@@ -198,12 +243,18 @@ static const char *check_bad(const float v[28])
     graspspan_vec3 zero = {0.0f, 0.0f, 0.0f};
     if (graspspan_torques_span(g.contacts, 4, zero, &b) == GRASPSPAN_STATUS_OK)
         return "graspspan_torques_span accepted a bad grasp";
+    graspspan_closure c;
+    if (graspspan_force_closure(&g, &c) == GRASPSPAN_STATUS_OK)
+        return "graspspan_force_closure accepted a bad grasp";
+    if (graspspan_force_closure_gjk(&g, GJK_FACETS, &c) == GRASPSPAN_STATUS_OK)
+        return "graspspan_force_closure_gjk accepted a bad grasp";
     return NULL;
 }
 
 static const char *check_arguments(const graspspan_grasp *g)
 {
     graspspan_report r;
+    graspspan_closure c;
     bool b;
     graspspan_vec3 zero = {0.0f, 0.0f, 0.0f};
     if (graspspan_filter(NULL, &b) != GRASPSPAN_STATUS_NULL_POINTER ||
@@ -211,7 +262,9 @@ static const char *check_arguments(const graspspan_grasp *g)
         graspspan_filter_report(NULL, &r) != GRASPSPAN_STATUS_NULL_POINTER ||
         graspspan_filter_report(g, NULL) != GRASPSPAN_STATUS_NULL_POINTER ||
         graspspan_forces_span(NULL, 4, &b) != GRASPSPAN_STATUS_NULL_POINTER ||
-        graspspan_torques_span(g->contacts, 4, zero, NULL) != GRASPSPAN_STATUS_NULL_POINTER)
+        graspspan_torques_span(g->contacts, 4, zero, NULL) != GRASPSPAN_STATUS_NULL_POINTER ||
+        graspspan_force_closure(NULL, &c) != GRASPSPAN_STATUS_NULL_POINTER ||
+        graspspan_force_closure(g, NULL) != GRASPSPAN_STATUS_NULL_POINTER)
         return "a NULL pointer was not refused with GRASPSPAN_STATUS_NULL_POINTER";
     if (graspspan_forces_span(g->contacts, 0, &b) != GRASPSPAN_STATUS_INVALID_ARGUMENT ||
         graspspan_forces_span(g->contacts, 5, &b) != GRASPSPAN_STATUS_INVALID_ARGUMENT ||
@@ -244,8 +297,10 @@ int main(void)
     for (int i = 0; i < BAD_COUNT; i++)
         record("bad.txt", i, check_bad(BAD[i]));
     record("arguments", 0, check_arguments(&grasps[0]));
-    printf("stack: graspspan_filter %u bytes, graspspan_filter_report %u bytes%s\n", stack_filter,
-           stack_filter_report, stack_filter_report >= PAINTED ? " (painted area exhausted)" : "");
+    printf("stack: graspspan_filter %u bytes, graspspan_filter_report %u bytes, "
+           "graspspan_force_closure %u bytes%s\n",
+           stack_filter, stack_filter_report, stack_force_closure,
+           stack_force_closure >= PAINTED ? " (painted area exhausted)" : "");
     printf("%d reference grasps, %d bad grasps\n", CASE_COUNT, BAD_COUNT);
     printf("%u passed, %u failed\n", passed, failed);
     fflush(stdout);

@@ -9,7 +9,9 @@
 //!   necessary condition);
 //! - the complete test `force_closure` equals the closure label wherever it
 //!   is 0 or 1 and the host's answer, and its "not force closure"
-//!   certificate passes `verify_wrench_certificate` and the f64 check.
+//!   certificate passes `verify_wrench_certificate` and the f64 check;
+//! - the seed's linearized baseline `force_closure_gjk` never calls a
+//!   non-closure grasp force closure.
 //!
 //! Every grasp of `bad.txt` must be refused by every entry point.
 
@@ -22,6 +24,9 @@ use graspspan::{verify_force_certificate, verify_torque_certificate};
 use crate::oracle;
 use crate::stack::stack_used;
 use crate::table::{grasp_from_bits, Case, CLOSURE, EITHER};
+
+/// Pyramid facets of the linearized baseline (`force_closure_gjk`).
+const BASELINE_FACETS: u32 = 8;
 
 /// Why a case failed.
 #[derive(Clone, Copy, Debug)]
@@ -50,6 +55,8 @@ pub enum Failure {
     OracleWrenchCertificate,
     /// The complete test calls force closure a grasp the filter rejected.
     ClosureAfterRejection,
+    /// The linearized baseline called a non-closure grasp (label) closure.
+    BaselineUnsound,
     /// A `bad.txt` grasp was accepted by the named entry point.
     Accepted(&'static str),
 }
@@ -57,6 +64,8 @@ pub enum Failure {
 /// Worst stack use seen, in bytes.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct StackUse {
+    /// `filter` (early exit).
+    pub early_exit: usize,
     /// `filter_report` (all five tests).
     pub filter: usize,
     /// `force_closure` (the complete test; it runs the filter first).
@@ -72,7 +81,10 @@ pub fn check_case(case: &Case, stack: &mut StackUse) -> Result<(), Failure> {
     let report = report.and_then(Result::ok).ok_or(Failure::Refused)?;
     check_answers(case, &report)?;
     check_certificates(&grasp, &report)?;
-    if filter(&grasp) != Ok(report.passes()) {
+    let mut passes = None;
+    let used = stack_used(&mut || passes = Some(filter(black_box(&grasp))));
+    stack.early_exit = stack.early_exit.max(used);
+    if passes != Some(Ok(report.passes())) {
         return Err(Failure::EarlyExit);
     }
     if case.labels[CLOSURE] == 1 && !report.passes() {
@@ -101,6 +113,11 @@ fn check_closure(
     }
     if yes && !report.passes() {
         return Err(Failure::ClosureAfterRejection);
+    }
+    // The seed's linearization (inscribed pyramids) says yes only with proof.
+    let baseline = graspspan::force_closure_gjk(grasp, BASELINE_FACETS);
+    if label == 0 && baseline.map_or(true, |b| b.is_force_closure()) {
+        return Err(Failure::BaselineUnsound);
     }
     if let Some(c) = closure.certificate() {
         if verify_wrench_certificate(grasp, &c) != Ok(true) {

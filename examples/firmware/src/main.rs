@@ -49,7 +49,8 @@ fn main() -> ! {
         }
     };
     println!(
-        "stack: filter_report {} bytes{}, force_closure {} bytes{}",
+        "stack: filter {} bytes, filter_report {} bytes{}, force_closure {} bytes{}",
+        stack.early_exit,
         stack.filter,
         over(stack.filter),
         stack.complete,

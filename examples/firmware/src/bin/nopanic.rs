@@ -329,6 +329,20 @@ fn c_api() {
         let origin = c_vec(vec_a());
         black_box(graspspan_torques_span(contacts_ptr, n, origin, &mut spans));
     }
+    let mut closure = core::mem::MaybeUninit::<graspspan_closure>::uninit();
+    // SAFETY: as above.
+    unsafe {
+        black_box(graspspan_force_closure(
+            grasp_ptr,
+            opaque(&closure.as_mut_ptr()),
+        ));
+        let facets = opaque(&FACETS);
+        black_box(graspspan_force_closure_gjk(
+            grasp_ptr,
+            facets,
+            closure.as_mut_ptr(),
+        ));
+    }
     black_box(graspspan_status_str(opaque(&(n as u32))));
     black_box(graspspan_version());
 }
