@@ -488,9 +488,12 @@ fn print_tables(names: &[String], tallies: &[Tally], o: &Options) {
     );
 }
 
+/// One bar series of the figure: label, colour, ns per grasp.
+type Series = (&'static str, &'static str, fn(&Tally) -> f64);
+
 /// A grouped bar chart (log scale) of ns per grasp by method and model.
 fn write_svg(path: &str, names: &[String], tallies: &[Tally], o: &Options) -> std::io::Result<()> {
-    let methods: [(&str, &str, fn(&Tally) -> f64); 5] = [
+    let methods: [Series; 5] = [
         ("filter", "#1b9e77", |t| t.ns(t.time_filter)),
         ("baseline (GJK)", "#d95f02", |t| t.ns(t.time_baseline)),
         ("filter + baseline", "#7570b3", |t| t.ns(t.time_pipeline)),
