@@ -61,6 +61,10 @@ pub struct GjkConfig {
     /// `inside_tolerance·(largest support point norm)` from every facet of
     /// the 7-point simplex (nearer counts as touching: [`GjkExit::Stalled`]).
     pub inside_tolerance: f32,
+    /// [`GjkExit::Inside`] also needs every Cholesky pivot of the 7-point
+    /// simplex at least `inside_pivot_tolerance` times its diagonal entry
+    /// (a thin simplex's f32 weights cannot be trusted).
+    pub inside_pivot_tolerance: f32,
 }
 
 impl GjkConfig {
@@ -71,6 +75,7 @@ impl GjkConfig {
         zero_tolerance: 1e-6,
         pivot_tolerance: 1e-10,
         inside_tolerance: 1e-5,
+        inside_pivot_tolerance: 1e-4,
     };
 }
 
@@ -133,7 +138,7 @@ enum AffineSolve {
     /// Affine weights (summing to one) of the least-norm point of the
     /// simplex's affine hull, and the Cholesky factor of the difference
     /// Gram matrix.
-    Weights([f32; MAX_SIMPLEX], [[f32; N]; N]),
+    Weights([f32; MAX_SIMPLEX], [[f32; N]; N], f32),
     /// The points are (numerically) affinely dependent.
     Dependent,
 }
@@ -249,9 +254,10 @@ impl Simplex {
         for (r, d) in rhs.iter_mut().zip(diffs.iter()).take(n) {
             *r = -dot6(d, &base);
         }
-        if !cholesky_in_place(&mut m, n, pivot_tolerance) {
-            return AffineSolve::Dependent;
-        }
+        let smallest_pivot = match cholesky_in_place(&mut m, n, pivot_tolerance) {
+            Some(ratio) => ratio,
+            None => return AffineSolve::Dependent,
+        };
         let alpha = cholesky_solve(&m, n, rhs);
         let mut weights = [0.0f32; MAX_SIMPLEX];
         let mut rest = 1.0f32;
@@ -261,7 +267,7 @@ impl Simplex {
         }
         weights[0] = rest;
         if weights.iter().take(self.len).all(|w| w.is_finite()) {
-            AffineSolve::Weights(weights, m)
+            AffineSolve::Weights(weights, m, smallest_pivot)
         } else {
             AffineSolve::Dependent
         }
@@ -284,8 +290,11 @@ fn set(m: &mut [[f32; N]; N], i: usize, j: usize, v: f32) {
 
 /// In-place Cholesky `M = L Lᵀ` of the leading `n × n` block (lower
 /// triangle used). False when a pivot falls below `tol` times its diagonal
-/// entry (an affinely dependent simplex).
-fn cholesky_in_place(m: &mut [[f32; N]; N], n: usize, tol: f32) -> bool {
+/// entry (an affinely dependent simplex); otherwise the smallest ratio
+/// pivot/diagonal (the squared sine of the smallest angle between a
+/// difference vector and the span of the ones before it).
+fn cholesky_in_place(m: &mut [[f32; N]; N], n: usize, tol: f32) -> Option<f32> {
+    let mut smallest = 1.0f32;
     for j in 0..n {
         let diag = at(m, j, j);
         let mut pivot = diag;
@@ -294,8 +303,9 @@ fn cholesky_in_place(m: &mut [[f32; N]; N], n: usize, tol: f32) -> bool {
             pivot -= l * l;
         }
         if !(exceeds(pivot, tol * diag) && exceeds(diag, 0.0)) {
-            return false;
+            return None;
         }
+        smallest = smallest.min(pivot / diag);
         let root = crate::math::scalar::sqrt(pivot);
         set(m, j, j, root);
         for i in (j + 1)..n {
@@ -306,7 +316,7 @@ fn cholesky_in_place(m: &mut [[f32; N]; N], n: usize, tol: f32) -> bool {
             set(m, i, j, v / root);
         }
     }
-    true
+    Some(smallest)
 }
 
 /// Solves `L Lᵀ α = rhs` with the factor from [`cholesky_in_place`].
@@ -365,6 +375,16 @@ fn forward_substitution(l: &[[f32; N]; N], n: usize, rhs: [f32; N]) -> [f32; N] 
     y
 }
 
+/// Tolerances of the minor cycles.
+struct MinorLimits {
+    /// Dependent-simplex pivot ratio.
+    pivot: f32,
+    /// Smallest pivot ratio of a simplex that may prove "inside".
+    inside_pivot: f32,
+    /// Smallest origin-to-facet distance that proves "inside".
+    inside_distance: f32,
+}
+
 /// Most minor cycles per major iteration: each drops at least one point.
 const MAX_MINOR: usize = MAX_SIMPLEX + 1;
 
@@ -383,25 +403,24 @@ enum Minor {
 
 /// Wolfe's minor cycles: move the iterate toward the affine least-norm
 /// point, dropping the points whose weight reaches zero on the way.
-fn minor_cycles(
-    s: &mut Simplex,
-    x: &mut Vec6,
-    pivot_tolerance: f32,
-    inside_distance: f32,
-) -> Minor {
+fn minor_cycles(s: &mut Simplex, x: &mut Vec6, limits: &MinorLimits) -> Minor {
+    let (pivot_tolerance, inside_distance) = (limits.pivot, limits.inside_distance);
     for _ in 0..MAX_MINOR {
         let alpha = match s.affine_least_norm(pivot_tolerance) {
-            AffineSolve::Weights(a, factor) => (a, factor),
+            AffineSolve::Weights(a, factor, pivot) => (a, factor, pivot),
             AffineSolve::Dependent => return Minor::Degenerate,
         };
-        let (alpha, factor) = alpha;
+        let (alpha, factor, smallest_pivot) = alpha;
         if alpha.iter().take(s.len).all(|&a| a > 0.0) {
             s.weights = alpha;
             if s.len == MAX_SIMPLEX {
                 let (alpha, residual) = s.refined(&factor, alpha);
                 let margin =
                     inside_distance + crate::math::scalar::sqrt(dot6(&residual, &residual));
-                return if clear_of_every_facet(&factor, &alpha, margin) {
+                // A thin simplex (small pivot) makes f32 weights and heights
+                // unreliable: only a well-shaped one may prove "inside".
+                let well_shaped = smallest_pivot >= limits.inside_pivot;
+                return if well_shaped && clear_of_every_facet(&factor, &alpha, margin) {
                     Minor::Inside
                 } else {
                     Minor::OnFacet
@@ -500,13 +519,12 @@ pub fn run<S: SupportMap>(
                 iterations,
             );
         }
-        let inside_distance = config.inside_tolerance * crate::math::scalar::sqrt(scale2);
-        match minor_cycles(
-            &mut simplex,
-            &mut x,
-            config.pivot_tolerance,
-            inside_distance,
-        ) {
+        let limits = MinorLimits {
+            pivot: config.pivot_tolerance,
+            inside_pivot: config.inside_pivot_tolerance,
+            inside_distance: config.inside_tolerance * crate::math::scalar::sqrt(scale2),
+        };
+        match minor_cycles(&mut simplex, &mut x, &limits) {
             Minor::Moved => {}
             Minor::Inside => return finish(GjkExit::Inside, x, iterations),
             Minor::OnFacet => {

@@ -56,8 +56,18 @@ impl WrenchDisk {
     pub fn lowest_point(&self, d: &Vec6) -> Vec6 {
         let g = self.force_direction(d);
         let n = self.cone.axis;
-        let tangential = g - n * g.dot(n);
         let centre = n * self.cone.cos_half_angle;
+        // Projected twice: when g is nearly parallel to n̂ the first
+        // projection is rounding noise with a component along n̂ as large as
+        // itself, and its direction would leave the disk's plane.
+        let once = g - n * g.dot(n);
+        let tangential = once - n * once.dot(n);
+        // A tangential part below 1e-6|g| changes the disk's values by less
+        // than that (every point is then lowest to within it): the centre
+        // is a safe choice.
+        if tangential.norm_squared() <= 1e-12 * g.norm_squared() {
+            return self.wrench(centre);
+        }
         let f = match tangential.normalized() {
             Some(u) => centre - u * self.cone.sin_half_angle,
             None => centre,
@@ -99,7 +109,7 @@ impl WrenchDisks {
         }
         let lever_scale = scalar::pow2_scale_for(largest);
         let mut disks = [WrenchDisk {
-            cone: crate::certificate::placeholder_cone(),
+            cone: crate::cone::FrictionCone::PLACEHOLDER,
             lever: Vec3::ZERO,
         }; 4];
         for (i, ((d, l), c)) in disks
