@@ -18,8 +18,8 @@
 //! below 20 ulp of `|v|·|r|` (about 1.2e-6), so whatever the kernel accepts
 //! also passes the exact check with the full slack.
 
-use crate::cone::FrictionCone;
-use crate::contact::{validate_contacts, Contact};
+use crate::cone::{cones_of, FrictionCone};
+use crate::contact::Contact;
 use crate::error::Error;
 use crate::math::{scalar, Vec3};
 
@@ -92,15 +92,17 @@ pub(crate) fn lever_cones(
     origin: Vec3,
     out: &mut [LeverCone; 4],
 ) -> Result<usize, Error> {
-    validate_contacts(contacts)?;
-    let mut cones = [placeholder_cone(); 4];
+    let (cones, n) = cones_of(contacts)?;
     let mut positions = [Vec3::ZERO; 4];
-    for (i, c) in contacts.iter().enumerate().take(4) {
-        cones[i] = FrictionCone::of_contact(c, i)?;
-        positions[i] = c.position;
+    for (slot, c) in positions.iter_mut().zip(contacts) {
+        *slot = c.position;
     }
-    let n = contacts.len().min(4);
-    levers_about(&cones[..n], &positions[..n], origin, out)
+    levers_about(
+        cones.get(..n).unwrap_or(&[]),
+        positions.get(..n).unwrap_or(&[]),
+        origin,
+        out,
+    )
 }
 
 /// The lever cones of validated cones at `positions` about `origin`.
@@ -154,13 +156,9 @@ pub(crate) fn levers_about(
 /// assert_eq!(verify_force_certificate(&[c], Vec3::new(1.0, 0.0, 0.0)), Ok(false));
 /// ```
 pub fn verify_force_certificate(contacts: &[Contact], v: Vec3) -> Result<bool, Error> {
-    validate_contacts(contacts)?;
-    let mut cones = [placeholder_cone(); 4];
-    for (i, c) in contacts.iter().enumerate().take(4) {
-        cones[i] = FrictionCone::of_contact(c, i)?;
-    }
-    let n = contacts.len().min(4);
-    Ok(force_admits(&cones[..n], v.rescaled(), CERTIFICATE_SLACK))
+    let (cones, n) = cones_of(contacts)?;
+    let cones = cones.get(..n).unwrap_or(&[]);
+    Ok(force_admits(cones, v.rescaled(), CERTIFICATE_SLACK))
 }
 
 /// Checks a torque certificate the way a user would: does `v` separate the
@@ -172,16 +170,8 @@ pub fn verify_torque_certificate(
 ) -> Result<bool, Error> {
     let mut levers = [placeholder_lever(); 4];
     let n = lever_cones(contacts, origin, &mut levers)?;
-    Ok(torque_admits(&levers[..n], v.rescaled(), CERTIFICATE_SLACK))
-}
-
-/// Filler for fixed-size arrays before they are written.
-pub(crate) const fn placeholder_cone() -> FrictionCone {
-    FrictionCone {
-        axis: Vec3::new(0.0, 0.0, 1.0),
-        sin_half_angle: 0.0,
-        cos_half_angle: 1.0,
-    }
+    let levers = levers.get(..n).unwrap_or(&[]);
+    Ok(torque_admits(levers, v.rescaled(), CERTIFICATE_SLACK))
 }
 
 /// Filler for fixed-size arrays before they are written.
@@ -189,7 +179,7 @@ pub(crate) const fn placeholder_lever() -> LeverCone {
     LeverCone {
         lever: Vec3::ZERO,
         lever_norm: 0.0,
-        cone: placeholder_cone(),
+        cone: FrictionCone::PLACEHOLDER,
     }
 }
 

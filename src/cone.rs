@@ -5,7 +5,7 @@
 //! Its dual cone, `{v : v·n̂ >= |v| sin θ}` (half-angle 90° − θ about n̂),
 //! is where separating directions live; see [`crate::certificate`].
 
-use crate::contact::Contact;
+use crate::contact::{validate_contacts, Contact};
 use crate::error::Error;
 use crate::math::{scalar, Vec3};
 
@@ -22,6 +22,14 @@ pub struct FrictionCone {
 }
 
 impl FrictionCone {
+    /// Filler for fixed-size arrays before they are written (a frictionless
+    /// cone about +z).
+    pub const PLACEHOLDER: FrictionCone = FrictionCone {
+        axis: Vec3::new(0.0, 0.0, 1.0),
+        sin_half_angle: 0.0,
+        cos_half_angle: 1.0,
+    };
+
     /// The cone of a contact; `index` names the contact in the error.
     pub fn of_contact(contact: &Contact, index: usize) -> Result<FrictionCone, Error> {
         contact.validate(index)?;
@@ -42,6 +50,17 @@ impl FrictionCone {
             cos_half_angle,
         })
     }
+}
+
+/// The cones of 1 to 4 contacts (validated), in a fixed-size array with
+/// the count.
+pub(crate) fn cones_of(contacts: &[Contact]) -> Result<([FrictionCone; 4], usize), Error> {
+    validate_contacts(contacts)?;
+    let mut cones = [FrictionCone::PLACEHOLDER; 4];
+    for (i, (slot, c)) in cones.iter_mut().zip(contacts).enumerate() {
+        *slot = FrictionCone::of_valid_contact(c, i)?;
+    }
+    Ok((cones, contacts.len()))
 }
 
 /// `(sin, cos)` of `atan(mu)` for finite `mu >= 0`, without overflow for

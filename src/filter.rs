@@ -6,7 +6,7 @@
 //! A grasp failing any of the five tests is certainly not force closure, and
 //! every failure comes with its certificate.
 
-use crate::certificate::{levers_about, placeholder_cone, placeholder_lever, LeverCone, Span};
+use crate::certificate::{levers_about, placeholder_lever, LeverCone, Span};
 use crate::cone::FrictionCone;
 use crate::contact::Grasp;
 use crate::error::Error;
@@ -78,7 +78,7 @@ struct Prepared {
 impl Prepared {
     fn new(grasp: &Grasp) -> Result<Prepared, Error> {
         grasp.validate()?;
-        let mut cones = [placeholder_cone(); 4];
+        let mut cones = [FrictionCone::PLACEHOLDER; 4];
         for (i, (cone, c)) in cones.iter_mut().zip(grasp.contacts.iter()).enumerate() {
             *cone = FrictionCone::of_valid_contact(c, i)?;
         }

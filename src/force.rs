@@ -25,9 +25,9 @@
 //! At most 1 + 4 + 6 + 4 + 12 candidates, each verified with the kernel
 //! margin: constant time, no trigonometry, no loop without a bound.
 
-use crate::certificate::{force_admits, placeholder_cone, Span, KERNEL_SLACK};
-use crate::cone::FrictionCone;
-use crate::contact::{validate_contacts, Contact};
+use crate::certificate::{force_admits, Span, KERNEL_SLACK};
+use crate::cone::{cones_of, FrictionCone};
+use crate::contact::Contact;
 use crate::error::Error;
 use crate::math::{scalar, Vec3};
 
@@ -45,12 +45,8 @@ use crate::math::{scalar, Vec3};
 /// assert!(!r.spans());
 /// ```
 pub fn forces_span(contacts: &[Contact]) -> Result<Span, Error> {
-    validate_contacts(contacts)?;
-    let mut cones = [placeholder_cone(); 4];
-    for (i, c) in contacts.iter().enumerate().take(4) {
-        cones[i] = FrictionCone::of_contact(c, i)?;
-    }
-    Ok(cones_span(&cones[..contacts.len().min(4)]))
+    let (cones, n) = cones_of(contacts)?;
+    Ok(cones_span(cones.get(..n).unwrap_or(&[])))
 }
 
 /// Section IV on validated cones (1 to 4 of them).

@@ -33,7 +33,18 @@
 #![cfg_attr(not(test), no_std)]
 #![deny(missing_docs)]
 #![deny(unsafe_code)]
-#![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::indexing_slicing)]
+#![cfg_attr(
+    not(test),
+    deny(
+        clippy::unwrap_used,
+        clippy::expect_used,
+        clippy::panic,
+        clippy::indexing_slicing
+    )
+)]
+// Negated comparisons are deliberate throughout: `!(x >= y)` is true for NaN,
+// which must land on the conservative branch.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 #[cfg(feature = "capi")]
 #[allow(unsafe_code)]

@@ -117,7 +117,7 @@ pub fn dual_of(generators: &[Vec3]) -> Dual {
     let mut buffers = [first, Polygon::empty()];
     let mut current = 0;
     for (k, g) in generators.iter().enumerate() {
-        if used.iter().any(|&u| u == k) {
+        if used.contains(&k) {
             continue;
         }
         let [a, b] = &mut buffers;
