@@ -33,6 +33,36 @@ impl FilterReport {
     }
 }
 
+/// The first test that rejected a grasp, with its certificate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Rejection {
+    /// The friction cones do not span R^3 (Section IV); `v` separates them.
+    Forces(Vec3),
+    /// The torque sets about contact `about` do not span R^3 (Section V);
+    /// `certificate` separates them (torques about `p_about`).
+    Torques {
+        /// Index of the contact the torques are taken about.
+        about: usize,
+        /// The separating direction.
+        certificate: Vec3,
+    },
+}
+
+/// The filter with early exit: `None` when all five tests span (the grasp
+/// may be force closure), else the first rejection and its certificate.
+pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
+    let prepared = Prepared::new(grasp)?;
+    if let Some(v) = cones_span(&prepared.cones).certificate() {
+        return Ok(Some(Rejection::Forces(v)));
+    }
+    for about in 0..4 {
+        if let Some(certificate) = prepared.torques_about(about)?.certificate() {
+            return Ok(Some(Rejection::Torques { about, certificate }));
+        }
+    }
+    Ok(None)
+}
+
 /// The filter: `false` proves the grasp is not force closure; `true` means
 /// it may be. Stops at the first failing test.
 ///
@@ -46,16 +76,7 @@ impl FilterReport {
 /// assert_eq!(filter(&grasp), Ok(true));
 /// ```
 pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
-    let prepared = Prepared::new(grasp)?;
-    if !cones_span(&prepared.cones).spans() {
-        return Ok(false);
-    }
-    for k in 0..4 {
-        if !prepared.torques_about(k)?.spans() {
-            return Ok(false);
-        }
-    }
-    Ok(true)
+    Ok(first_rejection(grasp)?.is_none())
 }
 
 /// All five tests, with their certificates.

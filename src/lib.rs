@@ -69,7 +69,7 @@ pub use closure::{
 pub use cone::FrictionCone;
 pub use contact::{Contact, Grasp};
 pub use error::Error;
-pub use filter::{filter, filter_batch, filter_report, FilterReport};
+pub use filter::{filter, filter_batch, filter_report, first_rejection, FilterReport, Rejection};
 pub use force::forces_span;
 pub use math::Vec3;
 pub use torque::{torques_span, TorqueSet};
