@@ -11,7 +11,10 @@ use graspspan::{filter, force_closure, force_closure_gjk, Closure, Grasp};
 use rand::Rng;
 
 fn count(var: &str, default: usize) -> usize {
-    std::env::var(var).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
+    std::env::var(var)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
 }
 
 /// A mix of the generators: spheres, boxes, mixed friction, wild.
@@ -45,7 +48,11 @@ fn exact_test_agrees_with_the_lp_oracle_outside_the_band() {
         drawn += 1;
         let g = random_grasp(&mut rng);
         let answer = force_closure(&g).unwrap();
-        assert!(certified(&g, &answer), "uncertified no: {}", common::describe(&g));
+        assert!(
+            certified(&g, &answer),
+            "uncertified no: {}",
+            common::describe(&g)
+        );
         // The oracle's LP in R^6 is the slow part: ask it for every grasp
         // the filter passes, and for a sample of the rejected ones (which
         // the kernel's own tests already cover).
@@ -71,7 +78,12 @@ fn exact_test_agrees_with_the_lp_oracle_outside_the_band() {
         yes + no + band,
         wrong.len()
     );
-    assert!(wrong.is_empty(), "{} disagreements, e.g. {:?}", wrong.len(), &wrong[..wrong.len().min(5)]);
+    assert!(
+        wrong.is_empty(),
+        "{} disagreements, e.g. {:?}",
+        wrong.len(),
+        &wrong[..wrong.len().min(5)]
+    );
     assert!(yes > 0 && no > 0);
 }
 
@@ -92,11 +104,19 @@ fn consistency_of_filter_exact_test_and_baseline() {
         }
         if baseline.is_force_closure() {
             baseline_yes += 1;
-            assert!(exact.is_force_closure(), "baseline yes but exact no: {}", d());
+            assert!(
+                exact.is_force_closure(),
+                "baseline yes but exact no: {}",
+                d()
+            );
         }
         if !passes {
             rejected += 1;
-            assert!(!baseline.is_force_closure(), "filter rejects but baseline yes: {}", d());
+            assert!(
+                !baseline.is_force_closure(),
+                "filter rejects but baseline yes: {}",
+                d()
+            );
         }
         assert!(certified(&g, &exact), "uncertified exact no: {}", d());
     }

@@ -39,8 +39,14 @@ fn exact_test_matches_every_closure_label_and_certifies_every_no() {
             assert_eq!(verify_wrench_certificate(&r.grasp, &c), Ok(true));
         }
     }
-    println!("reference: {yes} yes, {no} no, {band} band labels; {} disagreements", wrong.len());
-    assert!(wrong.is_empty(), "disagreements (line, family, label): {wrong:?}");
+    println!(
+        "reference: {yes} yes, {no} no, {band} band labels; {} disagreements",
+        wrong.len()
+    );
+    assert!(
+        wrong.is_empty(),
+        "disagreements (line, family, label): {wrong:?}"
+    );
 }
 
 #[test]
@@ -51,7 +57,11 @@ fn baseline_yes_is_never_a_no_label() {
         let answer = force_closure_gjk(&r.grasp, 32).unwrap();
         if answer.is_force_closure() {
             baseline_yes += 1;
-            assert_ne!(r.closure, 0, "line {}: baseline says yes on a 'no' label", r.line);
+            assert_ne!(
+                r.closure, 0,
+                "line {}: baseline says yes on a 'no' label",
+                r.line
+            );
         }
     }
     println!("baseline (32 facets) says yes on {baseline_yes} reference grasps");
