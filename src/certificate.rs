@@ -21,7 +21,7 @@
 use crate::cone::{cones_of, FrictionCone};
 use crate::contact::Contact;
 use crate::error::Error;
-use crate::math::{scalar, Vec3};
+use crate::math::Vec3;
 
 /// Relative slack of the published certificate check (see module docs).
 pub const CERTIFICATE_SLACK: f32 = 1e-5;
@@ -31,12 +31,12 @@ pub const CERTIFICATE_SLACK: f32 = 1e-5;
 pub(crate) const KERNEL_SLACK: f32 = 0.5 * CERTIFICATE_SLACK;
 
 /// A friction cone seen from a torque origin: the lever `r = p − o` (scaled
-/// by the power of two common to all levers of one test, which is exact and
-/// changes no answer since every condition is homogeneous in `r`), its norm,
-/// and the cone.
+/// by an exact power of two so that its largest component is in `[1, 2)`,
+/// which changes no answer since every per-contact condition is homogeneous
+/// in its lever), its norm, and the cone.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LeverCone {
-    /// Scaled lever `r = (p − o)·2^k`.
+    /// Scaled lever `r = (p − o)·2^k_i`.
     pub lever: Vec3,
     /// `|r|`.
     pub lever_norm: f32,
@@ -115,27 +115,19 @@ pub(crate) fn levers_about(
     if !origin.is_finite() {
         return Err(Error::NonFiniteOrigin);
     }
-    let mut levers = [Vec3::ZERO; 4];
-    let mut largest = 0.0f32;
-    for (i, (lever, p)) in levers.iter_mut().zip(positions).enumerate() {
+    let mut n = 0;
+    for (i, ((slot, p), cone)) in out.iter_mut().zip(positions).zip(cones).enumerate() {
         let r = *p - origin;
         // A difference of finite f32 values can overflow to infinity.
         if !r.is_finite() {
             return Err(Error::NonFinite { contact: i });
         }
-        *lever = r;
-        largest = largest.max(r.max_abs());
-    }
-    // Levers of moderate size are used as they are; others are rescaled by
-    // one exact power of two (every test is homogeneous in the levers).
-    let scale = if largest > 1e-12 && largest < 1e12 {
-        1.0
-    } else {
-        scalar::pow2_scale_for(largest)
-    };
-    let mut n = 0;
-    for ((slot, lever), cone) in out.iter_mut().zip(levers).zip(cones) {
-        let lever = lever * scale;
+        // Each lever is rescaled on its own by an exact power of two: every
+        // per-contact condition is homogeneous in its lever, and unit-sized
+        // levers keep the squares in the checks clear of underflow (a lever a
+        // millionth of another's, or subnormal, would otherwise pass the
+        // squared comparison vacuously).
+        let lever = r.rescaled();
         *slot = LeverCone {
             lever,
             lever_norm: lever.norm(),
