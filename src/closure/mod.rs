@@ -56,10 +56,10 @@ pub mod baseline;
 pub mod gjk;
 pub mod wrench;
 
-use crate::certificate::{Span, CERTIFICATE_SLACK};
+use crate::certificate::CERTIFICATE_SLACK;
 use crate::contact::Grasp;
 use crate::error::Error;
-use crate::filter::filter_report;
+use crate::filter::{first_rejection, Rejection};
 use crate::math::{scalar, Vec3};
 pub use gjk::{GjkConfig, GjkExit};
 
@@ -162,27 +162,15 @@ pub fn force_closure(grasp: &Grasp) -> Result<Closure, Error> {
     Ok(exact_gjk(grasp, &GjkConfig::DEFAULT)?.closure)
 }
 
-/// The filter's first rejection as a wrench certificate, if any.
+/// The filter's first rejection (early exit) as a wrench certificate, if any.
 fn filter_rejection(grasp: &Grasp) -> Result<Option<WrenchCertificate>, Error> {
-    let report = filter_report(grasp)?;
-    if let Span::DoesNotSpan { certificate } = report.forces {
-        let centroid = wrench::centroid(grasp);
-        return Ok(Some(WrenchCertificate::new(
-            certificate,
-            Vec3::ZERO,
-            centroid,
-        )));
-    }
-    for (span, contact) in report.torques.iter().zip(grasp.contacts.iter()) {
-        if let Span::DoesNotSpan { certificate } = *span {
-            return Ok(Some(WrenchCertificate::new(
-                Vec3::ZERO,
-                certificate,
-                contact.position,
-            )));
+    Ok(first_rejection(grasp)?.map(|rejection| match rejection {
+        Rejection::Forces(v) => WrenchCertificate::new(v, Vec3::ZERO, wrench::centroid(grasp)),
+        Rejection::Torques { about, certificate } => {
+            let origin = grasp.contacts.get(about).map_or(Vec3::ZERO, |c| c.position);
+            WrenchCertificate::new(Vec3::ZERO, certificate, origin)
         }
-    }
-    Ok(None)
+    }))
 }
 
 /// GJK on the exact wrench disks, without the filter, with explicit limits
