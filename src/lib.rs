@@ -57,6 +57,8 @@ pub mod error;
 pub mod filter;
 pub mod force;
 pub mod math;
+#[cfg(feature = "std")]
+pub mod parallel;
 pub mod separation;
 pub mod torque;
 
@@ -72,4 +74,6 @@ pub use error::Error;
 pub use filter::{filter, filter_batch, filter_report, first_rejection, FilterReport, Rejection};
 pub use force::forces_span;
 pub use math::Vec3;
+#[cfg(feature = "std")]
+pub use parallel::filter_batch_parallel;
 pub use torque::{torques_span, TorqueSet};
