@@ -277,7 +277,7 @@ fn hand_derived_grasps() {
             }
         )
     );
-    assert_eq!(closure_gjk(&closure_grasp(), 32).1.force_closure, true);
+    assert!(closure_gjk(&closure_grasp(), 32).1.force_closure);
     // Frictionless fingers (four wrenches cannot positively span R^6).
     let mut slippery = closure_grasp();
     for c in &mut slippery.contacts {
