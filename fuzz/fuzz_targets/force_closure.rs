@@ -1,0 +1,55 @@
+//! `graspspan::force_closure` and `graspspan_force_closure` (C): the
+//! contract's error for bad input, the same answer and certificate from C,
+//! every "not force closure" certified (exact wrench check) and accepted by
+//! `verify_wrench_certificate`; consistency with the filter (force closure
+//! ⇒ the filter passes; a filter rejection ⇒ not force closure).
+#![no_main]
+
+use graspspan::capi::{graspspan_closure, graspspan_force_closure};
+use graspspan::{filter, force_closure, verify_wrench_certificate};
+use graspspan_fuzz::*;
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let Some(g) = Reader::new(data).grasp() else {
+        return;
+    };
+    let answer = force_closure(&g);
+    let overflow = can_overflow(g.contacts.map(|c| c.position));
+    assert_contract("force_closure", &answer, contacts_error(&g.contacts), overflow);
+
+    let cg = c_grasp(&g);
+    let sentinel = graspspan_closure {
+        force_closure: true,
+        certificate_force: c_vec3(graspspan::Vec3::new(9.0, 9.0, 9.0)),
+        ..Default::default()
+    };
+    let mut out = sentinel;
+    // SAFETY: valid pointers.
+    let status = unsafe { graspspan_force_closure(&cg, &mut out) };
+    assert_eq!(code(status), status_for(answer.map(|_| ())), "C status");
+    let Ok(a) = answer else {
+        assert_eq!(out, sentinel, "C wrote its output on error");
+        return;
+    };
+    assert_eq!(out.force_closure, a.is_force_closure(), "C answer");
+    if let Some(c) = a.certificate() {
+        assert_eq!(bits(rust_vec3(out.certificate_force)), bits(c.force));
+        assert_eq!(bits(rust_vec3(out.certificate_torque)), bits(c.torque));
+        assert_eq!(bits(rust_vec3(out.certificate_origin)), bits(c.origin));
+        assert!(
+            wrench_certificate_ok(&g.contacts, c.origin, c.force, c.torque),
+            "wrench certificate {c:?} fails; grasp {:#x?}",
+            grasp_bits(&g)
+        );
+        assert_eq!(verify_wrench_certificate(&g, &c), Ok(true));
+    }
+    if let Ok(passes) = filter(&g) {
+        if a.is_force_closure() {
+            assert!(passes, "force closure but the filter rejects: {:#x?}", grasp_bits(&g));
+        }
+        if !passes {
+            assert!(!a.is_force_closure(), "filter rejects but force closure");
+        }
+    }
+});

@@ -1,0 +1,299 @@
+//! Issue 8: the C layer's memory contract, written for Miri (`cargo +nightly
+//! miri test --features capi --test capi_miri`), beyond `tests/capi.rs`:
+//!
+//! - inputs in allocations of exactly the size the count promises (so any
+//!   read past them is an out-of-bounds error under Miri), and counts the
+//!   contract refuses (5 contacts, a byte size overflowing `isize`) over a
+//!   one-element allocation: refused before anything is read;
+//! - `count = 0` with dangling (non-NULL, never allocated) pointers: nothing
+//!   read or written;
+//! - outputs in uninitialised memory (`MaybeUninit`): written, never read,
+//!   and left uninitialised on error;
+//! - misaligned pointers at the very end of an allocation: refused before
+//!   the (out-of-bounds) read;
+//! - every status string read to its NUL for every code and edge values.
+//!
+//! Small and I/O-free, so it also runs in `cargo test --release`.
+#![cfg(feature = "capi")]
+
+use core::mem::MaybeUninit;
+use core::ptr::{self, NonNull};
+use std::ffi::CStr;
+
+use graspspan::capi::graspspan_status::*;
+use graspspan::capi::*;
+
+const fn v(x: f32, y: f32, z: f32) -> graspspan_vec3 {
+    graspspan_vec3 { x, y, z }
+}
+
+/// Fingers on a regular tetrahedron pressing to its centre, mu = 0.5:
+/// force closure, every test spans.
+fn tetra() -> graspspan_grasp {
+    let p = [
+        v(1.0, 1.0, 1.0),
+        v(1.0, -1.0, -1.0),
+        v(-1.0, 1.0, -1.0),
+        v(-1.0, -1.0, 1.0),
+    ];
+    graspspan_grasp {
+        contacts: p.map(|p| graspspan_contact {
+            position: p,
+            normal: v(-p.x, -p.y, -p.z),
+            mu: 0.5,
+        }),
+    }
+}
+
+/// The same fingers all pushing along +z: the force test fails.
+fn pushed() -> graspspan_grasp {
+    let mut g = tetra();
+    for c in g.contacts.iter_mut() {
+        c.normal = v(0.0, 0.0, 1.0);
+    }
+    g
+}
+
+#[test]
+fn contacts_read_exactly_count_elements() {
+    let g = tetra();
+    for count in 1..=4usize {
+        // A heap allocation of exactly `count` contacts: Miri flags any
+        // read beyond it.
+        let exact: Box<[graspspan_contact]> = g.contacts[..count].to_vec().into_boxed_slice();
+        let mut spans = MaybeUninit::<bool>::uninit();
+        // SAFETY: `count` readable contacts, one writable bool.
+        let s = unsafe { graspspan_forces_span(exact.as_ptr(), count, spans.as_mut_ptr()) };
+        assert_eq!(s, GRASPSPAN_STATUS_OK);
+        // SAFETY: written on OK.
+        let forces = unsafe { spans.assume_init() };
+        // One cone never spans R^3; all four (force closure) do.
+        if count == 1 || count == 4 {
+            assert_eq!(forces, count == 4);
+        }
+        let mut spans = MaybeUninit::<bool>::uninit();
+        // SAFETY: as above.
+        let s = unsafe {
+            graspspan_torques_span(exact.as_ptr(), count, v(0.0, 0.0, 0.0), spans.as_mut_ptr())
+        };
+        assert_eq!(s, GRASPSPAN_STATUS_OK);
+        // SAFETY: written on OK.
+        let _ = unsafe { spans.assume_init() };
+    }
+}
+
+#[test]
+fn refused_counts_read_nothing() {
+    let one: Box<[graspspan_contact]> = vec![tetra().contacts[0]].into_boxed_slice();
+    let mut spans = true;
+    for count in [5usize, 6, 1 << 20, usize::MAX / 28 + 1, usize::MAX] {
+        // SAFETY: the allocation holds one contact; counts above 4 must be
+        // refused before any read (Miri flags one past the first).
+        unsafe {
+            assert_eq!(
+                graspspan_forces_span(one.as_ptr(), count, &mut spans),
+                GRASPSPAN_STATUS_INVALID_ARGUMENT
+            );
+            assert_eq!(
+                graspspan_torques_span(one.as_ptr(), count, v(0.0, 0.0, 0.0), &mut spans),
+                GRASPSPAN_STATUS_INVALID_ARGUMENT
+            );
+            // Also with NULL: any non-zero status, nothing written.
+            assert_ne!(
+                graspspan_forces_span(ptr::null(), count, &mut spans),
+                GRASPSPAN_STATUS_OK
+            );
+        }
+    }
+    let g: Box<graspspan_grasp> = Box::new(tetra());
+    let mut pass = MaybeUninit::<bool>::uninit();
+    for count in [usize::MAX, isize::MAX as usize, (isize::MAX as usize) / 112 + 1] {
+        // SAFETY: byte sizes above isize::MAX are refused before reading.
+        let s = unsafe { graspspan_filter_batch(&*g, count, pass.as_mut_ptr()) };
+        assert_eq!(s, GRASPSPAN_STATUS_INVALID_ARGUMENT, "count {count}");
+    }
+    assert!(spans);
+}
+
+#[test]
+fn count_zero_with_dangling_pointers_touches_nothing() {
+    let contacts = NonNull::<graspspan_contact>::dangling().as_ptr();
+    let grasps = NonNull::<graspspan_grasp>::dangling().as_ptr();
+    let passes = NonNull::<bool>::dangling().as_ptr();
+    let mut spans = true;
+    // SAFETY: with count 0 nothing may be read through the dangling
+    // pointers (Miri flags any access).
+    unsafe {
+        assert_eq!(
+            graspspan_filter_batch(grasps, 0, passes),
+            GRASPSPAN_STATUS_OK
+        );
+        assert_eq!(
+            graspspan_forces_span(contacts, 0, &mut spans),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        assert_eq!(
+            graspspan_torques_span(contacts, 0, v(0.0, 0.0, 0.0), &mut spans),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        assert_eq!(
+            graspspan_filter_batch(ptr::null(), 0, ptr::null_mut()),
+            GRASPSPAN_STATUS_OK
+        );
+    }
+    assert!(spans);
+}
+
+#[test]
+fn batch_reads_and_writes_exactly_count() {
+    for count in 1..=3usize {
+        let grasps: Box<[graspspan_grasp]> = (0..count)
+            .map(|i| if i % 2 == 0 { tetra() } else { pushed() })
+            .collect();
+        // Uninitialised outputs of exactly `count` bools.
+        let mut passes: Box<[MaybeUninit<bool>]> = Box::new_uninit_slice(count);
+        // SAFETY: `count` grasps, `count` writable bools, no overlap.
+        let s = unsafe {
+            graspspan_filter_batch(grasps.as_ptr(), count, passes.as_mut_ptr().cast::<bool>())
+        };
+        assert_eq!(s, GRASPSPAN_STATUS_OK);
+        for (i, p) in passes.iter().enumerate() {
+            // SAFETY: every element is written by a successful batch.
+            assert_eq!(unsafe { p.assume_init() }, i % 2 == 0);
+        }
+    }
+}
+
+#[test]
+fn outputs_in_uninitialised_memory() {
+    let g = Box::new(pushed());
+    let mut report = MaybeUninit::<graspspan_report>::uninit();
+    // SAFETY: valid grasp, writable (uninitialised) report.
+    let s = unsafe { graspspan_filter_report(&*g, report.as_mut_ptr()) };
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    // SAFETY: written on OK.
+    let report = unsafe { report.assume_init() };
+    assert!(!report.passes && !report.forces_span);
+    assert!(report.force_certificate.z > 0.0);
+
+    let mut closure = MaybeUninit::<graspspan_closure>::uninit();
+    // SAFETY: as above.
+    let s = unsafe { graspspan_force_closure(&*g, closure.as_mut_ptr()) };
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    // SAFETY: written on OK.
+    assert!(!unsafe { closure.assume_init() }.force_closure);
+
+    let mut closure = MaybeUninit::<graspspan_closure>::uninit();
+    // SAFETY: as above.
+    let s = unsafe { graspspan_force_closure_gjk(&*g, 32, closure.as_mut_ptr()) };
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    // SAFETY: written on OK.
+    let _ = unsafe { closure.assume_init() };
+
+    let mut pass = MaybeUninit::<bool>::uninit();
+    // SAFETY: as above.
+    let s = unsafe { graspspan_filter(&*g, pass.as_mut_ptr()) };
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    // SAFETY: written on OK.
+    assert!(!unsafe { pass.assume_init() });
+}
+
+#[test]
+fn errors_leave_uninitialised_outputs_alone() {
+    let mut bad = tetra();
+    bad.contacts[2].mu = -1.0;
+    let mut report = MaybeUninit::<graspspan_report>::uninit();
+    let mut closure = MaybeUninit::<graspspan_closure>::uninit();
+    let mut pass = MaybeUninit::<bool>::uninit();
+    // SAFETY: valid pointers; on error nothing is written (and the
+    // uninitialised outputs are never read here).
+    unsafe {
+        assert_eq!(
+            graspspan_filter_report(&bad, report.as_mut_ptr()),
+            GRASPSPAN_STATUS_NEGATIVE_FRICTION
+        );
+        assert_eq!(
+            graspspan_force_closure(&bad, closure.as_mut_ptr()),
+            GRASPSPAN_STATUS_NEGATIVE_FRICTION
+        );
+        assert_eq!(
+            graspspan_force_closure_gjk(&bad, 2, closure.as_mut_ptr()),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        assert_eq!(
+            graspspan_filter(&bad, pass.as_mut_ptr()),
+            GRASPSPAN_STATUS_NEGATIVE_FRICTION
+        );
+    }
+}
+
+#[test]
+fn misaligned_pointers_at_the_end_of_an_allocation_are_refused() {
+    // A buffer one byte longer than a grasp: base + 1 is misaligned and a
+    // grasp read from it would run past... exactly to the end; a contact
+    // read at base + 3 likewise. Both must be refused before reading.
+    let size = core::mem::size_of::<graspspan_grasp>() + 4;
+    let buf: Box<[u32]> = vec![0u32; size / 4].into_boxed_slice();
+    let base = buf.as_ptr().cast::<u8>();
+    let mut pass = true;
+    let mut report = MaybeUninit::<graspspan_report>::uninit();
+    // SAFETY: misaligned pointers into `buf`, refused before dereferencing.
+    unsafe {
+        let g = base.add(1).cast::<graspspan_grasp>();
+        assert_eq!(graspspan_filter(g, &mut pass), GRASPSPAN_STATUS_INVALID_ARGUMENT);
+        assert_eq!(
+            graspspan_filter_report(g, report.as_mut_ptr()),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        let c = base.add(size - 1).cast::<graspspan_contact>();
+        assert_eq!(
+            graspspan_forces_span(c, 1, &mut pass),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        // A misaligned output inside a real allocation.
+        let mut out = [0u32; 40];
+        let ok = tetra();
+        let r = out.as_mut_ptr().cast::<u8>().add(2).cast::<graspspan_report>();
+        assert_eq!(graspspan_filter_report(&ok, r), GRASPSPAN_STATUS_INVALID_ARGUMENT);
+        assert!(out.iter().all(|&w| w == 0));
+    }
+    assert!(pass);
+}
+
+#[test]
+fn status_strings_end_in_nul_for_every_code() {
+    let codes = (0u32..=8).chain([u32::MAX, u32::MAX - 1, 1 << 31, 255, 256]);
+    for code in codes {
+        let p = graspspan_status_str(code);
+        assert!(!p.is_null());
+        // SAFETY: the contract promises a static NUL-terminated string;
+        // Miri checks the read stays inside it.
+        let s = unsafe { CStr::from_ptr(p) }.to_str().unwrap();
+        assert!(!s.is_empty());
+    }
+    // SAFETY: as above.
+    let version = unsafe { CStr::from_ptr(graspspan_version()) };
+    assert_eq!(version.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
+}
+
+#[test]
+fn nan_payloads_and_subnormals_through_c() {
+    let mut g = tetra();
+    g.contacts[1].position.y = f32::from_bits(0x7FC0_1234);
+    let mut pass = true;
+    // SAFETY: valid pointers.
+    let s = unsafe { graspspan_filter(&g, &mut pass) };
+    assert_eq!(s, GRASPSPAN_STATUS_NON_FINITE);
+    assert!(pass);
+    // Subnormal normals are valid (non-zero) and normalised.
+    let mut g = tetra();
+    for c in g.contacts.iter_mut() {
+        c.normal = v(c.normal.x * 1e-40, c.normal.y * 1e-40, c.normal.z * 1e-40);
+    }
+    let mut out = MaybeUninit::<graspspan_closure>::uninit();
+    // SAFETY: valid pointers.
+    let s = unsafe { graspspan_force_closure(&g, out.as_mut_ptr()) };
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    // SAFETY: written on OK.
+    assert!(unsafe { out.assume_init() }.force_closure);
+}

@@ -1,0 +1,523 @@
+//! Issue 8's near-degenerate differential campaign: exactly degenerate
+//! grasps (cones tangent to a common plane, touching cone pairs, antiparallel
+//! normals, coplanar contacts, a contact on the line of another cone's axis,
+//! a contact on the fan/plane edge of another cone, collinear contacts) are
+//! perturbed by a relative 1e-2 down to 1e-7 (and 0: the degenerate grasp
+//! itself, rounded to f32), moved by a random rigid motion and scaling, and
+//! every answer of the force test, the four filter torque tests and the
+//! complete force-closure test is compared with the independent f64 LP
+//! oracle of `tests/common` (bracketing pyramids, 1e-3 rad band). Outside
+//! the band every answer must match; every rejection's certificate must
+//! pass the exact check; the rate of "spans" / "force closure" answers
+//! inside the band (the conservative side) is recorded.
+//!
+//! Default: a bounded slice (a few thousand grasps per test, seconds in
+//! `--release`). `GRASPSPAN_CAMPAIGN=1` runs 10^6 grasps per test;
+//! `GRASPSPAN_CAMPAIGN=<n>` (n > 1) runs n. `GRASPSPAN_THREADS=<t>` splits
+//! the work over t threads (default 1: the CI machine is shared).
+mod common;
+
+use common::oracle::{dot3, norm3, sub3, unit3};
+use common::*;
+use graspspan::{filter_report, force_closure, forces_span, Contact, Grasp, Vec3};
+use rand::Rng;
+
+/// Perturbation levels (relative); 0 is the degenerate grasp itself.
+const LEVELS: [f64; 7] = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 0.0];
+
+/// A contact in f64, before perturbation and rounding.
+#[derive(Clone, Copy, Debug)]
+struct C64 {
+    p: [f64; 3],
+    n: [f64; 3],
+    mu: f64,
+}
+
+fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
+    a.map(|x| x * s)
+}
+
+/// A unit vector orthogonal to unit `n`, in a random direction.
+fn orthogonal<R: Rng>(rng: &mut R, n: [f64; 3]) -> [f64; 3] {
+    loop {
+        let r = gen::random_unit(rng);
+        let t = sub3(r, scale(n, dot3(r, n)));
+        let tn = norm3(t);
+        if tn > 1e-3 {
+            return scale(t, 1.0 / tn);
+        }
+    }
+}
+
+fn friction<R: Rng>(rng: &mut R) -> f64 {
+    match rng.gen_range(0..10) {
+        0 => 0.0,
+        1 => rng.gen_range(2.0..30.0),
+        _ => rng.gen_range(0.05..1.0),
+    }
+}
+
+/// Contact on the unit sphere at `-n` with inward normal `n`.
+fn on_sphere(n: [f64; 3], mu: f64) -> C64 {
+    C64 {
+        p: scale(n, -1.0),
+        n,
+        mu,
+    }
+}
+
+/// Cones tangent to the plane z = 0 from above (axis elevation = half-angle):
+/// the forces lie in z >= 0 exactly, the boundary of the force test. With
+/// opposite azimuths two cones touch along a common line.
+fn tangent_force<R: Rng>(rng: &mut R) -> [C64; 4] {
+    let paired = rng.gen_bool(0.5);
+    let base = rng.gen_range(0.0..std::f64::consts::TAU);
+    std::array::from_fn(|i| {
+        let mu = rng.gen_range(0.05..1.2);
+        let theta = f64::atan(mu);
+        // Some cones strictly inside the half-space: still the boundary.
+        let elevation = if rng.gen_bool(0.75) {
+            theta
+        } else {
+            rng.gen_range(theta..std::f64::consts::FRAC_PI_2)
+        };
+        let azimuth = if paired {
+            base + std::f64::consts::PI * (i % 2) as f64 + 0.3 * (i / 2) as f64
+        } else {
+            rng.gen_range(0.0..std::f64::consts::TAU)
+        };
+        let (s, c) = elevation.sin_cos();
+        on_sphere([c * azimuth.cos(), c * azimuth.sin(), s], mu)
+    })
+}
+
+/// Two contacts pressing against each other along one line (antiparallel
+/// normals, positions on their common axis or offset from it), two more on
+/// the sphere.
+fn antiparallel<R: Rng>(rng: &mut R) -> [C64; 4] {
+    let u = gen::random_unit(rng);
+    let offset = if rng.gen_bool(0.5) {
+        [0.0; 3]
+    } else {
+        scale(orthogonal(rng, u), rng.gen_range(0.0..0.5))
+    };
+    let mut c = [0, 1, 2, 3].map(|_| on_sphere(gen::random_unit(rng), friction(rng)));
+    c[0] = C64 {
+        p: add(scale(u, -1.0), offset),
+        n: u,
+        mu: friction(rng),
+    };
+    c[1] = C64 {
+        p: u,
+        n: scale(u, -1.0),
+        mu: friction(rng),
+    };
+    if rng.gen_bool(0.3) {
+        // A second antiparallel pair.
+        let w = orthogonal(rng, u);
+        c[2] = on_sphere(w, friction(rng));
+        c[3] = on_sphere(scale(w, -1.0), friction(rng));
+    }
+    c
+}
+
+/// Four positions on a circle in z = 0; normals toward its centre, tilted
+/// out of the plane (or exactly in it).
+fn coplanar<R: Rng>(rng: &mut R) -> [C64; 4] {
+    let flat = rng.gen_bool(0.3);
+    std::array::from_fn(|_| {
+        let a = rng.gen_range(0.0..std::f64::consts::TAU);
+        let p = [a.cos(), a.sin(), 0.0];
+        let tilt: f64 = if flat { 0.0 } else { rng.gen_range(-0.6..0.6) };
+        let n = [-p[0] * tilt.cos(), -p[1] * tilt.cos(), tilt.sin()];
+        C64 {
+            p,
+            n,
+            mu: friction(rng),
+        }
+    })
+}
+
+/// Contacts on the sphere, then contact `j` moved onto the line
+/// `p_i + t·g` with `g` the axis of cone `i` (torque set of `i` about `p_j`
+/// a whole plane) or, with `edge`, a boundary generator of cone `i` (the
+/// fan/plane edge).
+fn on_line_of_cone<R: Rng>(rng: &mut R, edge: bool) -> [C64; 4] {
+    let mut c = [0, 1, 2, 3].map(|_| {
+        let d = gen::random_unit(rng);
+        let n = gen::perturbed(rng, scale(d, -1.0), 0.5);
+        C64 {
+            p: d,
+            n,
+            mu: friction(rng),
+        }
+    });
+    let i = rng.gen_range(0..4);
+    let j = (i + rng.gen_range(1..4)) % 4;
+    let ci = c[i];
+    let g = if edge {
+        let theta = ci.mu.atan();
+        let e = orthogonal(rng, ci.n);
+        add(scale(ci.n, theta.cos()), scale(e, theta.sin()))
+    } else {
+        ci.n
+    };
+    c[j].p = add(ci.p, scale(g, rng.gen_range(0.3..2.0)));
+    c
+}
+
+/// All four positions on one line (torques about a contact never span),
+/// normals across it.
+fn collinear<R: Rng>(rng: &mut R) -> [C64; 4] {
+    let u = gen::random_unit(rng);
+    std::array::from_fn(|_| {
+        let n = orthogonal(rng, u);
+        let n = add(n, scale(u, rng.gen_range(-0.3..0.3)));
+        C64 {
+            p: scale(u, rng.gen_range(-1.0..1.0)),
+            n,
+            mu: friction(rng),
+        }
+    })
+}
+
+/// The degenerate families, by name.
+const FAMILIES: [&str; 7] = [
+    "tangent-force",
+    "antiparallel",
+    "coplanar",
+    "on-axis-line",
+    "fan-plane-edge",
+    "collinear",
+    "tangent-force/scaled",
+];
+
+fn family<R: Rng>(rng: &mut R, f: usize) -> [C64; 4] {
+    match f {
+        0 | 6 => tangent_force(rng),
+        1 => antiparallel(rng),
+        2 => coplanar(rng),
+        3 => on_line_of_cone(rng, false),
+        4 => on_line_of_cone(rng, true),
+        _ => collinear(rng),
+    }
+}
+
+/// A random rotation (unit quaternion) as a matrix.
+fn rotation<R: Rng>(rng: &mut R) -> [[f64; 3]; 3] {
+    let q: [f64; 4] = loop {
+        let q = [0, 1, 2, 3].map(|_| rng.gen_range(-1.0f64..1.0));
+        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if n > 0.1 && n <= 1.0 {
+            break q.map(|x| x / n);
+        }
+    };
+    let [w, x, y, z] = q;
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ]
+}
+
+fn apply(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+    [dot3(m[0], v), dot3(m[1], v), dot3(m[2], v)]
+}
+
+/// Perturbs every field by relative `eps` (positions on the grasp's unit
+/// scale, normals componentwise, mu relatively), then applies a random
+/// rotation, scaling and translation, and rounds to f32. Family 6 also uses
+/// extreme scales (1e-3, 1e3) and normals of random length.
+fn realise<R: Rng>(rng: &mut R, c: [C64; 4], eps: f64, f: usize) -> Grasp {
+    let rot = rotation(rng);
+    let s = if f == 6 {
+        10f64.powf(rng.gen_range(-3.0..3.0))
+    } else {
+        10f64.powf(rng.gen_range(-1.0..1.0))
+    };
+    let t = [0, 1, 2].map(|_| rng.gen_range(-3.0..3.0));
+    let jitter = |rng: &mut R| [0, 1, 2].map(|_| eps * rng.gen_range(-1.0..1.0));
+    let contacts = c.map(|k| {
+        let p = add(k.p, jitter(rng));
+        let n = add(unit3(k.n), jitter(rng));
+        let mu = k.mu * (1.0 + eps * rng.gen_range(-1.0..1.0));
+        let p = add(scale(apply(&rot, p), s), t);
+        let length = if f == 6 {
+            10f64.powf(rng.gen_range(-3.0..3.0))
+        } else {
+            1.0
+        };
+        let n = scale(apply(&rot, n), length);
+        Contact::new(gen::v32(p), gen::v32(n), mu as f32)
+    });
+    Grasp::new(contacts)
+}
+
+/// Tallies of one perturbation level.
+#[derive(Clone, Copy, Default, Debug)]
+struct Tally {
+    questions: u64,
+    yes: u64,
+    no: u64,
+    band: u64,
+    /// "Spans" / "force closure" answered inside the band.
+    band_spans: u64,
+    disagreements: u64,
+    bad_certificates: u64,
+}
+
+impl Tally {
+    fn add(&mut self, o: &Tally) {
+        self.questions += o.questions;
+        self.yes += o.yes;
+        self.no += o.no;
+        self.band += o.band;
+        self.band_spans += o.band_spans;
+        self.disagreements += o.disagreements;
+        self.bad_certificates += o.bad_certificates;
+    }
+
+    fn judge(&mut self, truth: Truth, spans: bool, certificate_ok: bool) -> bool {
+        self.questions += 1;
+        match truth {
+            Truth::Yes => self.yes += 1,
+            Truth::No => self.no += 1,
+            Truth::Band => {
+                self.band += 1;
+                self.band_spans += spans as u64;
+            }
+        }
+        let agrees = truth.accepts(spans);
+        self.disagreements += !agrees as u64;
+        self.bad_certificates += !certificate_ok as u64;
+        agrees && certificate_ok
+    }
+}
+
+/// Which question a campaign asks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Test {
+    Force,
+    Torque,
+    Closure,
+}
+
+/// Result of one campaign: tallies per level, failures (first 20).
+#[derive(Default)]
+struct Outcome {
+    levels: [Tally; LEVELS.len()],
+    grasps: u64,
+    failures: Vec<String>,
+}
+
+impl Outcome {
+    fn merge(&mut self, o: Outcome) {
+        for (a, b) in self.levels.iter_mut().zip(&o.levels) {
+            a.add(b);
+        }
+        self.grasps += o.grasps;
+        for f in o.failures {
+            if self.failures.len() < 20 {
+                self.failures.push(f);
+            }
+        }
+    }
+}
+
+/// Asks `test` on one grasp and judges every answer.
+fn ask(
+    test: Test,
+    oracle: &Oracle,
+    g: &Grasp,
+    context: &str,
+    tally: &mut Tally,
+    failures: &mut Vec<String>,
+) {
+    let mut fail = |what: String| {
+        if failures.len() < 20 {
+            failures.push(format!("{context}: {what}\n{}", describe(g)));
+        }
+    };
+    let c = &g.contacts;
+    match test {
+        Test::Force => {
+            let report = filter_report(g).expect("valid grasp refused");
+            let direct = forces_span(c).expect("valid contacts refused");
+            if direct != report.forces {
+                fail(format!("forces_span {direct:?} != filter_report {:?}", report.forces));
+            }
+            let span = report.forces;
+            let ok = span.certificate().is_none_or(|v| force_certificate_ok(c, v));
+            let truth = oracle.force_truth(c);
+            if !tally.judge(truth, span.spans(), ok) {
+                fail(format!("force: oracle {truth:?}, kernel {span:?}, certificate ok {ok}"));
+            }
+        }
+        Test::Torque => {
+            let report = filter_report(g).expect("valid grasp refused");
+            for (k, span) in report.torques.iter().enumerate() {
+                let o = c[k].position;
+                let ok = span
+                    .certificate()
+                    .is_none_or(|v| torque_certificate_ok(c, o, v));
+                let truth = oracle.torque_truth(c, o);
+                if !tally.judge(truth, span.spans(), ok) {
+                    fail(format!(
+                        "torque about contact {k}: oracle {truth:?}, kernel {span:?}, certificate ok {ok}"
+                    ));
+                }
+            }
+        }
+        Test::Closure => {
+            let answer = force_closure(g).expect("valid grasp refused");
+            let ok = answer
+                .certificate()
+                .is_none_or(|w| wrench_certificate_ok(c, w.origin, w.force, w.torque));
+            let truth = oracle.closure_truth(g);
+            if !tally.judge(truth, answer.is_force_closure(), ok) {
+                fail(format!(
+                    "closure: oracle {truth:?}, kernel {answer:?}, certificate ok {ok}"
+                ));
+            }
+        }
+    }
+}
+
+/// Runs `grasps` near-degenerate grasps from `seed` (levels and families
+/// cycle so every slice covers all of them).
+fn run_slice(test: Test, seed: u64, grasps: u64) -> Outcome {
+    let oracle = Oracle::default();
+    let mut rng = rng(seed);
+    let mut out = Outcome::default();
+    for i in 0..grasps {
+        let level = (i as usize) % LEVELS.len();
+        let f = (i as usize / LEVELS.len()) % FAMILIES.len();
+        let base = family(&mut rng, f);
+        let g = realise(&mut rng, base, LEVELS[level], f);
+        let context = format!("{} at {:.0e}", FAMILIES[f], LEVELS[level]);
+        ask(test, &oracle, &g, &context, &mut out.levels[level], &mut out.failures);
+        out.grasps += 1;
+    }
+    out
+}
+
+fn env_u64(name: &str) -> Option<u64> {
+    std::env::var(name).ok().and_then(|s| s.trim().parse().ok())
+}
+
+/// Grasps per test: the bounded slice, or the campaign size.
+fn grasps_for(slice: u64) -> u64 {
+    match env_u64("GRASPSPAN_CAMPAIGN") {
+        Some(1) => 1_000_000,
+        Some(n) if n > 1 => n,
+        _ => slice,
+    }
+}
+
+fn campaign(test: Test, seed: u64, slice: u64) {
+    let total = grasps_for(slice);
+    let threads = env_u64("GRASPSPAN_THREADS").unwrap_or(1).clamp(1, 64);
+    let started = std::time::Instant::now();
+    let mut outcome = Outcome::default();
+    std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let share = total / threads + u64::from(t < total % threads);
+                s.spawn(move || run_slice(test, seed.wrapping_add(t * 0x9E37_79B9), share))
+            })
+            .collect();
+        for h in handles {
+            outcome.merge(h.join().expect("campaign thread panicked"));
+        }
+    });
+    let mut all = Tally::default();
+    println!(
+        "{test:?}: {} grasps, {:.1} s, {threads} thread(s)",
+        outcome.grasps,
+        started.elapsed().as_secs_f64()
+    );
+    println!("  level   questions      yes       no     band  band-spans  disagree  bad-cert");
+    for (eps, t) in LEVELS.iter().zip(&outcome.levels) {
+        all.add(t);
+        println!(
+            "  {eps:7.0e} {:9} {:8} {:8} {:8} {:11} {:9} {:9}",
+            t.questions, t.yes, t.no, t.band, t.band_spans, t.disagreements, t.bad_certificates
+        );
+    }
+    println!(
+        "  all     {:9} {:8} {:8} {:8} {:11} {:9} {:9}   uncertain rate {:.4}%",
+        all.questions,
+        all.yes,
+        all.no,
+        all.band,
+        all.band_spans,
+        all.disagreements,
+        all.bad_certificates,
+        100.0 * all.band_spans as f64 / all.questions.max(1) as f64
+    );
+    assert!(
+        outcome.failures.is_empty(),
+        "{test:?}: {} disagreements, {} bad certificates; first failures:\n{}",
+        all.disagreements,
+        all.bad_certificates,
+        outcome.failures.join("\n")
+    );
+    // The campaign must actually reach both sides of every boundary.
+    assert!(all.yes > 0 && all.no > 0, "{test:?}: one-sided campaign {all:?}");
+}
+
+#[test]
+fn force_test_near_degenerate() {
+    campaign(Test::Force, 0x8F0_0001, 7_000);
+}
+
+#[test]
+fn torque_tests_near_degenerate() {
+    campaign(Test::Torque, 0x8F0_0002, 3_500);
+}
+
+#[test]
+fn closure_test_near_degenerate() {
+    campaign(Test::Closure, 0x8F0_0003, 1_400);
+}
+
+/// The generators themselves: at level 0 each family is exactly on its
+/// boundary, so the oracle must see band answers there (otherwise the
+/// campaign would not be near-degenerate at all).
+#[test]
+fn degenerate_families_sit_on_a_boundary() {
+    let oracle = Oracle::default();
+    let mut rng = rng(0x8F0_0004);
+    let mut band = [0u32; FAMILIES.len()];
+    for (f, b) in band.iter_mut().enumerate() {
+        for _ in 0..30 {
+            let base = family(&mut rng, f);
+            let g = realise(&mut rng, base, 0.0, f);
+            let truths = oracle.filter_truths(&g);
+            *b += truths.iter().any(|t| *t == Truth::Band) as u32;
+        }
+    }
+    println!("grasps with a band question at level 0, per family: {band:?}");
+    // Force-tangent, fan-plane-edge and collinear grasps are degenerate by
+    // construction for some filter question.
+    for f in [0, 4, 6] {
+        assert!(band[f] > 0, "{}: no boundary case at level 0", FAMILIES[f]);
+    }
+    let _ = Vec3::ZERO;
+}
