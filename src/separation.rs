@@ -23,8 +23,9 @@ use crate::math::Vec3;
 /// Most generators a set may have: four torque sets of three.
 pub const MAX_GENERATORS: usize = 12;
 
-/// Most vertices a polygon can reach: a triangle plus one per clip.
-pub const MAX_VERTICES: usize = MAX_GENERATORS + 3;
+/// Most vertices a polygon can reach: a triangle, plus at most one per clip
+/// by each of the other generators.
+pub const MAX_VERTICES: usize = MAX_GENERATORS;
 
 /// Relative tolerance of "on the plane" while clipping; looser than the
 /// certificate margin, so that no direction verification would accept is
@@ -44,22 +45,21 @@ pub struct Polygon {
 
 /// What the separating directions of a finite set look like.
 #[derive(Clone, Copy, Debug)]
-pub enum Dual {
+pub enum Dual<'a> {
     /// No separating direction: the generators positively span R^3.
     Empty,
     /// The separating directions, up to the clipping tolerance.
-    Polygon(Polygon),
+    Polygon(&'a Polygon),
     /// No well-conditioned starting triangle: search exhaustively.
     Degenerate,
 }
 
 impl Polygon {
-    const fn empty() -> Polygon {
-        Polygon {
-            vertices: [Vec3::ZERO; MAX_VERTICES],
-            len: 0,
-        }
-    }
+    /// The polygon with no vertex (a workspace to clip into).
+    pub const EMPTY: Polygon = Polygon {
+        vertices: [Vec3::ZERO; MAX_VERTICES],
+        len: 0,
+    };
 
     /// The vertices.
     pub fn vertices(&self) -> &[Vec3] {
@@ -108,28 +108,26 @@ impl Polygon {
     }
 }
 
-/// The separating directions of `generators` (see module docs).
-pub fn dual_of(generators: &[Vec3]) -> Dual {
-    let Some((first, used)) = starting_triangle(generators) else {
+/// The separating directions of `generators` (see module docs), built in
+/// the two caller-provided buffers (clipped back and forth, so nothing is
+/// copied); a polygon answer borrows one of them.
+pub fn dual_of<'a>(generators: &[Vec3], buffers: &'a mut [Polygon; 2]) -> Dual<'a> {
+    let [a, b] = buffers;
+    let Some(used) = starting_triangle(generators, a) else {
         return Dual::Degenerate;
     };
-    // Two buffers, clipped back and forth.
-    let mut buffers = [first, Polygon::empty()];
-    let mut current = 0;
+    let (mut from, mut to) = (a, b);
     for (k, g) in generators.iter().enumerate() {
         if used.contains(&k) {
             continue;
         }
-        let [a, b] = &mut buffers;
-        let (from, to) = if current == 0 { (a, b) } else { (b, a) };
         from.clip_into(*g, to);
-        current = 1 - current;
         if to.len == 0 {
             return Dual::Empty;
         }
+        core::mem::swap(&mut from, &mut to);
     }
-    let [a, b] = buffers;
-    Dual::Polygon(if current == 0 { a } else { b })
+    Dual::Polygon(from)
 }
 
 /// Rescales a vertex by a power of two only when it drifts far from unit
@@ -146,7 +144,7 @@ fn keep_in_range(v: Vec3) -> Vec3 {
 
 /// The first triple of generators whose determinant is well conditioned,
 /// as the triangle of its simplicial cone `{v : v·a, v·b, v·c >= 0}`.
-fn starting_triangle(generators: &[Vec3]) -> Option<(Polygon, [usize; 3])> {
+fn starting_triangle(generators: &[Vec3], polygon: &mut Polygon) -> Option<[usize; 3]> {
     for (i, a) in generators.iter().enumerate() {
         for (j, b) in generators.iter().enumerate().skip(i + 1) {
             let ab = a.cross(*b);
@@ -155,11 +153,11 @@ fn starting_triangle(generators: &[Vec3]) -> Option<(Polygon, [usize; 3])> {
                 let scale = a.l1_norm() * b.l1_norm() * c.l1_norm();
                 if det.abs() > TRIANGLE_CONDITION * scale {
                     let sign = if det > 0.0 { 1.0 } else { -1.0 };
-                    let mut polygon = Polygon::empty();
+                    polygon.len = 0;
                     polygon.push(keep_in_range(b.cross(*c) * sign));
                     polygon.push(keep_in_range(c.cross(*a) * sign));
                     polygon.push(keep_in_range(ab * sign));
-                    return Some((polygon, [i, j, k]));
+                    return Some([i, j, k]);
                 }
             }
         }
@@ -244,13 +242,14 @@ mod tests {
             v(-1., 1., -1.),
             v(-1., -1., 1.),
         ];
-        assert!(matches!(dual_of(&g), Dual::Empty));
+        assert!(matches!(dual_of(&g, &mut [Polygon::EMPTY; 2]), Dual::Empty));
     }
 
     #[test]
     fn octant_is_its_own_dual() {
         let g = [v(1., 0., 0.), v(0., 1., 0.), v(0., 0., 1.), v(1., 1., 1.)];
-        let Dual::Polygon(p) = dual_of(&g) else {
+        let mut buffers = [Polygon::EMPTY; 2];
+        let Dual::Polygon(p) = dual_of(&g, &mut buffers) else {
             panic!("the positive octant is separated")
         };
         let c = p.centre();
@@ -260,7 +259,10 @@ mod tests {
     #[test]
     fn coplanar_generators_are_degenerate() {
         let g = [v(1., 0., 0.), v(0., 1., 0.), v(-1., -1., 0.)];
-        assert!(matches!(dual_of(&g), Dual::Degenerate));
+        assert!(matches!(
+            dual_of(&g, &mut [Polygon::EMPTY; 2]),
+            Dual::Degenerate
+        ));
         let w = plane_normals_through_pairs(&g, Some).map(|w| w.z.abs() > 0.0);
         assert_eq!(w, Some(true));
     }

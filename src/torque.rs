@@ -43,7 +43,7 @@ use crate::certificate::{
 use crate::contact::Contact;
 use crate::error::Error;
 use crate::math::{scalar, Vec3};
-use crate::separation::{dual_of, plane_normals_through_pairs, Dual, MAX_GENERATORS};
+use crate::separation::{dual_of, plane_normals_through_pairs, Dual, Polygon, MAX_GENERATORS};
 
 /// The shape of one torque set (Section V).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -166,7 +166,8 @@ fn find_separating_direction(levers: &[LeverCone]) -> Option<Vec3> {
     if let Some(r) = plane_lever {
         return verify(r).or_else(|| verify(-r));
     }
-    let found = match dual_of(&generators) {
+    let mut buffers = [Polygon::EMPTY; 2];
+    let found = match dual_of(&generators, &mut buffers) {
         Dual::Empty => return None,
         Dual::Polygon(polygon) => core::iter::once(polygon.centre())
             .chain(polygon.vertices().iter().copied())
