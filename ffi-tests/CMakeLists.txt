@@ -51,3 +51,49 @@ add_library(header_cpp17 OBJECT header_only.cpp)
 set_target_properties(header_cpp17 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(header_cpp17 PRIVATE ${STRICT})
 target_link_libraries(header_cpp17 PRIVATE graspspan::graspspan)
+
+# ---------------------------------------------------------------------------
+# Issue 7: Bullet and FCL harnesses checked against a qhull peer (harness/).
+# Distribution packages: libbullet-dev, libfcl-dev, libqhull-dev. The targets
+# are EXCLUDE_FROM_ALL so that a machine without them still builds the tests
+# above; run.sh builds them explicitly (cmake --build ... --target
+# bullet_harness fcl_harness) and fails if they cannot be built. Optimised
+# (-O2) in every build type: they print timings. Library headers are
+# SYSTEM includes (imported targets are; Bullet's directory is marked so).
+# ---------------------------------------------------------------------------
+find_package(Bullet QUIET)
+find_package(fcl QUIET CONFIG)
+find_package(Qhull QUIET CONFIG)
+set(GRASPSPAN_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../models" CACHE PATH "Meshes (.obj) for the harnesses")
+set(HARNESS_FLAGS ${STRICT} -O2)
+
+if(TARGET Qhull::qhull_r)
+  add_library(harness_common STATIC EXCLUDE_FROM_ALL harness/evaluate.cpp harness/qhull_peer.cpp)
+  set_target_properties(harness_common PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(harness_common PRIVATE ${HARNESS_FLAGS})
+  target_include_directories(harness_common PUBLIC harness)
+  target_link_libraries(harness_common PUBLIC graspspan::graspspan Qhull::qhull_r)
+
+  if(BULLET_FOUND)
+    add_executable(bullet_harness EXCLUDE_FROM_ALL harness/bullet_harness.cpp)
+    set_target_properties(bullet_harness PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+    target_compile_options(bullet_harness PRIVATE ${HARNESS_FLAGS})
+    target_compile_definitions(bullet_harness PRIVATE GRASPSPAN_MODELS_DIR="${GRASPSPAN_MODELS_DIR}")
+    target_include_directories(bullet_harness SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+    target_link_libraries(bullet_harness PRIVATE harness_common ${BULLET_LIBRARIES})
+  else()
+    message(WARNING "Bullet not found (libbullet-dev): bullet_harness is not available")
+  endif()
+
+  if(TARGET fcl)
+    add_executable(fcl_harness EXCLUDE_FROM_ALL harness/fcl_harness.cpp)
+    set_target_properties(fcl_harness PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+    target_compile_options(fcl_harness PRIVATE ${HARNESS_FLAGS})
+    target_compile_definitions(fcl_harness PRIVATE GRASPSPAN_MODELS_DIR="${GRASPSPAN_MODELS_DIR}")
+    target_link_libraries(fcl_harness PRIVATE harness_common fcl)
+  else()
+    message(WARNING "FCL not found (libfcl-dev): fcl_harness is not available")
+  endif()
+else()
+  message(WARNING "qhull_r not found (libqhull-dev): the Bullet and FCL harnesses are not available")
+endif()

@@ -1,0 +1,59 @@
+// The GraspIt!-style complete force-closure test, as a C++ grasp stack
+// does it today: the primitive wrenches of pyramids inscribed in the
+// friction cones (the same pyramids as graspspan_force_closure_gjk: edge k
+// of contact i is cos θ n̂ + sin θ (cos φ_k a + sin φ_k b), φ_k = 2πk/m,
+// with the library's tangent basis), torques about the contacts' centroid
+// divided by the largest radius |p_i − c|, and the convex hull of the 4m
+// wrenches in R^6 from reentrant qhull (libqhull_r). Force closure iff
+// qhull succeeds and every facet's offset is below −1e-9 (the origin is
+// strictly inside, by more than 1e-9, of every facet hyperplane).
+#ifndef GRASPSPAN_HARNESS_QHULL_PEER_HPP
+#define GRASPSPAN_HARNESS_QHULL_PEER_HPP
+
+#include <cstdio>
+#include <vector>
+
+#include "graspspan.h"
+
+namespace harness {
+
+/// What the peer found for one grasp.
+struct QhullAnswer {
+  /// qhull succeeded and the origin is inside every facet by > 1e-9.
+  bool force_closure = false;
+  /// qhull's exit code (0 = success; 2 = singular/flat input, 3 = precision, ...).
+  int exitcode = 0;
+  /// −(largest facet offset): the origin's distance inside the hull's
+  /// nearest facet (negative: outside). 0 when qhull failed.
+  double margin = 0.0;
+  /// Number of hull facets (0 when qhull failed).
+  int facets = 0;
+  /// qhull's exit code for input without a 6-d interior (qh_ERRsingular).
+  static constexpr int kFlat = 2;
+};
+
+/// A reusable qhull context (its error stream goes to /dev/null: a failed
+/// hull is an answer here, "not force closure", not a message).
+class QhullPeer {
+ public:
+  /// `options` are qhull's (default "qhull Qt", see qhull_peer.cpp).
+  explicit QhullPeer(const char* options = "qhull Qt");
+  ~QhullPeer();
+  QhullPeer(const QhullPeer&) = delete;
+  QhullPeer& operator=(const QhullPeer&) = delete;
+
+  /// The complete test on m-sided pyramids (m >= 3).
+  QhullAnswer test(const graspspan_grasp& grasp, int sides);
+  /// Offset threshold: force closure needs every facet offset below −kOffset.
+  static constexpr double kOffset = 1e-9;
+
+ private:
+  void build_wrenches(const graspspan_grasp& grasp, int sides);
+  std::FILE* sink_;
+  std::vector<char> options_;
+  std::vector<double> points_;
+};
+
+}  // namespace harness
+
+#endif  // GRASPSPAN_HARNESS_QHULL_PEER_HPP
