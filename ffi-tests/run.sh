@@ -7,7 +7,10 @@
 #  4. ffi-tests/ configured with find_package(graspspan) against that prefix,
 #     built, and run: C99 under ASan+UBSan (static and shared library), C99
 #     with the malloc interposer (static and shared), C++17 via graspspan.hpp;
-#  5. examples/c built with the CMake package and with pkg-config, and run.
+#  5. the Bullet and FCL harnesses (ffi-tests/harness/, issue 7): contacts
+#     from ray casts and fingertip distance queries on models/, checked
+#     against a qhull peer and long-double certificate checks;
+#  6. examples/c built with the CMake package and with pkg-config, and run.
 # Ends with "N passed, M failed"; exits non-zero on any failure.
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -95,6 +98,20 @@ if cmake -S ffi-tests -B "$work/ffi" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD
 else
   cat "$work/ffi-configure.log" "$work/ffi-build.log" | tail -n 40
   fail "ffi-tests configure and build"
+fi
+
+echo "=== harnesses: Bullet and FCL contacts against a qhull peer (ffi-tests/harness, issue 7)"
+# Built on request (EXCLUDE_FROM_ALL): they need libbullet-dev, libfcl-dev and
+# libqhull-dev. GRASPSPAN_HARNESS_GRASPS / _QHULL32 / _QHULL8 / _SEED widen the run.
+if cmake --build "$work/ffi" --target bullet_harness fcl_harness -j 2 >"$work/harness-build.log" 2>&1; then
+  pass "harness build (C++17, -Werror; Bullet, FCL, qhull_r)"
+  for h in bullet_harness fcl_harness; do
+    echo "--- $h"
+    run_counted "$h" "$work/ffi/$h"
+  done
+else
+  tail -n 40 "$work/harness-build.log"
+  fail "harness build (needs libbullet-dev libfcl-dev libqhull-dev)"
 fi
 
 echo "=== examples/c with the CMake package"
