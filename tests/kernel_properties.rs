@@ -50,32 +50,10 @@ fn to32(a: [f64; 3]) -> Vec3 {
     Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32)
 }
 
-/// Rotation matrix of the unit quaternion `q / |q|`.
-fn rotation(q: [f64; 4]) -> [[f64; 3]; 3] {
-    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let [w, x, y, z] = q.map(|c| c / n);
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
+use common::motion::rotation;
 
 fn rotate(m: &[[f64; 3]; 3], v: Vec3) -> Vec3 {
-    let a = to64(v);
-    to32(m.map(|row| row[0] * a[0] + row[1] * a[1] + row[2] * a[2]))
+    common::motion::apply(m, v, [0.0; 3], 1.0)
 }
 
 /// Asserts equal answers on the questions outside the band.

@@ -6,13 +6,15 @@
 //! - [`oracle`]: bracketing polyhedral cones and [`oracle::Truth`] for the
 //!   force, torque and force-closure questions;
 //! - [`check`]: the exact f64 certificate checks of issues 2 and 3;
-//! - [`gen`]: seeded random grasp generators.
+//! - [`gen`]: seeded random grasp generators;
+//! - [`motion`]: rotations and rigid motions for invariance tests.
 #![allow(dead_code, unused_imports)]
 
 pub mod check;
 pub mod data;
 pub mod gen;
 pub mod lp;
+pub mod motion;
 pub mod oracle;
 
 pub use check::{force_certificate_ok, torque_certificate_ok, wrench_certificate_ok};
