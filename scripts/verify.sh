@@ -67,8 +67,11 @@ if [ "${GRASPSPAN_SKIP_FUZZ:-0}" != 1 ]; then
 fi
 
 if [ "${GRASPSPAN_SKIP_MIRI:-0}" != 1 ]; then
-  check "miri: tests/capi.rs" cargo +nightly miri test --features capi --test capi
-  check "miri: tests/capi_miri.rs" cargo +nightly miri test --features capi --test capi_miri
+  # libm's x86 sqrt is inline assembly, which Miri cannot run: the C layer
+  # is checked with the pure-Rust micromath backend (same capi code).
+  MIRI_FEATURES="--no-default-features --features capi,micromath"
+  check "miri: tests/capi.rs" cargo +nightly miri test $MIRI_FEATURES --test capi
+  check "miri: tests/capi_miri.rs" cargo +nightly miri test $MIRI_FEATURES --test capi_miri
 fi
 
 check "differential slice" cargo test --release --test differential -- --nocapture

@@ -279,6 +279,13 @@ struct Tally {
     /// "Spans" / "force closure" answered inside the band.
     band_spans: u64,
     disagreements: u64,
+    /// Disagreements where the kernel rejected, its certificate passes the
+    /// published exact check (1e-5 slack), and the oracle says Yes: the
+    /// slack, not the angle band, admitted the rejection.
+    slack_only: u64,
+    /// Disagreements where the kernel said spans / force closure and the
+    /// oracle says No (completeness, not soundness).
+    missed: u64,
     bad_certificates: u64,
 }
 
@@ -290,6 +297,8 @@ impl Tally {
         self.band += o.band;
         self.band_spans += o.band_spans;
         self.disagreements += o.disagreements;
+        self.slack_only += o.slack_only;
+        self.missed += o.missed;
         self.bad_certificates += o.bad_certificates;
     }
 
@@ -305,6 +314,8 @@ impl Tally {
         }
         let agrees = truth.accepts(spans);
         self.disagreements += !agrees as u64;
+        self.slack_only += (!agrees && !spans && certificate_ok) as u64;
+        self.missed += (!agrees && spans) as u64;
         self.bad_certificates += !certificate_ok as u64;
         agrees && certificate_ok
     }
@@ -360,13 +371,20 @@ fn ask(
             let report = filter_report(g).expect("valid grasp refused");
             let direct = forces_span(c).expect("valid contacts refused");
             if direct != report.forces {
-                fail(format!("forces_span {direct:?} != filter_report {:?}", report.forces));
+                fail(format!(
+                    "forces_span {direct:?} != filter_report {:?}",
+                    report.forces
+                ));
             }
             let span = report.forces;
-            let ok = span.certificate().is_none_or(|v| force_certificate_ok(c, v));
+            let ok = span
+                .certificate()
+                .is_none_or(|v| force_certificate_ok(c, v));
             let truth = oracle.force_truth(c);
             if !tally.judge(truth, span.spans(), ok) {
-                fail(format!("force: oracle {truth:?}, kernel {span:?}, certificate ok {ok}"));
+                fail(format!(
+                    "force: oracle {truth:?}, kernel {span:?}, certificate ok {ok}"
+                ));
             }
         }
         Test::Torque => {
@@ -411,7 +429,14 @@ fn run_slice(test: Test, seed: u64, grasps: u64) -> Outcome {
         let base = family(&mut rng, f);
         let g = realise(&mut rng, base, LEVELS[level], f);
         let context = format!("{} at {:.0e}", FAMILIES[f], LEVELS[level]);
-        ask(test, &oracle, &g, &context, &mut out.levels[level], &mut out.failures);
+        ask(
+            test,
+            &oracle,
+            &g,
+            &context,
+            &mut out.levels[level],
+            &mut out.failures,
+        );
         out.grasps += 1;
     }
     out
@@ -452,49 +477,64 @@ fn campaign(test: Test, seed: u64, slice: u64) {
         outcome.grasps,
         started.elapsed().as_secs_f64()
     );
-    println!("  level   questions      yes       no     band  band-spans  disagree  bad-cert");
+    println!("  level   questions      yes       no     band  band-spans  disagree  slack-only  missed  bad-cert");
     for (eps, t) in LEVELS.iter().zip(&outcome.levels) {
         all.add(t);
         println!(
-            "  {eps:7.0e} {:9} {:8} {:8} {:8} {:11} {:9} {:9}",
-            t.questions, t.yes, t.no, t.band, t.band_spans, t.disagreements, t.bad_certificates
+            "  {eps:7.0e} {:9} {:8} {:8} {:8} {:11} {:9} {:11} {:7} {:9}",
+            t.questions,
+            t.yes,
+            t.no,
+            t.band,
+            t.band_spans,
+            t.disagreements,
+            t.slack_only,
+            t.missed,
+            t.bad_certificates
         );
     }
     println!(
-        "  all     {:9} {:8} {:8} {:8} {:11} {:9} {:9}   uncertain rate {:.4}%",
+        "  all     {:9} {:8} {:8} {:8} {:11} {:9} {:11} {:7} {:9}   uncertain rate {:.4}%",
         all.questions,
         all.yes,
         all.no,
         all.band,
         all.band_spans,
         all.disagreements,
+        all.slack_only,
+        all.missed,
         all.bad_certificates,
         100.0 * all.band_spans as f64 / all.questions.max(1) as f64
     );
     assert!(
         outcome.failures.is_empty(),
-        "{test:?}: {} disagreements, {} bad certificates; first failures:\n{}",
+        "{test:?}: {} disagreements ({} slack-only, {} missed), {} bad certificates; first failures:\n{}",
         all.disagreements,
+        all.slack_only,
+        all.missed,
         all.bad_certificates,
         outcome.failures.join("\n")
     );
     // The campaign must actually reach both sides of every boundary.
-    assert!(all.yes > 0 && all.no > 0, "{test:?}: one-sided campaign {all:?}");
+    assert!(
+        all.yes > 0 && all.no > 0,
+        "{test:?}: one-sided campaign {all:?}"
+    );
 }
 
 #[test]
 fn force_test_near_degenerate() {
-    campaign(Test::Force, 0x8F0_0001, 7_000);
+    campaign(Test::Force, 0x8F0_0001, 50_000);
 }
 
 #[test]
 fn torque_tests_near_degenerate() {
-    campaign(Test::Torque, 0x8F0_0002, 3_500);
+    campaign(Test::Torque, 0x8F0_0002, 20_000);
 }
 
 #[test]
 fn closure_test_near_degenerate() {
-    campaign(Test::Closure, 0x8F0_0003, 1_400);
+    campaign(Test::Closure, 0x8F0_0003, 10_000);
 }
 
 /// The generators themselves: at level 0 each family is exactly on its
@@ -510,7 +550,7 @@ fn degenerate_families_sit_on_a_boundary() {
             let base = family(&mut rng, f);
             let g = realise(&mut rng, base, 0.0, f);
             let truths = oracle.filter_truths(&g);
-            *b += truths.iter().any(|t| *t == Truth::Band) as u32;
+            *b += truths.contains(&Truth::Band) as u32;
         }
     }
     println!("grasps with a band question at level 0, per family: {band:?}");
@@ -519,5 +559,38 @@ fn degenerate_families_sit_on_a_boundary() {
     for f in [0, 4, 6] {
         assert!(band[f] > 0, "{}: no boundary case at level 0", FAMILIES[f]);
     }
-    let _ = Vec3::ZERO;
+}
+
+/// Issue 2 accepts "any finite positions". Found by the `filter` fuzz
+/// target (input kept in fuzz/regressions/filter/lever-overflow-early-exit):
+/// positions whose difference overflows f32 are refused with `NonFinite`
+/// by `filter_report` (and `force_closure`), while the early-exit `filter`
+/// answers `Ok(false)` on the same grasp. Expected: an answer from all of
+/// them (levers can be taken at half scale, as the closure's centroid is).
+#[test]
+fn finite_positions_whose_differences_overflow_are_answered() {
+    let words: [u32; 28] = [
+        0x3f800000, 0x003f8000, 0xff3f0000, 0x00ff7fff, 0x003f8000, 0x00000300, 0x3f008000,
+        0x3f000000, 0xbf808000, 0xbf800000, 0xbf800000, 0x3f800200, 0x3f800000, 0x3f000000,
+        0xff7fffff, 0x80004100, 0x8000003f, 0x800000bf, 0x8000003f, 0x800000bf, 0x0000003f,
+        0x75757575, 0x75757575, 0x75757575, 0x75757575, 0x75757575, 0x75757575, 0x75757575,
+    ];
+    let f = words.map(f32::from_bits);
+    let c = |k: usize| {
+        let b = 7 * k;
+        Contact::new(
+            Vec3::new(f[b], f[b + 1], f[b + 2]),
+            Vec3::new(f[b + 3], f[b + 4], f[b + 5]),
+            f[b + 6],
+        )
+    };
+    let g = Grasp::new([c(0), c(1), c(2), c(3)]);
+    assert!(f.iter().all(|x| x.is_finite()), "every field is finite");
+    assert_eq!(graspspan::filter(&g), Ok(false));
+    let report = filter_report(&g);
+    let closure = force_closure(&g);
+    assert!(
+        report.is_ok() && closure.is_ok(),
+        "finite grasp refused: filter_report {report:?}, force_closure {closure:?}"
+    );
 }

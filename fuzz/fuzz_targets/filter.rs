@@ -19,8 +19,8 @@ fuzz_target!(|data: &[u8]| {
 
     let cg = c_grasp(&g);
     let mut passes = 7u8; // sentinel: a bool written by C must be 0 or 1
-    // SAFETY: valid pointers; the out-pointer is a byte the callee may
-    // overwrite with a bool.
+                          // SAFETY: valid pointers; the out-pointer is a byte the callee may
+                          // overwrite with a bool.
     let status = unsafe { graspspan_filter(&cg, (&mut passes as *mut u8).cast()) };
     assert_eq!(code(status), status_for(verdict.map(|_| ())), "C status");
     match verdict {
@@ -46,7 +46,11 @@ fuzz_target!(|data: &[u8]| {
                     t.certificate()
                         .is_some_and(|c| torque_certificate_ok(&g.contacts, k.position, c))
                 });
-            assert!(certified, "rejection without a valid certificate: {:#x?}", grasp_bits(&g));
+            assert!(
+                certified,
+                "rejection without a valid certificate: {:#x?}",
+                grasp_bits(&g)
+            );
         }
     }
 });

@@ -48,7 +48,11 @@ fuzz_target!(|data: &[u8]| {
     };
     // SAFETY: `count` grasps and `count` bytes (NULL only with count 0).
     let status = unsafe { graspspan_filter_batch(gp, count, pp) };
-    assert_eq!(code(status), status_for(first_error.map_or(Ok(()), Err)), "C status");
+    assert_eq!(
+        code(status),
+        status_for(first_error.map_or(Ok(()), Err)),
+        "C status"
+    );
     for (o, p) in out.iter().zip(&passes) {
         assert_eq!(*o, *p as u8, "C batch answer");
     }

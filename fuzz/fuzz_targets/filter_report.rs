@@ -15,7 +15,12 @@ fuzz_target!(|data: &[u8]| {
     };
     let report = filter_report(&g);
     let overflow = can_overflow(g.contacts.map(|c| c.position));
-    assert_contract("filter_report", &report, contacts_error(&g.contacts), overflow);
+    assert_contract(
+        "filter_report",
+        &report,
+        contacts_error(&g.contacts),
+        overflow,
+    );
 
     let cg = c_grasp(&g);
     let sentinel = graspspan_report {
@@ -35,7 +40,10 @@ fuzz_target!(|data: &[u8]| {
     let zero = |c: Option<Vec3>| bits(c.unwrap_or(Vec3::ZERO));
     assert_eq!(out.forces_span, r.forces.spans());
     assert_eq!(out.passes, r.passes());
-    assert_eq!(bits(rust_vec3(out.force_certificate)), zero(r.forces.certificate()));
+    assert_eq!(
+        bits(rust_vec3(out.force_certificate)),
+        zero(r.forces.certificate())
+    );
     if let Some(v) = r.forces.certificate() {
         assert!(
             force_certificate_ok(&g.contacts, v),
@@ -48,7 +56,10 @@ fuzz_target!(|data: &[u8]| {
     for k in 0..4 {
         let (t, o) = (r.torques[k], g.contacts[k].position);
         assert_eq!(out.torques_span[k], t.spans());
-        assert_eq!(bits(rust_vec3(out.torque_certificates[k])), zero(t.certificate()));
+        assert_eq!(
+            bits(rust_vec3(out.torque_certificates[k])),
+            zero(t.certificate())
+        );
         if let Some(v) = t.certificate() {
             assert!(
                 torque_certificate_ok(&g.contacts, o, v),

@@ -16,7 +16,12 @@ fuzz_target!(|data: &[u8]| {
     };
     let answer = force_closure(&g);
     let overflow = can_overflow(g.contacts.map(|c| c.position));
-    assert_contract("force_closure", &answer, contacts_error(&g.contacts), overflow);
+    assert_contract(
+        "force_closure",
+        &answer,
+        contacts_error(&g.contacts),
+        overflow,
+    );
 
     let cg = c_grasp(&g);
     let sentinel = graspspan_closure {
@@ -46,7 +51,11 @@ fuzz_target!(|data: &[u8]| {
     }
     if let Ok(passes) = filter(&g) {
         if a.is_force_closure() {
-            assert!(passes, "force closure but the filter rejects: {:#x?}", grasp_bits(&g));
+            assert!(
+                passes,
+                "force closure but the filter rejects: {:#x?}",
+                grasp_bits(&g)
+            );
         }
         if !passes {
             assert!(!a.is_force_closure(), "filter rejects but force closure");

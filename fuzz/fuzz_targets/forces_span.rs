@@ -26,7 +26,11 @@ fuzz_target!(|data: &[u8]| {
     assert_contract("forces_span", &span, contacts_error(&contacts), false);
 
     let cc: Vec<_> = contacts.iter().map(c_contact).collect();
-    let ptr = if count == 0 { std::ptr::null() } else { cc.as_ptr() };
+    let ptr = if count == 0 {
+        std::ptr::null()
+    } else {
+        cc.as_ptr()
+    };
     let mut out = 7u8;
     // SAFETY: `count` contacts (NULL only with count 0), one output byte.
     let status = unsafe { graspspan_forces_span(ptr, count, (&mut out as *mut u8).cast()) };

@@ -25,13 +25,16 @@ fuzz_target!(|data: &[u8]| {
     }
     let span = torques_span(&contacts, origin);
     let origin_finite = origin.x.is_finite() && origin.y.is_finite() && origin.z.is_finite();
-    let expected = contacts_error(&contacts)
-        .or((!origin_finite).then_some(Error::NonFiniteOrigin));
+    let expected = contacts_error(&contacts).or((!origin_finite).then_some(Error::NonFiniteOrigin));
     let overflow = can_overflow(contacts.iter().map(|c| c.position).chain([origin]));
     assert_contract("torques_span", &span, expected, overflow);
 
     let cc: Vec<_> = contacts.iter().map(c_contact).collect();
-    let ptr = if count == 0 { std::ptr::null() } else { cc.as_ptr() };
+    let ptr = if count == 0 {
+        std::ptr::null()
+    } else {
+        cc.as_ptr()
+    };
     let mut out = 7u8;
     // SAFETY: `count` contacts (NULL only with count 0), one output byte.
     let status =

@@ -9,8 +9,8 @@ use std::ffi::CStr;
 
 use graspspan::capi::{graspspan_status_str, graspspan_version};
 use graspspan::{
-    verify_force_certificate, verify_torque_certificate, verify_wrench_certificate, Contact,
-    Error, Grasp, WrenchCertificate,
+    verify_force_certificate, verify_torque_certificate, verify_wrench_certificate, Contact, Error,
+    Grasp, WrenchCertificate,
 };
 use graspspan_fuzz::*;
 use libfuzzer_sys::fuzz_target;
@@ -51,7 +51,10 @@ fuzz_target!(|data: &[u8]| {
     if expected.is_some() {
         assert_contract("verify_torque_certificate", &torque, expected, false);
     } else if !origin_finite {
-        assert!(matches!(torque, Ok(false) | Err(Error::NonFiniteOrigin)), "{torque:?}");
+        assert!(
+            matches!(torque, Ok(false) | Err(Error::NonFiniteOrigin)),
+            "{torque:?}"
+        );
     }
     if count == 4 {
         let g = Grasp::new([contacts[0], contacts[1], contacts[2], contacts[3]]);

@@ -123,7 +123,11 @@ pub fn assert_contract<T: std::fmt::Debug>(
     overflow: bool,
 ) {
     match (expected, result) {
-        (Some(e), r) => assert_eq!(r.as_ref().err(), Some(&e), "{what}: bad input not refused as {e:?}: {r:?}"),
+        (Some(e), r) => assert_eq!(
+            r.as_ref().err(),
+            Some(&e),
+            "{what}: bad input not refused as {e:?}: {r:?}"
+        ),
         (None, Ok(_)) => {}
         (None, Err(Error::NonFinite { .. } | Error::NonFiniteOrigin)) if overflow => {}
         (None, Err(e)) => panic!("{what}: valid input refused with {e:?}"),
