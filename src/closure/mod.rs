@@ -206,12 +206,29 @@ pub fn force_closure_gjk(grasp: &Grasp, facets: u32) -> Result<Closure, Error> {
 
 /// [`force_closure_gjk`] with explicit limits and diagnostics. Here
 /// [`GjkExit::Separated`] means GJK separated the pyramids.
+///
+/// When GJK neither separates the pyramids nor ends inside a 7-point simplex
+/// (it converged onto a lower-dimensional face through the origin, hit its
+/// cap, or met a degenerate simplex), the answer is settled by a probe: the
+/// twelve points `±ε·e_j` of a small cross-polytope about the origin are
+/// each tested for membership in the hull by the same engine. All twelve
+/// inside, or within `δ < ε/√6` of the hull, means a ball about the origin
+/// lies inside:
+/// force closure of the pyramids, reported as [`GjkExit::Inside`]. Otherwise
+/// the origin is on or near the boundary, and the answer stays "not".
 pub fn baseline_gjk(grasp: &Grasp, facets: u32, config: &GjkConfig) -> Result<GjkRun, Error> {
+    use gjk::SupportMap;
     let pyramids = baseline::Pyramids::of_grasp(grasp, facets)?;
-    let result = gjk::run(&pyramids, config, |x| {
-        use gjk::SupportMap;
-        gjk::dot6(x, &pyramids.lowest_point(x)) > 0.0
-    });
+    let separates = |x: &gjk::Vec6| gjk::dot6(x, &pyramids.lowest_point(x)) > 0.0;
+    let mut result = gjk::run(&pyramids, config, separates);
+    let mut iterations = result.iterations;
+    if !matches!(result.exit, GjkExit::Inside | GjkExit::Separated) {
+        let (inside, probe_iterations) = ball_about_origin_inside(&pyramids, config);
+        iterations = iterations.saturating_add(probe_iterations);
+        if inside {
+            result.exit = GjkExit::Inside;
+        }
+    }
     let closure = match result.exit {
         GjkExit::Inside => Closure::ForceClosure,
         _ => Closure::NotForceClosure {
@@ -221,8 +238,65 @@ pub fn baseline_gjk(grasp: &Grasp, facets: u32, config: &GjkConfig) -> Result<Gj
     Ok(GjkRun {
         closure,
         exit: result.exit,
-        iterations: result.iterations,
+        iterations,
     })
+}
+
+/// Probe radius `ε` and membership tolerance `δ`, relative to the size of
+/// the wrench set; `δ` is below `ε/√6` (the cross-polytope's inradius) and
+/// above the engine's own zero tolerance (1e-6 of the largest support point,
+/// which can be a few times the starting point's size).
+const PROBE_RADIUS: f32 = 1e-4;
+const PROBE_TOLERANCE: f32 = 3e-5;
+
+/// Are the twelve points `±ε·e_j` all within `δ` of the hull (see
+/// [`baseline_gjk`])? Returns the answer and the support queries spent.
+fn ball_about_origin_inside<S: gjk::SupportMap>(set: &S, config: &GjkConfig) -> (bool, u32) {
+    let start = set.start_point();
+    let size = scalar::sqrt(gjk::dot6(&start, &start));
+    let mut iterations = 0u32;
+    for axis in 0..12usize {
+        let mut shift = [0.0f32; 6];
+        if let Some(c) = shift.get_mut(axis % 6) {
+            *c = if axis < 6 {
+                PROBE_RADIUS
+            } else {
+                -PROBE_RADIUS
+            } * size;
+        }
+        let shifted = Shifted { set, shift };
+        let run = gjk::run(&shifted, config, |_| false);
+        iterations = iterations.saturating_add(run.iterations);
+        let reach = PROBE_TOLERANCE * size;
+        let distance2 = gjk::dot6(&run.direction, &run.direction);
+        if run.exit != GjkExit::Inside && !(distance2 <= reach * reach) {
+            return (false, iterations);
+        }
+    }
+    (true, iterations)
+}
+
+/// A set translated by `−shift` (so the origin of the translated set is
+/// `shift` in the original).
+struct Shifted<'a, S> {
+    set: &'a S,
+    shift: gjk::Vec6,
+}
+
+impl<S: gjk::SupportMap> gjk::SupportMap for Shifted<'_, S> {
+    fn lowest_point(&self, x: &gjk::Vec6) -> gjk::Vec6 {
+        let p = self.set.lowest_point(x);
+        core::array::from_fn(|i| {
+            p.get(i).copied().unwrap_or(0.0) - self.shift.get(i).copied().unwrap_or(0.0)
+        })
+    }
+
+    fn start_point(&self) -> gjk::Vec6 {
+        let p = self.set.start_point();
+        core::array::from_fn(|i| {
+            p.get(i).copied().unwrap_or(0.0) - self.shift.get(i).copied().unwrap_or(0.0)
+        })
+    }
 }
 
 /// Checks a wrench certificate the way a user would: for every contact,
