@@ -594,3 +594,39 @@ fn finite_positions_whose_differences_overflow_are_answered() {
         "finite grasp refused: filter_report {report:?}, force_closure {closure:?}"
     );
 }
+
+/// Found by the `force_closure` fuzz target (input kept in
+/// fuzz/regressions/force_closure/verifier-overflow-huge-position): the
+/// regular tetrahedron grasp with contact 2 moved to x = -f32::MAX. The
+/// answer "not force closure" carries a certificate that passes the exact
+/// check, but the library's own `verify_wrench_certificate` answers
+/// `Ok(false)` (its f32 products overflow on the huge lever).
+#[test]
+fn huge_position_certificate_passes_the_library_verifier() {
+    let p = [
+        Vec3::new(1.0, 1.0, 1.0),
+        Vec3::new(1.0, -1.0, -1.0),
+        Vec3::new(-f32::MAX, 1.0, -1.0),
+        Vec3::new(-1.0, -1.0, 1.0),
+    ];
+    let n = [
+        Vec3::new(-1.0, -1.0, -1.0),
+        Vec3::new(-1.0, 1.0, 1.0),
+        Vec3::new(1.0, -1.0, 1.0),
+        Vec3::new(1.0, 1.0, -1.0),
+    ];
+    let g = Grasp::new([0, 1, 2, 3].map(|i| Contact::new(p[i], n[i], 0.5)));
+    let answer = force_closure(&g).expect("finite grasp");
+    let c = answer.certificate().expect("not force closure");
+    assert!(wrench_certificate_ok(
+        &g.contacts,
+        c.origin,
+        c.force,
+        c.torque
+    ));
+    assert_eq!(
+        graspspan::verify_wrench_certificate(&g, &c),
+        Ok(true),
+        "{c:?}"
+    );
+}
