@@ -107,7 +107,11 @@ fn refused_counts_read_nothing() {
     }
     let g: Box<graspspan_grasp> = Box::new(tetra());
     let mut pass = MaybeUninit::<bool>::uninit();
-    for count in [usize::MAX, isize::MAX as usize, (isize::MAX as usize) / 112 + 1] {
+    for count in [
+        usize::MAX,
+        isize::MAX as usize,
+        (isize::MAX as usize) / 112 + 1,
+    ] {
         // SAFETY: byte sizes above isize::MAX are refused before reading.
         let s = unsafe { graspspan_filter_batch(&*g, count, pass.as_mut_ptr()) };
         assert_eq!(s, GRASPSPAN_STATUS_INVALID_ARGUMENT, "count {count}");
@@ -240,7 +244,10 @@ fn misaligned_pointers_at_the_end_of_an_allocation_are_refused() {
     // SAFETY: misaligned pointers into `buf`, refused before dereferencing.
     unsafe {
         let g = base.add(1).cast::<graspspan_grasp>();
-        assert_eq!(graspspan_filter(g, &mut pass), GRASPSPAN_STATUS_INVALID_ARGUMENT);
+        assert_eq!(
+            graspspan_filter(g, &mut pass),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
         assert_eq!(
             graspspan_filter_report(g, report.as_mut_ptr()),
             GRASPSPAN_STATUS_INVALID_ARGUMENT
@@ -253,8 +260,15 @@ fn misaligned_pointers_at_the_end_of_an_allocation_are_refused() {
         // A misaligned output inside a real allocation.
         let mut out = [0u32; 40];
         let ok = tetra();
-        let r = out.as_mut_ptr().cast::<u8>().add(2).cast::<graspspan_report>();
-        assert_eq!(graspspan_filter_report(&ok, r), GRASPSPAN_STATUS_INVALID_ARGUMENT);
+        let r = out
+            .as_mut_ptr()
+            .cast::<u8>()
+            .add(2)
+            .cast::<graspspan_report>();
+        assert_eq!(
+            graspspan_filter_report(&ok, r),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
         assert!(out.iter().all(|&w| w == 0));
     }
     assert!(pass);

@@ -630,3 +630,64 @@ fn huge_position_certificate_passes_the_library_verifier() {
         "{c:?}"
     );
 }
+
+fn grasp_of_bits(words: [u32; 28]) -> Grasp {
+    let f = words.map(f32::from_bits);
+    Grasp::new([0, 1, 2, 3].map(|k| {
+        let b = 7 * k;
+        Contact::new(
+            Vec3::new(f[b], f[b + 1], f[b + 2]),
+            Vec3::new(f[b + 3], f[b + 4], f[b + 5]),
+            f[b + 6],
+        )
+    }))
+}
+
+/// Found by the `force_closure` fuzz target (input kept in
+/// fuzz/regressions/force_closure/invalid-wrench-certificate-subnormal):
+/// positions and normals around 1e-38 (subnormal and tiny normal values).
+/// `force_closure` answers "not force closure" with a certificate that fails
+/// the exact check.
+#[test]
+fn subnormal_grasp_gets_a_valid_wrench_certificate() {
+    let g = grasp_of_bits([
+        0x00bf0000, 0x013f8000, 0x00bf8000, 0x003f8000, 0x00bf8000, 0x003f8000, 0x00003100,
+        0x0000bf80, 0x0000bf20, 0x00003f80, 0x00003f80, 0x00003f00, 0x003f8080, 0x3f808000,
+        0x80000000, 0x00000000, 0x80000000, 0x3f000000, 0x3f800000, 0xbf800000, 0x3f800000,
+        0x003f0000, 0x00bf8000, 0x00bf8000, 0x24bf8000, 0x80000000, 0x8000003f, 0x000000bf,
+    ]);
+    let answer = force_closure(&g).expect("valid grasp");
+    if let Some(w) = answer.certificate() {
+        assert!(
+            wrench_certificate_ok(&g.contacts, w.origin, w.force, w.torque),
+            "invalid certificate {w:?}; oracle {:?}",
+            Oracle::default().closure_truth(&g)
+        );
+    }
+}
+
+/// Found by the `force_closure_gjk` fuzz target (input kept in
+/// fuzz/regressions/force_closure_gjk/baseline-closure-exact-rejects, after
+/// its 5 control bytes): wildly mixed scales (positions 1e-34..2e36,
+/// mu ~2.7e21). The 32-facet baseline says force closure (inscribed
+/// pyramids: that implies force closure) while `force_closure` rejects.
+#[test]
+fn baseline_closure_is_never_rejected_by_the_exact_test() {
+    let g = grasp_of_bits([
+        0x3f170a9b, 0xc589c205, 0x3591903e, 0xa45fcc3f, 0x934753bf, 0x089110be, 0x6313a0bf,
+        0xa44fc03e, 0x89bbccbd, 0x75b4c7be, 0x3264b93f, 0xf09f383e, 0xd8140abe, 0x6313a0bf,
+        0x25ebce3e, 0x26d226bf, 0xc9c3123f, 0xc81ff2be, 0x0f41e23e, 0x07bbe1bf, 0x6313a03f,
+        0x7bbd753e, 0x2d2881bf, 0x87fd11be, 0xbc1bf13d, 0xb797aa3f, 0x82a5d43e, 0x6313a03e,
+    ]);
+    let baseline = graspspan::force_closure_gjk(&g, 32).expect("valid grasp");
+    let exact = force_closure(&g).expect("valid grasp");
+    let certificate_ok = exact
+        .certificate()
+        .map(|w| wrench_certificate_ok(&g.contacts, w.origin, w.force, w.torque));
+    assert!(
+        !baseline.is_force_closure() || exact.is_force_closure(),
+        "baseline: force closure; exact: {exact:?} (certificate passes the exact check: \
+         {certificate_ok:?}); oracle {:?}",
+        Oracle::default().closure_truth(&g)
+    );
+}

@@ -118,12 +118,20 @@ fn all_24_orderings_give_identical_verdicts() {
             }
         }
     }
-    println!("{checked} ordered grasps checked, {} failures", failures.len());
+    println!(
+        "{checked} ordered grasps checked, {} failures",
+        failures.len()
+    );
     assert!(
         failures.is_empty(),
         "{} failures; first:\n{}",
         failures.len(),
-        failures.iter().take(10).cloned().collect::<Vec<_>>().join("\n")
+        failures
+            .iter()
+            .take(10)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n")
     );
 }
 
@@ -205,7 +213,13 @@ fn random_rigid_motions_keep_every_robust_answer() {
                 }
             };
             let labels = item.filter_labels();
-            let answers = [v.force, v.torques[0], v.torques[1], v.torques[2], v.torques[3]];
+            let answers = [
+                v.force,
+                v.torques[0],
+                v.torques[1],
+                v.torques[2],
+                v.torques[3],
+            ];
             let before = [
                 base.force,
                 base.torques[0],
@@ -216,7 +230,10 @@ fn random_rigid_motions_keep_every_robust_answer() {
             let pairs = labels
                 .iter()
                 .zip(answers.iter().zip(&before))
-                .chain(std::iter::once((&item.closure, (&v.closure, &base.closure))));
+                .chain(std::iter::once((
+                    &item.closure,
+                    (&v.closure, &base.closure),
+                )));
             for (k, (&label, (&now, &was))) in pairs.enumerate() {
                 if !agrees(label, now) {
                     failures.push(format!(
@@ -238,6 +255,11 @@ fn random_rigid_motions_keep_every_robust_answer() {
         failures.is_empty(),
         "{} failures; first:\n{}",
         failures.len(),
-        failures.iter().take(10).cloned().collect::<Vec<_>>().join("\n")
+        failures
+            .iter()
+            .take(10)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n")
     );
 }
