@@ -117,8 +117,12 @@ pub(crate) fn levers_about(
     }
     let mut n = 0;
     for (i, ((slot, p), cone)) in out.iter_mut().zip(positions).zip(cones).enumerate() {
-        let r = *p - origin;
-        // A difference of finite f32 values can overflow to infinity.
+        // A difference of finite f32 values can overflow; halving both first
+        // is exact and keeps the direction, which is all a lever carries.
+        let r = match *p - origin {
+            r if r.is_finite() => r,
+            _ => *p * 0.5 - origin * 0.5,
+        };
         if !r.is_finite() {
             return Err(Error::NonFinite { contact: i });
         }

@@ -180,6 +180,13 @@ fn filter_rejection(grasp: &Grasp) -> Result<Option<WrenchCertificate>, Error> {
 /// exit answers [`Closure::ForceClosure`].
 pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun, Error> {
     let disks = wrench::WrenchDisks::of_grasp(grasp)?;
+    if !disks.workable_scale {
+        return Ok(GjkRun {
+            closure: Closure::ForceClosure,
+            exit: GjkExit::Degenerate,
+            iterations: 0,
+        });
+    }
     let result = gjk::run(&disks, config, |x| {
         wrench::kernel_admits(grasp, &disks.certificate_of(x))
     });
@@ -219,6 +226,17 @@ pub fn force_closure_gjk(grasp: &Grasp, facets: u32) -> Result<Closure, Error> {
 pub fn baseline_gjk(grasp: &Grasp, facets: u32, config: &GjkConfig) -> Result<GjkRun, Error> {
     use gjk::SupportMap;
     let pyramids = baseline::Pyramids::of_grasp(grasp, facets)?;
+    if !pyramids.disks.workable_scale {
+        // No f32 answer is trusted at such scales; "not" is the baseline's
+        // uncommitted side (its "yes" must imply force closure).
+        return Ok(GjkRun {
+            closure: Closure::NotForceClosure {
+                certificate: WrenchCertificate::new(Vec3::ZERO, Vec3::ZERO, Vec3::ZERO),
+            },
+            exit: GjkExit::Degenerate,
+            iterations: 0,
+        });
+    }
     let separates = |x: &gjk::Vec6| gjk::dot6(x, &pyramids.lowest_point(x)) > 0.0;
     let mut result = gjk::run(&pyramids, config, separates);
     let mut iterations = result.iterations;

@@ -91,7 +91,15 @@ pub struct WrenchDisks {
     pub origin: Vec3,
     /// The exact power of two `σ` the levers were scaled by.
     pub lever_scale: f32,
+    /// False when the largest lever is outside `[2^-40, 2^40]` (subnormal or
+    /// astronomically spread positions): there the f32 products of the
+    /// certificate check can under- or overflow, so no GJK separation is
+    /// trusted and the caller answers conservatively.
+    pub workable_scale: bool,
 }
+
+/// Range of the largest lever in which GJK's certificates are trusted.
+const WORKABLE_LEVERS: (f32, f32) = (9.094_947e-13, 1.099_511_6e12); // 2^-40, 2^40
 
 impl WrenchDisks {
     /// Validates the grasp and builds its disks.
@@ -127,6 +135,7 @@ impl WrenchDisks {
             disks,
             origin,
             lever_scale,
+            workable_scale: largest >= WORKABLE_LEVERS.0 && largest <= WORKABLE_LEVERS.1,
         })
     }
 
