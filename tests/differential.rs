@@ -419,7 +419,8 @@ fn ask(
             // exactness gap of the complete test (counted and printed as
             // `missed`, see VERIFICATION.md), not a soundness failure.
             let judged = tally.judge(truth, answer.is_force_closure(), ok);
-            if !judged && !(answer.is_force_closure() && ok) {
+            let conservative_miss = answer.is_force_closure() && ok;
+            if !(judged || conservative_miss) {
                 fail(format!(
                     "closure: oracle {truth:?}, kernel {answer:?}, certificate ok {ok}"
                 ));
