@@ -207,34 +207,7 @@ fn family<R: Rng>(rng: &mut R, f: usize) -> [C64; 4] {
     }
 }
 
-/// A random rotation (unit quaternion) as a matrix.
-fn rotation<R: Rng>(rng: &mut R) -> [[f64; 3]; 3] {
-    let q: [f64; 4] = loop {
-        let q = [0, 1, 2, 3].map(|_| rng.gen_range(-1.0f64..1.0));
-        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if n > 0.1 && n <= 1.0 {
-            break q.map(|x| x / n);
-        }
-    };
-    let [w, x, y, z] = q;
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
+use common::motion::random_rotation as rotation;
 
 fn apply(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     [dot3(m[0], v), dot3(m[1], v), dot3(m[2], v)]

@@ -136,32 +136,7 @@ fn all_24_orderings_give_identical_verdicts() {
 }
 
 /// A random rotation (unit quaternion) as a matrix.
-fn rotation<R: Rng>(rng: &mut R) -> [[f64; 3]; 3] {
-    let [w, x, y, z] = loop {
-        let q = [0, 1, 2, 3].map(|_| rng.gen_range(-1.0f64..1.0));
-        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if n > 0.1 && n <= 1.0 {
-            break q.map(|x| x / n);
-        }
-    };
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
+use common::motion::random_rotation as rotation;
 
 /// `g` rotated by `m` and translated by `t` (in f64, rounded to f32).
 fn moved(g: &Grasp, m: &[[f64; 3]; 3], t: [f64; 3]) -> Grasp {
