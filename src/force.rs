@@ -39,10 +39,11 @@ use crate::math::{scalar, Vec3};
 /// // Four normals along the directions of a regular tetrahedron span:
 /// let t = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
 ///          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
-/// assert!(forces_span(&[c(t[0]), c(t[1]), c(t[2]), c(t[3])]).unwrap().spans());
+/// assert!(forces_span(&[c(t[0]), c(t[1]), c(t[2]), c(t[3])])?.spans());
 /// // Three normals in one half-space do not; the certificate separates them:
-/// let r = forces_span(&[c(t[0]), c(t[1]), c(t[2])]).unwrap();
+/// let r = forces_span(&[c(t[0]), c(t[1]), c(t[2])])?;
 /// assert!(!r.spans());
+/// # Ok::<(), graspspan::Error>(())
 /// ```
 pub fn forces_span(contacts: &[Contact]) -> Result<Span, Error> {
     let (cones, n) = cones_of(contacts)?;

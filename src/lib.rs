@@ -25,10 +25,12 @@
 //!          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
 //! // Fingers pressing along the same direction: forces cannot span.
 //! let grasp = Grasp::new(p.map(|p| Contact::new(p, Vec3::new(0.0, 0.0, 1.0), 0.5)));
-//! let report = filter_report(&grasp).unwrap();
+//! let report = filter_report(&grasp)?;
 //! assert!(!report.passes());
-//! let v = report.forces.certificate().unwrap();
-//! assert!(graspspan::verify_force_certificate(&grasp.contacts, v).unwrap());
+//! let proved = report.forces.certificate()
+//!     .map(|v| graspspan::verify_force_certificate(&grasp.contacts, v));
+//! assert_eq!(proved, Some(Ok(true)));
+//! # Ok::<(), graspspan::Error>(())
 //! ```
 #![cfg_attr(not(test), no_std)]
 #![deny(missing_docs)]

@@ -20,8 +20,9 @@ use crate::filter::filter_batch;
 ///          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
 /// let grasps = vec![Grasp::new(p.map(|p| Contact::new(p, -p, 0.5))); 1000];
 /// let mut passes = vec![false; grasps.len()];
-/// filter_batch_parallel(&grasps, &mut passes, 2).unwrap();
+/// filter_batch_parallel(&grasps, &mut passes, 2)?;
 /// assert!(passes.iter().all(|&p| p));
+/// # Ok::<(), graspspan::Error>(())
 /// ```
 pub fn filter_batch_parallel(
     grasps: &[Grasp],

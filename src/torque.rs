@@ -129,8 +129,9 @@ impl TorqueSet {
 /// let c = |x: f32, n: Vec3| Contact::new(Vec3::new(x, 0.0, 0.0), n, 0.5);
 /// let contacts = [c(1.0, Vec3::new(0.0, 1.0, 0.0)), c(2.0, Vec3::new(0.0, 0.0, 1.0)),
 ///                 c(-1.0, Vec3::new(0.0, -1.0, 1.0))];
-/// let r = torques_span(&contacts, Vec3::ZERO).unwrap();
+/// let r = torques_span(&contacts, Vec3::ZERO)?;
 /// assert!(!r.spans());
+/// # Ok::<(), graspspan::Error>(())
 /// ```
 pub fn torques_span(contacts: &[Contact], origin: Vec3) -> Result<Span, Error> {
     let mut levers = [placeholder_lever(); 4];

@@ -44,12 +44,13 @@
 //! let p = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
 //!          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
 //! let grasp = Grasp::new(p.map(|p| Contact::new(p, -p, 0.5)));
-//! assert!(force_closure(&grasp).unwrap().is_force_closure());
+//! assert!(force_closure(&grasp)?.is_force_closure());
 //! // Frictionless fingers cannot resist every wrench; the answer proves it.
 //! let slippery = Grasp::new(p.map(|p| Contact::new(p, -p, 0.0)));
-//! let answer = force_closure(&slippery).unwrap();
-//! let certificate = answer.certificate().unwrap();
-//! assert_eq!(verify_wrench_certificate(&slippery, &certificate), Ok(true));
+//! let answer = force_closure(&slippery)?;
+//! let proved = answer.certificate().map(|c| verify_wrench_certificate(&slippery, &c));
+//! assert_eq!(proved, Some(Ok(true)));
+//! # Ok::<(), graspspan::Error>(())
 //! ```
 
 pub mod baseline;
@@ -150,10 +151,11 @@ pub struct GjkRun {
 /// let p = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
 ///          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
 /// let grasp = Grasp::new(p.map(|p| Contact::new(p, -p, 0.5)));
-/// assert!(force_closure(&grasp).unwrap().is_force_closure());
+/// assert!(force_closure(&grasp)?.is_force_closure());
 /// // All four fingers pushing the same way: the filter's force test rejects.
 /// let pushed = Grasp::new(p.map(|p| Contact::new(p, Vec3::new(0.0, 0.0, 1.0), 0.5)));
-/// assert!(!force_closure(&pushed).unwrap().is_force_closure());
+/// assert!(!force_closure(&pushed)?.is_force_closure());
+/// # Ok::<(), graspspan::Error>(())
 /// ```
 pub fn force_closure(grasp: &Grasp) -> Result<Closure, Error> {
     if let Some(certificate) = filter_rejection(grasp)? {
