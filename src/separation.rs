@@ -249,11 +249,12 @@ mod tests {
     fn octant_is_its_own_dual() {
         let g = [v(1., 0., 0.), v(0., 1., 0.), v(0., 0., 1.), v(1., 1., 1.)];
         let mut buffers = [Polygon::EMPTY; 2];
-        let Dual::Polygon(p) = dual_of(&g, &mut buffers) else {
-            panic!("the positive octant is separated")
+        // The positive octant is separated, by a direction inside it.
+        let separated_inside = match dual_of(&g, &mut buffers) {
+            Dual::Polygon(p) => g.iter().all(|g| g.dot(p.centre()) > 0.0),
+            Dual::Empty | Dual::Degenerate => false,
         };
-        let c = p.centre();
-        assert!(g.iter().all(|g| g.dot(c) > 0.0));
+        assert!(separated_inside);
     }
 
     #[test]

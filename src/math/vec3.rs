@@ -159,8 +159,11 @@ mod tests {
     #[test]
     fn normalizes_tiny_and_huge() {
         for &s in &[1e-40f32, 1e-20, 1.0, 1e20, 3e38] {
-            let n = Vec3::new(0.75 * s, 0.0, s).normalized().unwrap();
-            assert!((n.norm() - 1.0).abs() < 1e-6, "{s}: {n:?}");
+            let n = Vec3::new(0.75 * s, 0.0, s).normalized();
+            assert!(
+                n.is_some_and(|n| (n.norm() - 1.0).abs() < 1e-6),
+                "{s}: {n:?}"
+            );
         }
         assert!(Vec3::ZERO.normalized().is_none());
         assert!(Vec3::new(f32::NAN, 0.0, 1.0).normalized().is_none());
