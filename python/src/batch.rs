@@ -1,0 +1,116 @@
+//! Batches on several threads: the batch is split into one contiguous chunk
+//! per thread (`std::thread::scope`), each grasp's answer depends on that
+//! grasp alone, so results are identical for every thread count. Errors name
+//! the first bad grasp in batch order, whatever the split.
+
+use graspspan::{filter, filter_batch, Error, Grasp};
+
+use crate::input::Grasps;
+
+/// Grasps converted and filtered per call of [`filter_batch`] on a thread:
+/// 512 grasps (56 KiB) stay in the L2 cache between conversion and filter.
+const BLOCK: usize = 512;
+
+/// A kernel error with the flat index of the grasp it refused.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Located {
+    /// Flat (C-order) index of the grasp in the batch.
+    pub grasp: usize,
+    /// The kernel's error (it names the contact).
+    pub error: Error,
+}
+
+/// The number of threads to use for `requested` (`0`: every core the
+/// process may use), never more than the number of grasps, at least 1.
+pub fn thread_count(requested: usize, grasps: usize) -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let wanted = if requested == 0 { cores } else { requested };
+    wanted.min(grasps).max(1)
+}
+
+/// Runs `work(first, chunk)` on contiguous chunks of `out` (`first` is the
+/// flat index of the chunk's first grasp) on `threads` threads, the first
+/// chunk on the calling thread; returns the error of the earliest chunk that
+/// failed (each chunk stops at its own first error).
+fn run_chunks<R, W>(out: &mut [R], threads: usize, work: W) -> Result<(), Located>
+where
+    R: Send,
+    W: Fn(usize, &mut [R]) -> Result<(), Located> + Sync,
+{
+    let chunk = out.len().div_ceil(threads.max(1)).max(1);
+    if threads <= 1 || out.len() <= chunk {
+        return work(0, out);
+    }
+    let work = &work;
+    std::thread::scope(|scope| {
+        let mut chunks = out.chunks_mut(chunk).enumerate();
+        let first = chunks.next();
+        let workers: Vec<_> = chunks
+            .map(|(c, part)| scope.spawn(move || work(c * chunk, part)))
+            .collect();
+        let mut result = first.map_or(Ok(()), |(_, part)| work(0, part));
+        for worker in workers {
+            let answer = match worker.join() {
+                Ok(answer) => answer,
+                // No path of the kernel or of the conversion panics; should
+                // one ever, the panic goes on to Python as an exception.
+                Err(payload) => std::panic::resume_unwind(payload),
+            };
+            result = result.and(answer);
+        }
+        result
+    })
+}
+
+/// The filter (Section III) of every grasp into `passes`, by
+/// [`filter_batch`] on blocks of [`BLOCK`] grasps converted on the thread
+/// that filters them.
+pub fn filter_all(grasps: &Grasps<'_>, passes: &mut [bool], threads: usize) -> Result<(), Located> {
+    run_chunks(passes, threads, |first, chunk| {
+        let mut block: Vec<Grasp> = Vec::with_capacity(BLOCK);
+        for (b, out) in chunk.chunks_mut(BLOCK).enumerate() {
+            let start = first + b * BLOCK;
+            block.clear();
+            block.extend((start..start + out.len()).map(|i| grasps.grasp(i)));
+            if let Err(error) = filter_batch(&block, out) {
+                return Err(locate(&block, start, error));
+            }
+        }
+        Ok(())
+    })
+}
+
+/// The first grasp of `block` the filter refuses, with its own error
+/// (`filter_batch` reports the first error of the block without its index).
+#[cold]
+fn locate(block: &[Grasp], start: usize, batch_error: Error) -> Located {
+    for (j, g) in block.iter().enumerate() {
+        if let Err(error) = filter(g) {
+            return Located {
+                grasp: start + j,
+                error,
+            };
+        }
+    }
+    // Unreachable: filter_batch refused a grasp of this block and filter is
+    // deterministic; the block's first grasp is named rather than none.
+    Located {
+        grasp: start,
+        error: batch_error,
+    }
+}
+
+/// `answer` of every grasp into `out` (one slot per grasp).
+pub fn map_all<R, F>(grasps: &Grasps<'_>, out: &mut [R], threads: usize, answer: F) -> Result<(), Located>
+where
+    R: Send,
+    F: Fn(&Grasp) -> Result<R, Error> + Sync,
+{
+    run_chunks(out, threads, |first, chunk| {
+        for (j, slot) in chunk.iter_mut().enumerate() {
+            let i = first + j;
+            *slot = answer(&grasps.grasp(i)).map_err(|error| Located { grasp: i, error })?;
+        }
+        Ok(())
+    })
+}

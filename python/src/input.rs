@@ -1,0 +1,184 @@
+//! Arrays to grasps (Section II's contacts: position, inward normal, Coulomb
+//! `mu`), read in one pass without per-grasp Python work.
+//!
+//! Positions and normals are `(..., 4, 3)` arrays, `mu` is `(..., 4)` or a
+//! scalar; their leading dimensions broadcast to one batch shape by NumPy's
+//! rules. Each array becomes a [`Source`] that yields one grasp's values by
+//! flat index: a borrowed contiguous slice (the common case, no copy), one
+//! grasp's values shared by the whole batch (a scalar `mu`, a single normal
+//! set), or, for any other broadcast or strided layout, one owned `f32` copy
+//! made in logical order. Values are taken to `f32` (round to nearest), the
+//! kernel's precision.
+
+use graspspan::{Contact, Grasp, Vec3};
+use numpy::ndarray::{ArrayViewD, IxDyn};
+
+/// A floating-point element type the bindings read directly.
+pub trait Float: Copy + Send + Sync {
+    /// The value rounded to the nearest `f32`.
+    fn to_f32(self) -> f32;
+    /// A contiguous slice of this type as a source.
+    fn slice_source<const K: usize>(values: &[Self]) -> Source<'_, K>;
+}
+
+impl Float for f32 {
+    #[inline]
+    fn to_f32(self) -> f32 {
+        self
+    }
+    fn slice_source<const K: usize>(values: &[f32]) -> Source<'_, K> {
+        Source::F32(values)
+    }
+}
+
+impl Float for f64 {
+    #[inline]
+    fn to_f32(self) -> f32 {
+        self as f32
+    }
+    fn slice_source<const K: usize>(values: &[f64]) -> Source<'_, K> {
+        Source::F64(values)
+    }
+}
+
+/// One input array broadcast to the batch: `K` values per grasp, in C order
+/// (`K = 12` for positions and normals, `K = 4` for `mu`).
+///
+/// Invariant: the slice variants hold exactly `K` values per grasp of the
+/// batch ([`Source::new`] builds them from the broadcast view itself).
+pub enum Source<'a, const K: usize> {
+    /// Contiguous `f32` data, borrowed.
+    F32(&'a [f32]),
+    /// Contiguous `f64` data, borrowed; rounded to `f32` when read.
+    F64(&'a [f64]),
+    /// A copy made for a layout that is neither contiguous nor shared.
+    Owned(Vec<f32>),
+    /// The same values for every grasp.
+    Shared([f32; K]),
+}
+
+impl<'a, const K: usize> Source<'a, K> {
+    /// The source of `view` broadcast to `batch` followed by the per-grasp
+    /// shape `grasp` (`K` values); `None` when it does not broadcast.
+    pub fn new<T: Float>(
+        view: &ArrayViewD<'a, T>,
+        batch: &[usize],
+        grasp: &[usize],
+    ) -> Option<Source<'a, K>> {
+        let shape: Vec<usize> = batch.iter().chain(grasp).copied().collect();
+        let b = view.broadcast(IxDyn(&shape))?;
+        let shared = b
+            .shape()
+            .iter()
+            .zip(b.strides())
+            .take(batch.len())
+            .all(|(&len, &stride)| len <= 1 || stride == 0);
+        if shared {
+            let mut values = [0.0f32; K];
+            for (v, x) in values.iter_mut().zip(b.iter()) {
+                *v = x.to_f32();
+            }
+            return Some(Source::Shared(values));
+        }
+        // `b` borrows `view`'s data for 'a; a standard-layout broadcast of a
+        // view that did not need broadcasting is that data itself.
+        if view.shape() == shape.as_slice() {
+            if let Some(values) = view.to_slice() {
+                return Some(T::slice_source(values));
+            }
+        }
+        Some(Source::Owned(b.iter().map(|x| x.to_f32()).collect()))
+    }
+
+    /// The `K` values of grasp `i`. `i` is below the batch size by the
+    /// callers' loops; were it not, the values would be NaN, which the kernel
+    /// refuses with an error rather than answering.
+    #[inline]
+    pub fn get(&self, i: usize) -> [f32; K] {
+        let range = i.saturating_mul(K)..i.saturating_mul(K).saturating_add(K);
+        let mut out = [f32::NAN; K];
+        match self {
+            Source::Shared(values) => out = *values,
+            Source::F32(values) => {
+                if let Some(v) = values.get(range) {
+                    out.copy_from_slice(v);
+                }
+            }
+            Source::F64(values) => {
+                if let Some(v) = values.get(range) {
+                    for (o, x) in out.iter_mut().zip(v) {
+                        *o = *x as f32;
+                    }
+                }
+            }
+            Source::Owned(values) => {
+                if let Some(v) = values.get(range) {
+                    out.copy_from_slice(v);
+                }
+            }
+        }
+        out
+    }
+}
+
+/// A batch of grasps read from three broadcast arrays.
+pub struct Grasps<'a> {
+    /// Positions, 12 values per grasp.
+    pub positions: Source<'a, 12>,
+    /// Inward normals, 12 values per grasp.
+    pub normals: Source<'a, 12>,
+    /// Friction coefficients, 4 values per grasp.
+    pub mu: Source<'a, 4>,
+    /// Number of grasps (the product of the batch shape).
+    pub len: usize,
+}
+
+impl Grasps<'_> {
+    /// Grasp `i` of the batch (flat C-order index).
+    #[inline]
+    pub fn grasp(&self, i: usize) -> Grasp {
+        let p = self.positions.get(i);
+        let n = self.normals.get(i);
+        let mu = self.mu.get(i);
+        let contact = |c: usize| {
+            let at = |a: &[f32; 12], k: usize| a.get(3 * c + k).copied().unwrap_or(f32::NAN);
+            Contact::new(
+                Vec3::new(at(&p, 0), at(&p, 1), at(&p, 2)),
+                Vec3::new(at(&n, 0), at(&n, 1), at(&n, 2)),
+                mu.get(c).copied().unwrap_or(f32::NAN),
+            )
+        };
+        Grasp::new([contact(0), contact(1), contact(2), contact(3)])
+    }
+}
+
+/// NumPy's broadcasting of leading shapes (aligned on the right; each
+/// dimension equal or 1); `None` when they do not broadcast.
+pub fn broadcast_shapes(shapes: &[&[usize]]) -> Option<Vec<usize>> {
+    let ndim = shapes.iter().map(|s| s.len()).max().unwrap_or(0);
+    let mut out = vec![1usize; ndim];
+    for shape in shapes {
+        let offset = ndim - shape.len();
+        for (o, &d) in out.iter_mut().skip(offset).zip(shape.iter()) {
+            if *o == 1 {
+                *o = d;
+            } else if d != 1 && d != *o {
+                return None;
+            }
+        }
+    }
+    Some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::broadcast_shapes;
+
+    #[test]
+    fn broadcasting_follows_numpy() {
+        assert_eq!(broadcast_shapes(&[&[5, 1], &[3], &[]]), Some(vec![5, 3]));
+        assert_eq!(broadcast_shapes(&[&[2], &[3]]), None);
+        assert_eq!(broadcast_shapes(&[&[0], &[1]]), Some(vec![0]));
+        assert_eq!(broadcast_shapes(&[]), Some(vec![]));
+    }
+}
