@@ -5,8 +5,21 @@
  * Conventions: all vectors in one frame; positions in any length unit;
  * normals point into the object (inward), any non-zero length; mu >= 0 is the
  * Coulomb coefficient (cone half-angle atan(mu)). Every function returns a
- * graspspan_status; outputs are written only on GRASPSPAN_STATUS_OK (except
- * graspspan_filter_batch). No function allocates, blocks or keeps a pointer.
+ * graspspan_status; outputs are written only on GRASPSPAN_STATUS_OK, except
+ * in the batch functions, which answer every grasp and report the first
+ * invalid one. No function keeps a pointer; none allocates or blocks except
+ * the *_parallel batches (which start threads and wait for them).
+ *
+ * Thread safety: every function is re-entrant. The library has no global or
+ * thread-local state, so any function may be called from any number of
+ * threads at once, as long as no thread writes the memory another call is
+ * reading or writing (outputs of concurrent calls must not overlap).
+ *
+ * The *_parallel functions exist when the library was built with threads
+ * (Cargo feature std; the installed libgraspspan is) and are declared when
+ * GRASPSPAN_PARALLEL is defined (the CMake target and pkg-config file
+ * define it). libgraspspan_nostd, the library without Rust's std, has
+ * everything else.
  */
 
 #ifndef GRASPSPAN_H
@@ -184,6 +197,80 @@ typedef struct graspspan_closure {
   struct graspspan_vec3 certificate_origin;
 } graspspan_closure;
 
+/**
+ * One coordinate array of a strided batch: component `c` (0 = x, 1 = y,
+ * 2 = z) of contact `k` of grasp `i` is the `float` at byte address
+ * `base + i·grasp_stride + k·contact_stride + c·component_stride`. Strides
+ * are in bytes, multiples of `sizeof(float)`; 0 repeats one value (the same
+ * normal for every grasp, say). An array of `graspspan_contact` is
+ * `{&contacts[0].position.x, sizeof(graspspan_grasp),
+ * sizeof(graspspan_contact), sizeof(float)}`; an `N × 4 × 3` C array of
+ * floats is `{base, 48, 12, 4}`.
+ */
+typedef struct graspspan_strided_vec3 {
+  /**
+   * Address of component x of contact 0 of grasp 0; aligned for `float`.
+   */
+  const float *base;
+  /**
+   * Bytes from grasp `i` to grasp `i + 1`.
+   */
+  size_t grasp_stride;
+  /**
+   * Bytes from contact `k` to contact `k + 1` of one grasp.
+   */
+  size_t contact_stride;
+  /**
+   * Bytes from component x to y and from y to z.
+   */
+  size_t component_stride;
+} graspspan_strided_vec3;
+
+/**
+ * One scalar per contact in a strided batch (the friction coefficients):
+ * the value of contact `k` of grasp `i` is the `float` at byte address
+ * `base + i·grasp_stride + k·contact_stride` (strides as in
+ * `graspspan_strided_vec3`; both 0 gives every contact the same mu).
+ */
+typedef struct graspspan_strided_float {
+  /**
+   * Address of the value of contact 0 of grasp 0; aligned for `float`.
+   */
+  const float *base;
+  /**
+   * Bytes from grasp `i` to grasp `i + 1`.
+   */
+  size_t grasp_stride;
+  /**
+   * Bytes from contact `k` to contact `k + 1` of one grasp.
+   */
+  size_t contact_stride;
+} graspspan_strided_float;
+
+/**
+ * A batch of grasps in the caller's own arrays (struct-of-arrays, Eigen
+ * matrices, `N × 4 × 3` buffers, vertex buffers with a byte stride), read
+ * in place without a copy. Each array is checked before anything is read:
+ * a NULL `base` (with `count > 0`) gives `GRASPSPAN_STATUS_NULL_POINTER`; a
+ * misaligned `base`, a stride that is not a multiple of `sizeof(float)`, or
+ * a last address beyond the address space gives
+ * `GRASPSPAN_STATUS_INVALID_ARGUMENT`.
+ */
+typedef struct graspspan_strided_grasps {
+  /**
+   * Contact positions.
+   */
+  struct graspspan_strided_vec3 positions;
+  /**
+   * Inward contact normals (any non-zero length).
+   */
+  struct graspspan_strided_vec3 normals;
+  /**
+   * Coulomb friction coefficients, `>= 0`.
+   */
+  struct graspspan_strided_float mu;
+} graspspan_strided_grasps;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -288,6 +375,162 @@ graspspan_status graspspan_force_closure(const struct graspspan_grasp *grasp,
 graspspan_status graspspan_force_closure_gjk(const struct graspspan_grasp *grasp,
                                              uint32_t facets,
                                              struct graspspan_closure *result);
+
+/**
+ * Checks a certificate of the force test (Section IV) the way a user
+ * would: `*holds` is true when `certificate` separates the friction cones
+ * of the `count` (1 to 4) contacts, `certificate·f >= 0` for every force
+ * `f` of every cone up to the relative slack of 1e-5 (see
+ * `graspspan_report`). A zero or non-finite `certificate` is no certificate:
+ * `*holds = false`. Contacts are checked as everywhere else (bad contact →
+ * its status; `count` outside 1..4 → `GRASPSPAN_STATUS_INVALID_ARGUMENT`).
+ * `*holds` is written only on `GRASPSPAN_STATUS_OK`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for `count` contacts (read) / one `bool`
+ * (write).
+ */
+graspspan_status graspspan_verify_force_certificate(const struct graspspan_contact *contacts,
+                                                    size_t count,
+                                                    struct graspspan_vec3 certificate,
+                                                    bool *holds);
+
+/**
+ * Checks a certificate of the torque test about `origin` (Section V):
+ * `*holds` is true when `certificate` separates the torque sets of the
+ * `count` (1 to 4) contacts about `origin`,
+ * `certificate·((p_i − origin) × f) >= 0` up to the relative slack of 1e-5.
+ * A zero or non-finite `certificate` gives `*holds = false`; a non-finite
+ * `origin` gives `GRASPSPAN_STATUS_NON_FINITE`. Otherwise as
+ * `graspspan_verify_force_certificate`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for `count` contacts (read) / one `bool`
+ * (write).
+ */
+graspspan_status graspspan_verify_torque_certificate(const struct graspspan_contact *contacts,
+                                                     size_t count,
+                                                     struct graspspan_vec3 origin,
+                                                     struct graspspan_vec3 certificate,
+                                                     bool *holds);
+
+/**
+ * Checks a wrench certificate of the complete test, `(force, torque)` about
+ * `origin` (the three `certificate_*` fields of `graspspan_closure`):
+ * `*holds` is true when, for every contact `i` with
+ * `g_i = force + torque × (p_i − origin)`,
+ * `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − origin|)`,
+ * which proves the grasp is not force closure. A zero or non-finite
+ * certificate (any of the three vectors) gives `*holds = false`. `*holds`
+ * is written only on `GRASPSPAN_STATUS_OK`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for a read of one grasp / a write of one
+ * `bool`.
+ */
+graspspan_status graspspan_verify_wrench_certificate(const struct graspspan_grasp *grasp,
+                                                     struct graspspan_vec3 force,
+                                                     struct graspspan_vec3 torque,
+                                                     struct graspspan_vec3 origin,
+                                                     bool *holds);
+
+/**
+ * Section III on `count` grasps, like `graspspan_filter_batch`, and the
+ * index of the first invalid grasp: on `GRASPSPAN_STATUS_OK`
+ * `*first_error_index = count`; on an invalid grasp's status it is that
+ * grasp's index (it gets `passes[i] = false`; every grasp is processed).
+ * A NULL or misaligned pointer (arrays may be NULL only when `count = 0`)
+ * or a count whose byte size overflows is refused and nothing is written.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for `count` grasps (read), `count`
+ * `bool`s and one `size_t` (write), and must not overlap.
+ */
+graspspan_status graspspan_filter_batch_indexed(const struct graspspan_grasp *grasps,
+                                                size_t count,
+                                                bool *passes,
+                                                size_t *first_error_index);
+
+/**
+ * The complete test (`graspspan_force_closure`) on `count` grasps:
+ * `results[i]` answers for `grasps[i]`. Every grasp is processed; an invalid
+ * grasp gets `force_closure = false` with an all-zero certificate, and the
+ * call returns the first invalid grasp's status with its index in
+ * `*first_error_index` (`count` on `GRASPSPAN_STATUS_OK`). Pointer errors
+ * as in `graspspan_filter_batch_indexed`: nothing written.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for `count` grasps (read), `count`
+ * `graspspan_closure`s and one `size_t` (write), and must not overlap.
+ */
+graspspan_status graspspan_force_closure_batch(const struct graspspan_grasp *grasps,
+                                               size_t count,
+                                               struct graspspan_closure *results,
+                                               size_t *first_error_index);
+
+/**
+ * `graspspan_filter_batch_indexed` on grasps read in place from the
+ * caller's arrays (see `graspspan_strided_grasps`); `layout` itself must
+ * not be NULL.
+ *
+ * # Safety
+ * `layout` valid for a read; every address it describes for `count` grasps
+ * a readable `float`; `passes` valid for `count` `bool`s and
+ * `first_error_index` for one `size_t` (write), not overlapping the inputs.
+ * Nothing may write the inputs during the call.
+ */
+graspspan_status graspspan_filter_batch_strided(const struct graspspan_strided_grasps *layout,
+                                                size_t count,
+                                                bool *passes,
+                                                size_t *first_error_index);
+
+/**
+ * `graspspan_force_closure_batch` on grasps read in place from the
+ * caller's arrays (see `graspspan_strided_grasps`).
+ *
+ * # Safety
+ * As `graspspan_filter_batch_strided`, with `results` valid for `count`
+ * `graspspan_closure`s.
+ */
+graspspan_status graspspan_force_closure_batch_strided(const struct graspspan_strided_grasps *layout,
+                                                       size_t count,
+                                                       struct graspspan_closure *results,
+                                                       size_t *first_error_index);
+
+#if defined(GRASPSPAN_PARALLEL)
+/**
+ * `graspspan_filter_batch_indexed` on up to `threads` threads (the calling
+ * thread included; 0 and 1 run on the calling thread alone, as do batches
+ * of fewer than `2·threads` grasps). The answers, the status and
+ * `*first_error_index` are those of the single-threaded call. Unlike the
+ * other functions it allocates (the threads and their handles); a thread
+ * the system cannot start leaves its share to the calling thread. Declared
+ * when the library was built with threads (`GRASPSPAN_PARALLEL`).
+ *
+ * # Safety
+ * As `graspspan_filter_batch_indexed`.
+ */
+graspspan_status graspspan_filter_batch_parallel(const struct graspspan_grasp *grasps,
+                                                 size_t count,
+                                                 bool *passes,
+                                                 size_t threads,
+                                                 size_t *first_error_index);
+#endif
+
+#if defined(GRASPSPAN_PARALLEL)
+/**
+ * `graspspan_force_closure_batch` on up to `threads` threads, as
+ * `graspspan_filter_batch_parallel`.
+ *
+ * # Safety
+ * As `graspspan_force_closure_batch`.
+ */
+graspspan_status graspspan_force_closure_batch_parallel(const struct graspspan_grasp *grasps,
+                                                        size_t count,
+                                                        struct graspspan_closure *results,
+                                                        size_t threads,
+                                                        size_t *first_error_index);
+#endif
 
 /**
  * A static, NUL-terminated English description of `status`; never NULL,

@@ -16,14 +16,19 @@
 #![allow(non_camel_case_types)]
 
 // A `no_std` staticlib or cdylib needs a panic handler. On hosted targets
-// std provides it (it is never reached: the kernel has no panicking path).
-#[cfg(not(target_os = "none"))]
+// std provides it (it is never reached: the kernel has no panicking path),
+// unless the `panic-handler` feature brings the library's own (the small C
+// library without Rust's std); the parallel batches need std's threads.
+#[cfg(any(
+    feature = "std",
+    all(not(target_os = "none"), not(feature = "panic-handler"))
+))]
 extern crate std;
 
 use core::ffi::c_char;
 use core::ffi::CStr;
 
-use crate::{Closure, Contact, Error, FilterReport, Grasp, Span, Vec3};
+use crate::{Closure, Contact, Error, FilterReport, Grasp, Span, Vec3, WrenchCertificate};
 
 /// Result of every entry point. `GRASPSPAN_STATUS_OK` (0) means the outputs
 /// were written; any other value means the input was refused and (except for
@@ -227,6 +232,12 @@ unsafe fn input<'a, T>(ptr: *const T) -> Result<&'a T, graspspan_status> {
     }
     // SAFETY: non-NULL and aligned; the caller guarantees it is readable.
     Ok(unsafe { &*ptr })
+}
+
+/// Checks a pointer without reading it: NULL and misaligned pointers are
+/// refused.
+fn pointer<T>(ptr: *const T) -> Result<(), graspspan_status> {
+    output(ptr.cast_mut()).map(|_| ())
 }
 
 /// Checks an output pointer: NULL and misaligned pointers are refused.
@@ -565,6 +576,693 @@ unsafe fn closure_into(
     Ok(())
 }
 
+/// Checks a certificate of the force test (Section IV) the way a user
+/// would: `*holds` is true when `certificate` separates the friction cones
+/// of the `count` (1 to 4) contacts, `certificate·f >= 0` for every force
+/// `f` of every cone up to the relative slack of 1e-5 (see
+/// `graspspan_report`). A zero or non-finite `certificate` is no certificate:
+/// `*holds = false`. Contacts are checked as everywhere else (bad contact →
+/// its status; `count` outside 1..4 → `GRASPSPAN_STATUS_INVALID_ARGUMENT`).
+/// `*holds` is written only on `GRASPSPAN_STATUS_OK`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for `count` contacts (read) / one `bool`
+/// (write).
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_verify_force_certificate(
+    contacts: *const graspspan_contact,
+    count: usize,
+    certificate: graspspan_vec3,
+    holds: *mut bool,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        contacts_test_into(contacts, count, holds, |c| {
+            crate::verify_force_certificate(c, certificate.into())
+        })
+    })
+}
+
+/// Checks a certificate of the torque test about `origin` (Section V):
+/// `*holds` is true when `certificate` separates the torque sets of the
+/// `count` (1 to 4) contacts about `origin`,
+/// `certificate·((p_i − origin) × f) >= 0` up to the relative slack of 1e-5.
+/// A zero or non-finite `certificate` gives `*holds = false`; a non-finite
+/// `origin` gives `GRASPSPAN_STATUS_NON_FINITE`. Otherwise as
+/// `graspspan_verify_force_certificate`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for `count` contacts (read) / one `bool`
+/// (write).
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_verify_torque_certificate(
+    contacts: *const graspspan_contact,
+    count: usize,
+    origin: graspspan_vec3,
+    certificate: graspspan_vec3,
+    holds: *mut bool,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        contacts_test_into(contacts, count, holds, |c| {
+            crate::verify_torque_certificate(c, origin.into(), certificate.into())
+        })
+    })
+}
+
+/// Checks a wrench certificate of the complete test, `(force, torque)` about
+/// `origin` (the three `certificate_*` fields of `graspspan_closure`):
+/// `*holds` is true when, for every contact `i` with
+/// `g_i = force + torque × (p_i − origin)`,
+/// `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − origin|)`,
+/// which proves the grasp is not force closure. A zero or non-finite
+/// certificate (any of the three vectors) gives `*holds = false`. `*holds`
+/// is written only on `GRASPSPAN_STATUS_OK`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for a read of one grasp / a write of one
+/// `bool`.
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_verify_wrench_certificate(
+    grasp: *const graspspan_grasp,
+    force: graspspan_vec3,
+    torque: graspspan_vec3,
+    origin: graspspan_vec3,
+    holds: *mut bool,
+) -> graspspan_status {
+    let certificate = WrenchCertificate::new(force.into(), torque.into(), origin.into());
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        grasp_test_into(grasp, holds, |g| {
+            crate::verify_wrench_certificate(g, &certificate)
+        })
+    })
+}
+
+/// Body of the entry points that take 1 to 4 contacts and answer one
+/// `bool`: `test` is the kernel's function.
+///
+/// # Safety
+/// As [`input_array`] for `contacts`; `answer` valid for one `bool`.
+unsafe fn contacts_test_into(
+    contacts: *const graspspan_contact,
+    count: usize,
+    answer: *mut bool,
+    test: impl FnOnce(&[Contact]) -> Result<bool, Error>,
+) -> Result<(), graspspan_status> {
+    let answer = output(answer)?;
+    // SAFETY: forwarded contract.
+    let (contacts, n) = unsafe { contacts_from(contacts, count) }?;
+    let verdict = test(contacts.get(..n).unwrap_or(&[])).map_err(status_of)?;
+    // SAFETY: checked by `output`, valid by the contract.
+    unsafe { write(answer, verdict) };
+    Ok(())
+}
+
+/// Body of the entry points that take one grasp and answer one `bool`.
+///
+/// # Safety
+/// `grasp` valid for a read of one grasp, `answer` for a write of one `bool`.
+unsafe fn grasp_test_into(
+    grasp: *const graspspan_grasp,
+    answer: *mut bool,
+    test: impl FnOnce(&Grasp) -> Result<bool, Error>,
+) -> Result<(), graspspan_status> {
+    // SAFETY: forwarded contract.
+    let grasp = Grasp::from(unsafe { input(grasp) }?);
+    let answer = output(answer)?;
+    let verdict = test(&grasp).map_err(status_of)?;
+    // SAFETY: checked by `output`, valid by the contract.
+    unsafe { write(answer, verdict) };
+    Ok(())
+}
+
+/// One coordinate array of a strided batch: component `c` (0 = x, 1 = y,
+/// 2 = z) of contact `k` of grasp `i` is the `float` at byte address
+/// `base + i·grasp_stride + k·contact_stride + c·component_stride`. Strides
+/// are in bytes, multiples of `sizeof(float)`; 0 repeats one value (the same
+/// normal for every grasp, say). An array of `graspspan_contact` is
+/// `{&contacts[0].position.x, sizeof(graspspan_grasp),
+/// sizeof(graspspan_contact), sizeof(float)}`; an `N × 4 × 3` C array of
+/// floats is `{base, 48, 12, 4}`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct graspspan_strided_vec3 {
+    /// Address of component x of contact 0 of grasp 0; aligned for `float`.
+    pub base: *const f32,
+    /// Bytes from grasp `i` to grasp `i + 1`.
+    pub grasp_stride: usize,
+    /// Bytes from contact `k` to contact `k + 1` of one grasp.
+    pub contact_stride: usize,
+    /// Bytes from component x to y and from y to z.
+    pub component_stride: usize,
+}
+
+/// One scalar per contact in a strided batch (the friction coefficients):
+/// the value of contact `k` of grasp `i` is the `float` at byte address
+/// `base + i·grasp_stride + k·contact_stride` (strides as in
+/// `graspspan_strided_vec3`; both 0 gives every contact the same mu).
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct graspspan_strided_float {
+    /// Address of the value of contact 0 of grasp 0; aligned for `float`.
+    pub base: *const f32,
+    /// Bytes from grasp `i` to grasp `i + 1`.
+    pub grasp_stride: usize,
+    /// Bytes from contact `k` to contact `k + 1` of one grasp.
+    pub contact_stride: usize,
+}
+
+/// A batch of grasps in the caller's own arrays (struct-of-arrays, Eigen
+/// matrices, `N × 4 × 3` buffers, vertex buffers with a byte stride), read
+/// in place without a copy. Each array is checked before anything is read:
+/// a NULL `base` (with `count > 0`) gives `GRASPSPAN_STATUS_NULL_POINTER`; a
+/// misaligned `base`, a stride that is not a multiple of `sizeof(float)`, or
+/// a last address beyond the address space gives
+/// `GRASPSPAN_STATUS_INVALID_ARGUMENT`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct graspspan_strided_grasps {
+    /// Contact positions.
+    pub positions: graspspan_strided_vec3,
+    /// Inward contact normals (any non-zero length).
+    pub normals: graspspan_strided_vec3,
+    /// Coulomb friction coefficients, `>= 0`.
+    pub mu: graspspan_strided_float,
+}
+
+/// Where a batch's grasps come from: an array of `graspspan_grasp` or the
+/// caller's strided arrays. Shared by the threads of a parallel batch.
+trait GraspSource: Sync {
+    /// Grasp `i`, for `i` below the batch's (checked) count.
+    fn grasp(&self, i: usize) -> Grasp;
+}
+
+impl GraspSource for [graspspan_grasp] {
+    fn grasp(&self, i: usize) -> Grasp {
+        // Never out of range (the batch loops stop at its length); a
+        // default grasp would be refused as having zero normals.
+        self.get(i).map(Grasp::from).unwrap_or_default()
+    }
+}
+
+/// One strided array, checked for the batch's count: every address it
+/// can form is aligned and lies within `base .. base + span` with the
+/// whole range inside the address space.
+#[derive(Clone, Copy)]
+struct StridedArray {
+    base: *const f32,
+    strides: [usize; 3],
+    count: usize,
+}
+
+impl StridedArray {
+    /// Checks `base` and the strides for `count` grasps of four contacts
+    /// and `components` components (1 or 3).
+    fn new(
+        base: *const f32,
+        strides: [usize; 3],
+        count: usize,
+        components: usize,
+    ) -> Result<StridedArray, graspspan_status> {
+        if count == 0 {
+            return Ok(StridedArray {
+                base,
+                strides,
+                count,
+            });
+        }
+        pointer(base)?;
+        let float = core::mem::size_of::<f32>();
+        if strides.iter().any(|s| s % float != 0) {
+            return Err(INVALID_ARGUMENT);
+        }
+        // The largest offset: grasp count−1, contact 3, the last component.
+        let [g, k, c] = strides;
+        let last = (count - 1)
+            .checked_mul(g)
+            .and_then(|o| o.checked_add(k.checked_mul(MAX_CONTACTS - 1)?))
+            .and_then(|o| o.checked_add(c.checked_mul(components - 1)?))
+            .and_then(|o| o.checked_add(float))
+            .filter(|&o| o <= isize::MAX as usize)
+            .filter(|&o| (base as usize).checked_add(o).is_some());
+        match last {
+            Some(_) => Ok(StridedArray {
+                base,
+                strides,
+                count,
+            }),
+            None => Err(INVALID_ARGUMENT),
+        }
+    }
+
+    /// The float at grasp `i`, contact `k`, component `c`; 0 outside the
+    /// checked range (never reached: callers stay inside it).
+    ///
+    /// # Safety
+    /// The caller's contract: every address of the checked range that the
+    /// batch forms is a readable `float`.
+    unsafe fn read(&self, i: usize, k: usize, c: usize) -> f32 {
+        if i >= self.count || k >= MAX_CONTACTS || c >= 3 {
+            return 0.0;
+        }
+        let [gs, ks, cs] = self.strides;
+        // No overflow: bounded by the offset checked in `new`.
+        let offset = i * gs + k * ks + c * cs;
+        // SAFETY: aligned (base and strides are), within the checked
+        // range, readable by the caller's contract.
+        unsafe { self.base.byte_add(offset).read() }
+    }
+}
+
+/// A checked `graspspan_strided_grasps` for `count` grasps.
+struct StridedGrasps {
+    positions: StridedArray,
+    normals: StridedArray,
+    mu: StridedArray,
+}
+
+// SAFETY: the arrays are only read, and the caller's contract is that
+// nothing writes them during the call.
+unsafe impl Sync for StridedGrasps {}
+
+impl StridedGrasps {
+    /// Checks `layout` for `count` grasps.
+    fn new(layout: &graspspan_strided_grasps, count: usize) -> Result<Self, graspspan_status> {
+        let vec3 = |v: &graspspan_strided_vec3| {
+            let strides = [v.grasp_stride, v.contact_stride, v.component_stride];
+            StridedArray::new(v.base, strides, count, 3)
+        };
+        let m = &layout.mu;
+        Ok(StridedGrasps {
+            positions: vec3(&layout.positions)?,
+            normals: vec3(&layout.normals)?,
+            mu: StridedArray::new(m.base, [m.grasp_stride, m.contact_stride, 0], count, 1)?,
+        })
+    }
+}
+
+impl GraspSource for StridedGrasps {
+    fn grasp(&self, i: usize) -> Grasp {
+        let contact = |k: usize| {
+            // SAFETY: `i` and `k` within the checked count (the batch loops
+            // stop at it); readable by the caller's contract.
+            let vec = |a: &StridedArray| unsafe {
+                Vec3::new(a.read(i, k, 0), a.read(i, k, 1), a.read(i, k, 2))
+            };
+            // SAFETY: as above.
+            let mu = unsafe { self.mu.read(i, k, 0) };
+            Contact::new(vec(&self.positions), vec(&self.normals), mu)
+        };
+        Grasp::new(core::array::from_fn(contact))
+    }
+}
+
+/// The first invalid grasp of a batch: its index and status.
+type FirstError = Option<(usize, graspspan_status)>;
+
+/// Runs `test` on grasps `start ..` of `source`, one per output slot;
+/// an invalid grasp gets `refused`. Returns the first invalid grasp.
+fn run_batch<S: GraspSource + ?Sized, T: Copy>(
+    source: &S,
+    start: usize,
+    out: &mut [T],
+    test: &impl Fn(&Grasp) -> Result<T, Error>,
+    refused: T,
+) -> FirstError {
+    let mut first = None;
+    for (j, slot) in out.iter_mut().enumerate() {
+        *slot = match test(&source.grasp(start + j)) {
+            Ok(answer) => answer,
+            Err(e) => {
+                first = first.or(Some((start + j, status_of(e))));
+                refused
+            }
+        };
+    }
+    first
+}
+
+/// The batch's status, written with its index: the first invalid grasp's
+/// status and index, or OK and `count`.
+///
+/// # Safety
+/// `first_error_index` passed [`output`] and is valid for a write.
+unsafe fn batch_status(
+    first: FirstError,
+    count: usize,
+    first_error_index: *mut usize,
+) -> Result<(), graspspan_status> {
+    let (index, result) = match first {
+        None => (count, Ok(())),
+        Some((i, s)) => (i, Err(s)),
+    };
+    // SAFETY: guaranteed by the caller.
+    unsafe { write(first_error_index, index) };
+    result
+}
+
+/// The complete test's answer as a batch slot.
+fn closure_answer(g: &Grasp) -> Result<graspspan_closure, Error> {
+    crate::force_closure(g).map(|c| graspspan_closure::from(&c))
+}
+
+/// What an invalid grasp gets in a closure batch: not force closure, with
+/// an all-zero certificate (which no check accepts).
+const REFUSED_CLOSURE: graspspan_closure = graspspan_closure {
+    force_closure: false,
+    certificate_force: graspspan_vec3 {
+        x: 0.0,
+        y: 0.0,
+        z: 0.0,
+    },
+    certificate_torque: graspspan_vec3 {
+        x: 0.0,
+        y: 0.0,
+        z: 0.0,
+    },
+    certificate_origin: graspspan_vec3 {
+        x: 0.0,
+        y: 0.0,
+        z: 0.0,
+    },
+};
+
+/// How a batch runs: on the calling thread, or on up to `threads` threads.
+#[derive(Clone, Copy)]
+enum Threads {
+    /// The calling thread only.
+    Calling,
+    /// Up to this many threads, the calling one included.
+    #[cfg(feature = "std")]
+    Up(usize),
+}
+
+/// Body of every batch entry point: checks the pointers, runs `test` on
+/// every grasp of `source`, writes the outputs and the first error index.
+///
+/// # Safety
+/// `out` valid for `count` writes of `T` not overlapping the inputs;
+/// `first_error_index` valid for one write.
+unsafe fn batch_into<S: GraspSource + ?Sized, T: Copy + Send>(
+    source: Result<&S, graspspan_status>,
+    count: usize,
+    out: *mut T,
+    first_error_index: *mut usize,
+    threads: Threads,
+    test: impl Fn(&Grasp) -> Result<T, Error> + Sync,
+    refused: T,
+) -> Result<(), graspspan_status> {
+    let source = source?;
+    // SAFETY: forwarded contract.
+    let out = unsafe { output_array(out, count) }?;
+    let first_error_index = output(first_error_index)?;
+    let first = match threads {
+        Threads::Calling => run_batch(source, 0, out, &test, refused),
+        #[cfg(feature = "std")]
+        Threads::Up(n) => parallel::run(source, out, &test, refused, n),
+    };
+    // SAFETY: checked by `output`, valid by the contract.
+    unsafe { batch_status(first, count, first_error_index) }
+}
+
+/// Section III on `count` grasps, like `graspspan_filter_batch`, and the
+/// index of the first invalid grasp: on `GRASPSPAN_STATUS_OK`
+/// `*first_error_index = count`; on an invalid grasp's status it is that
+/// grasp's index (it gets `passes[i] = false`; every grasp is processed).
+/// A NULL or misaligned pointer (arrays may be NULL only when `count = 0`)
+/// or a count whose byte size overflows is refused and nothing is written.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for `count` grasps (read), `count`
+/// `bool`s and one `size_t` (write), and must not overlap.
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_filter_batch_indexed(
+    grasps: *const graspspan_grasp,
+    count: usize,
+    passes: *mut bool,
+    first_error_index: *mut usize,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        batch_into(
+            input_array(grasps, count),
+            count,
+            passes,
+            first_error_index,
+            Threads::Calling,
+            crate::filter,
+            false,
+        )
+    })
+}
+
+/// The complete test (`graspspan_force_closure`) on `count` grasps:
+/// `results[i]` answers for `grasps[i]`. Every grasp is processed; an invalid
+/// grasp gets `force_closure = false` with an all-zero certificate, and the
+/// call returns the first invalid grasp's status with its index in
+/// `*first_error_index` (`count` on `GRASPSPAN_STATUS_OK`). Pointer errors
+/// as in `graspspan_filter_batch_indexed`: nothing written.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for `count` grasps (read), `count`
+/// `graspspan_closure`s and one `size_t` (write), and must not overlap.
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_force_closure_batch(
+    grasps: *const graspspan_grasp,
+    count: usize,
+    results: *mut graspspan_closure,
+    first_error_index: *mut usize,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        batch_into(
+            input_array(grasps, count),
+            count,
+            results,
+            first_error_index,
+            Threads::Calling,
+            closure_answer,
+            REFUSED_CLOSURE,
+        )
+    })
+}
+
+/// `graspspan_filter_batch_indexed` on grasps read in place from the
+/// caller's arrays (see `graspspan_strided_grasps`); `layout` itself must
+/// not be NULL.
+///
+/// # Safety
+/// `layout` valid for a read; every address it describes for `count` grasps
+/// a readable `float`; `passes` valid for `count` `bool`s and
+/// `first_error_index` for one `size_t` (write), not overlapping the inputs.
+/// Nothing may write the inputs during the call.
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_filter_batch_strided(
+    layout: *const graspspan_strided_grasps,
+    count: usize,
+    passes: *mut bool,
+    first_error_index: *mut usize,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    let source = unsafe { strided(layout, count) };
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        batch_into(
+            source.as_ref().map_err(|s| *s),
+            count,
+            passes,
+            first_error_index,
+            Threads::Calling,
+            crate::filter,
+            false,
+        )
+    })
+}
+
+/// `graspspan_force_closure_batch` on grasps read in place from the
+/// caller's arrays (see `graspspan_strided_grasps`).
+///
+/// # Safety
+/// As `graspspan_filter_batch_strided`, with `results` valid for `count`
+/// `graspspan_closure`s.
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_force_closure_batch_strided(
+    layout: *const graspspan_strided_grasps,
+    count: usize,
+    results: *mut graspspan_closure,
+    first_error_index: *mut usize,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    let source = unsafe { strided(layout, count) };
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        batch_into(
+            source.as_ref().map_err(|s| *s),
+            count,
+            results,
+            first_error_index,
+            Threads::Calling,
+            closure_answer,
+            REFUSED_CLOSURE,
+        )
+    })
+}
+
+/// Reads and checks a strided layout for `count` grasps.
+///
+/// # Safety
+/// A non-NULL, aligned `layout` must be readable.
+unsafe fn strided(
+    layout: *const graspspan_strided_grasps,
+    count: usize,
+) -> Result<StridedGrasps, graspspan_status> {
+    // SAFETY: forwarded contract.
+    StridedGrasps::new(unsafe { input(layout) }?, count)
+}
+
+/// `graspspan_filter_batch_indexed` on up to `threads` threads (the calling
+/// thread included; 0 and 1 run on the calling thread alone, as do batches
+/// of fewer than `2·threads` grasps). The answers, the status and
+/// `*first_error_index` are those of the single-threaded call. Unlike the
+/// other functions it allocates (the threads and their handles); a thread
+/// the system cannot start leaves its share to the calling thread. Declared
+/// when the library was built with threads (`GRASPSPAN_PARALLEL`).
+///
+/// # Safety
+/// As `graspspan_filter_batch_indexed`.
+#[cfg(feature = "std")]
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_filter_batch_parallel(
+    grasps: *const graspspan_grasp,
+    count: usize,
+    passes: *mut bool,
+    threads: usize,
+    first_error_index: *mut usize,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        batch_into(
+            input_array(grasps, count),
+            count,
+            passes,
+            first_error_index,
+            Threads::Up(threads),
+            crate::filter,
+            false,
+        )
+    })
+}
+
+/// `graspspan_force_closure_batch` on up to `threads` threads, as
+/// `graspspan_filter_batch_parallel`.
+///
+/// # Safety
+/// As `graspspan_force_closure_batch`.
+#[cfg(feature = "std")]
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_force_closure_batch_parallel(
+    grasps: *const graspspan_grasp,
+    count: usize,
+    results: *mut graspspan_closure,
+    threads: usize,
+    first_error_index: *mut usize,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        batch_into(
+            input_array(grasps, count),
+            count,
+            results,
+            first_error_index,
+            Threads::Up(threads),
+            closure_answer,
+            REFUSED_CLOSURE,
+        )
+    })
+}
+
+/// The threads of the parallel batches (feature `std`).
+#[cfg(feature = "std")]
+mod parallel {
+    extern crate std;
+
+    use super::{run_batch, FirstError, Grasp, GraspSource, INVALID_ARGUMENT};
+    use crate::Error;
+    use std::sync::Mutex;
+    use std::vec::Vec;
+
+    /// More threads than this are never started (a larger request is
+    /// served by this many).
+    const MAX_THREADS: usize = 256;
+
+    /// Splits `out` into one contiguous chunk per thread; the calling thread
+    /// takes the last. Returns the first invalid grasp in batch order.
+    pub(super) fn run<S: GraspSource + ?Sized, T: Copy + Send>(
+        source: &S,
+        out: &mut [T],
+        test: &(impl Fn(&Grasp) -> Result<T, Error> + Sync),
+        refused: T,
+        threads: usize,
+    ) -> FirstError {
+        let threads = threads.min(MAX_THREADS);
+        if threads <= 1 || out.len() < 2 * threads {
+            return run_batch(source, 0, out, test, refused);
+        }
+        let chunk = out.len().div_ceil(threads);
+        // Each chunk behind its own (uncontended) lock, so that a chunk
+        // whose thread cannot be started is still there for this thread.
+        let parts: Vec<Mutex<&mut [T]>> = out.chunks_mut(chunk).map(Mutex::new).collect();
+        // Never empty here (at least 2·threads grasps); empty has no error.
+        let (mine, others) = parts.split_last()?;
+        std::thread::scope(|scope| {
+            let mut first: FirstError = None;
+            let mut workers = Vec::with_capacity(others.len());
+            for (n, part) in others.iter().enumerate() {
+                let start = n * chunk;
+                let job = move || work(source, start, part, test, refused);
+                match std::thread::Builder::new().spawn_scoped(scope, job) {
+                    Ok(handle) => workers.push((start, handle)),
+                    Err(_) => first = earliest(first, work(source, start, part, test, refused)),
+                }
+            }
+            let start = others.len() * chunk;
+            first = earliest(first, work(source, start, mine, test, refused));
+            for (start, w) in workers {
+                // Workers run only the panic-free kernel; a join failure is
+                // still reported (at its chunk's start), never unwrapped.
+                let result = w.join().unwrap_or(Some((start, INVALID_ARGUMENT)));
+                first = earliest(first, result);
+            }
+            first
+        })
+    }
+
+    /// One chunk, grasps `start ..`.
+    fn work<S: GraspSource + ?Sized, T: Copy>(
+        source: &S,
+        start: usize,
+        part: &Mutex<&mut [T]>,
+        test: &impl Fn(&Grasp) -> Result<T, Error>,
+        refused: T,
+    ) -> FirstError {
+        match part.lock() {
+            Ok(mut slice) => run_batch(source, start, &mut slice, test, refused),
+            // Poisoned only by a panic, which the kernel has no path to.
+            Err(_) => Some((start, INVALID_ARGUMENT)),
+        }
+    }
+
+    /// The earlier of two first errors.
+    fn earliest(a: FirstError, b: FirstError) -> FirstError {
+        match (a, b) {
+            (Some(x), Some(y)) => Some(if y.0 < x.0 { y } else { x }),
+            (x, None) => x,
+            (None, y) => y,
+        }
+    }
+}
+
 /// A static, NUL-terminated English description of `status`; never NULL,
 /// also for codes that are not a `graspspan_status` value.
 #[no_mangle]
@@ -611,13 +1309,24 @@ pub extern "C" fn graspspan_version() -> *const c_char {
     VERSION.as_ptr()
 }
 
-/// Firmware that links only C code needs a panic handler from somewhere;
-/// with the `panic-handler` feature on `target_os = "none"` the library
-/// brings one (never reached: the kernel has no panicking path). Without the
-/// feature, Rust firmware brings its own.
-#[cfg(all(target_os = "none", feature = "panic-handler"))]
+/// Firmware and C programs that link no other Rust code need a panic
+/// handler from somewhere; with the `panic-handler` feature (and without
+/// `std`) the library brings one. It is never reached: the kernel has no
+/// panicking path. On `target_os = "none"` it parks the core; on hosted
+/// targets it calls the C library's `abort()` (panic=abort semantics).
+/// Without the feature, std or the Rust firmware brings its own.
+#[cfg(all(feature = "panic-handler", not(feature = "std")))]
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
+    #[cfg(not(target_os = "none"))]
+    {
+        extern "C" {
+            fn abort() -> !;
+        }
+        // SAFETY: `abort` takes no arguments and never returns.
+        unsafe { abort() }
+    }
+    #[cfg(target_os = "none")]
     loop {
         core::hint::spin_loop();
     }

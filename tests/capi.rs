@@ -755,3 +755,839 @@ fn reference_labels_through_the_c_entry_points() {
     }
     assert_eq!(disagreements, 0);
 }
+
+// ---------------------------------------------------------------------------
+// Certificate checks, batches with the first error's index, strided input,
+// parallel batches.
+// ---------------------------------------------------------------------------
+
+fn verify_force(c: &[graspspan_contact], cert: graspspan_vec3) -> (graspspan_status, bool) {
+    let mut holds = false;
+    // SAFETY: `c.len()` contacts, one bool.
+    let s = unsafe { graspspan_verify_force_certificate(c.as_ptr(), c.len(), cert, &mut holds) };
+    (s, holds)
+}
+
+fn verify_torque(
+    c: &[graspspan_contact],
+    o: graspspan_vec3,
+    cert: graspspan_vec3,
+) -> (graspspan_status, bool) {
+    let mut holds = false;
+    // SAFETY: `c.len()` contacts, one bool.
+    let s =
+        unsafe { graspspan_verify_torque_certificate(c.as_ptr(), c.len(), o, cert, &mut holds) };
+    (s, holds)
+}
+
+fn verify_wrench(g: &graspspan_grasp, c: &graspspan_closure) -> (graspspan_status, bool) {
+    let mut holds = false;
+    // SAFETY: one grasp, one bool.
+    let s = unsafe {
+        graspspan_verify_wrench_certificate(
+            g,
+            c.certificate_force,
+            c.certificate_torque,
+            c.certificate_origin,
+            &mut holds,
+        )
+    };
+    (s, holds)
+}
+
+fn neg(a: graspspan_vec3) -> graspspan_vec3 {
+    v(-a.x, -a.y, -a.z)
+}
+
+#[test]
+fn verifiers_on_hand_derived_certificates() {
+    let g = same_direction_grasp();
+    // All normals +z with mu = 0.5: a direction separates the cones when it
+    // is within 90° - atan(0.5) = 63.43° of +z: +z at any length and a 45°
+    // tilt do; -z, +x and a 65.77° tilt (1, 0, 0.45) do not.
+    for ok in [
+        v(0.0, 0.0, 1.0),
+        v(0.0, 0.0, 1e-30),
+        v(0.0, 0.0, 3e30),
+        v(1.0, 0.0, 1.0),
+    ] {
+        assert_eq!(verify_force(&g.contacts, ok), (GRASPSPAN_STATUS_OK, true));
+    }
+    for bad in [v(0.0, 0.0, -1.0), v(1.0, 0.0, 0.0), v(1.0, 0.0, 0.45)] {
+        assert_eq!(verify_force(&g.contacts, bad), (GRASPSPAN_STATUS_OK, false));
+    }
+    // Zero and non-finite directions are no certificate.
+    for none in [ORIGIN, v(f32::NAN, 0.0, 1.0), v(0.0, 0.0, f32::INFINITY)] {
+        assert_eq!(
+            verify_force(&g.contacts, none),
+            (GRASPSPAN_STATUS_OK, false)
+        );
+        assert_eq!(
+            verify_torque(&g.contacts, ORIGIN, none),
+            (GRASPSPAN_STATUS_OK, false)
+        );
+    }
+    // One contact at (1, 0, 0) pushing along +z about the origin: torques
+    // r × f = (0, -f_z, f_y) · ... have a negative y part for every f, so
+    // -y separates and +y does not.
+    let one = [contact(v(1.0, 0.0, 0.0), v(0.0, 0.0, 1.0), 0.5)];
+    assert_eq!(
+        verify_torque(&one, ORIGIN, v(0.0, -1.0, 0.0)),
+        (GRASPSPAN_STATUS_OK, true)
+    );
+    assert_eq!(
+        verify_torque(&one, ORIGIN, v(0.0, 1.0, 0.0)),
+        (GRASPSPAN_STATUS_OK, false)
+    );
+    // The tetrahedron grasp is force closure: no wrench certificate holds;
+    // the same-direction grasp is refuted by the pure force (0, 0, 1).
+    let pure_force = graspspan_closure {
+        force_closure: false,
+        certificate_force: v(0.0, 0.0, 1.0),
+        ..Default::default()
+    };
+    assert_eq!(verify_wrench(&g, &pure_force), (GRASPSPAN_STATUS_OK, true));
+    assert_eq!(
+        verify_wrench(&closure_grasp(), &pure_force),
+        (GRASPSPAN_STATUS_OK, false)
+    );
+    assert_eq!(
+        verify_wrench(&g, &graspspan_closure::default()),
+        (GRASPSPAN_STATUS_OK, false)
+    );
+}
+
+#[test]
+fn verifiers_refuse_bad_input_and_write_nothing() {
+    let g = closure_grasp();
+    let cert = v(0.0, 0.0, 1.0);
+    for (bad, expected) in bad_cases() {
+        assert_eq!(verify_force(&bad.contacts, cert), (expected, false));
+        assert_eq!(
+            verify_torque(&bad.contacts, ORIGIN, cert),
+            (expected, false)
+        );
+        let c = graspspan_closure {
+            certificate_force: cert,
+            ..Default::default()
+        };
+        let mut holds = true;
+        // SAFETY: one grasp, one bool.
+        let s = unsafe {
+            graspspan_verify_wrench_certificate(
+                &bad,
+                c.certificate_force,
+                ORIGIN,
+                ORIGIN,
+                &mut holds,
+            )
+        };
+        assert_eq!((s, holds), (expected, true));
+    }
+    for o in [v(f32::NAN, 0.0, 0.0), v(0.0, f32::INFINITY, 0.0)] {
+        assert_eq!(
+            verify_torque(&g.contacts, o, cert),
+            (GRASPSPAN_STATUS_NON_FINITE, false)
+        );
+    }
+    let mut holds = true;
+    // SAFETY: NULL pointers and counts the contract refuses; nothing read.
+    unsafe {
+        let c = g.contacts.as_ptr();
+        for (s, what) in [
+            (
+                graspspan_verify_force_certificate(ptr::null(), 4, cert, &mut holds),
+                "contacts",
+            ),
+            (
+                graspspan_verify_force_certificate(c, 4, cert, ptr::null_mut()),
+                "holds",
+            ),
+            (
+                graspspan_verify_torque_certificate(ptr::null(), 4, ORIGIN, cert, &mut holds),
+                "contacts",
+            ),
+            (
+                graspspan_verify_torque_certificate(c, 4, ORIGIN, cert, ptr::null_mut()),
+                "holds",
+            ),
+            (
+                graspspan_verify_wrench_certificate(ptr::null(), cert, ORIGIN, ORIGIN, &mut holds),
+                "grasp",
+            ),
+            (
+                graspspan_verify_wrench_certificate(&g, cert, ORIGIN, ORIGIN, ptr::null_mut()),
+                "holds",
+            ),
+        ] {
+            assert_eq!(s, GRASPSPAN_STATUS_NULL_POINTER, "{what}");
+        }
+        for count in [0, 5, usize::MAX] {
+            assert_eq!(
+                graspspan_verify_force_certificate(c, count, cert, &mut holds),
+                GRASPSPAN_STATUS_INVALID_ARGUMENT
+            );
+            assert_eq!(
+                graspspan_verify_torque_certificate(c, count, ORIGIN, cert, &mut holds),
+                GRASPSPAN_STATUS_INVALID_ARGUMENT
+            );
+        }
+        let misaligned = (c as *const u8).add(1) as *const graspspan_contact;
+        assert_eq!(
+            graspspan_verify_force_certificate(misaligned, 1, cert, &mut holds),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+    }
+    assert!(holds, "outputs must be untouched on error");
+}
+
+/// How far a direction is inside (> 0) or outside (< 0) the set of force,
+/// torque or wrench certificates, in f64 and relative to its scale: the
+/// smallest `(w·n̂ − |w| sin θ) / scale` over the contacts.
+fn margin(g: &graspspan_grasp, w_of: impl Fn([f64; 3]) -> ([f64; 3], f64)) -> f64 {
+    g.contacts
+        .iter()
+        .map(|k| {
+            let (w, scale) = w_of(f64s(k.position));
+            let n = f64s(k.normal);
+            (dot(w, n) / norm(n) - norm(w) * sin_half_angle(k.mu)) / scale
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// A tiny deterministic generator (the tests need no statistics, only
+/// directions spread over the sphere).
+fn directions(seed: u64, n: usize) -> Vec<graspspan_vec3> {
+    let mut s = seed;
+    let mut next = move || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+    };
+    (0..n).map(|_| v(next(), next(), next())).collect()
+}
+
+#[test]
+#[cfg_attr(miri, ignore = "thousands of checks: too slow under Miri")]
+fn verifiers_agree_with_f64_margins_away_from_the_boundary() {
+    let grasps: Vec<graspspan_grasp> = include_str!("data/grasps.txt")
+        .lines()
+        .take(400)
+        .map(parse_grasp)
+        .collect();
+    let (mut decided, mut checked) = (0, 0);
+    for (i, g) in grasps.iter().enumerate() {
+        let (_, r) = report(g);
+        let (_, c) = closure(g);
+        let mut candidates = directions(i as u64, 12);
+        // The library's own certificates and their opposites are the
+        // directions nearest the boundary that matter.
+        candidates.push(r.force_certificate);
+        candidates.push(neg(r.force_certificate));
+        for d in &candidates {
+            let d64 = f64s(*d);
+            let m = margin(g, |_| (d64, norm(d64)));
+            let (s, holds) = verify_force(&g.contacts, *d);
+            assert_eq!(s, GRASPSPAN_STATUS_OK);
+            checked += 1;
+            if m.abs() > 1e-4 && norm(d64) > 0.0 {
+                decided += 1;
+                assert_eq!(
+                    holds,
+                    m > 0.0,
+                    "grasp {i}, force direction {d:?}, margin {m}"
+                );
+            }
+            let o = g.contacts[i % 4].position;
+            let o64 = f64s(o);
+            let m = margin(g, |p| {
+                let r = [p[0] - o64[0], p[1] - o64[1], p[2] - o64[2]];
+                (cross(d64, r), norm(d64) * norm(r).max(f64::MIN_POSITIVE))
+            });
+            let (s, holds) = verify_torque(&g.contacts, o, *d);
+            assert_eq!(s, GRASPSPAN_STATUS_OK);
+            // The contact at the origin has no lever: its condition is
+            // 0 >= 0 whatever the direction, so the margin of the others
+            // decides; the f64 margin gives it 0 / tiny = 0.
+            if m.abs() > 1e-4 && norm(d64) > 0.0 {
+                decided += 1;
+                assert_eq!(
+                    holds,
+                    m > 0.0,
+                    "grasp {i}, torque direction {d:?}, margin {m}"
+                );
+            }
+        }
+        let mut wrenches = vec![c];
+        wrenches.push(graspspan_closure {
+            certificate_force: neg(c.certificate_force),
+            certificate_torque: neg(c.certificate_torque),
+            ..c
+        });
+        for (j, d) in directions(1000 + i as u64, 8).chunks(2).enumerate() {
+            wrenches.push(graspspan_closure {
+                force_closure: false,
+                certificate_force: d[0],
+                certificate_torque: d[1],
+                certificate_origin: g.contacts[j % 4].position,
+            });
+        }
+        for w in &wrenches {
+            let (f, t, o) = (
+                f64s(w.certificate_force),
+                f64s(w.certificate_torque),
+                f64s(w.certificate_origin),
+            );
+            let m = margin(g, |p| {
+                let r = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
+                let tr = cross(t, r);
+                (
+                    [f[0] + tr[0], f[1] + tr[1], f[2] + tr[2]],
+                    norm(f) + norm(t) * norm(r),
+                )
+            });
+            let (s, holds) = verify_wrench(g, w);
+            assert_eq!(s, GRASPSPAN_STATUS_OK);
+            checked += 1;
+            if m.abs() > 1e-4 && (norm(f) > 0.0 || norm(t) > 0.0) {
+                decided += 1;
+                assert_eq!(holds, m > 0.0, "grasp {i}, wrench {w:?}, margin {m}");
+            }
+        }
+    }
+    // The comparison must decide most directions, or it proves little.
+    assert!(decided * 10 > checked * 8, "{decided} of {checked} decided");
+}
+
+/// Five grasps: valid, zero normal (index 1), rejected, NaN mu, valid.
+fn mixed_batch() -> [graspspan_grasp; 5] {
+    let mut zero_normal = closure_grasp();
+    zero_normal.contacts[2].normal = ORIGIN;
+    let mut nan = closure_grasp();
+    nan.contacts[0].mu = f32::NAN;
+    [
+        closure_grasp(),
+        zero_normal,
+        same_direction_grasp(),
+        nan,
+        closure_grasp(),
+    ]
+}
+
+#[test]
+fn indexed_batches_report_the_first_bad_grasp() {
+    let grasps = mixed_batch();
+    let mut passes = [false, true, true, true, false];
+    let mut first = usize::MAX;
+    // SAFETY: five grasps, five bools, one size_t.
+    let s = unsafe {
+        graspspan_filter_batch_indexed(grasps.as_ptr(), 5, passes.as_mut_ptr(), &mut first)
+    };
+    assert_eq!((s, first), (GRASPSPAN_STATUS_ZERO_NORMAL, 1));
+    assert_eq!(passes, [true, false, false, false, true]);
+
+    let mut results = [graspspan_closure {
+        force_closure: true,
+        certificate_force: v(9.0, 9.0, 9.0),
+        ..Default::default()
+    }; 5];
+    // SAFETY: five grasps, five results, one size_t.
+    let s = unsafe {
+        graspspan_force_closure_batch(grasps.as_ptr(), 5, results.as_mut_ptr(), &mut first)
+    };
+    assert_eq!((s, first), (GRASPSPAN_STATUS_ZERO_NORMAL, 1));
+    for (i, (g, r)) in grasps.iter().zip(&results).enumerate() {
+        let (single, c) = closure(g);
+        if single == GRASPSPAN_STATUS_OK {
+            assert_eq!(*r, c, "grasp {i}");
+        } else {
+            assert_eq!(*r, graspspan_closure::default(), "grasp {i}");
+            assert_eq!(verify_wrench(g, r).1, false);
+        }
+    }
+    assert!(results[0].force_closure && !results[2].force_closure);
+    assert!(wrench_certificate_ok(&grasps[2], &results[2]));
+
+    // Only the later bad grasp: its index; none: the count.
+    // SAFETY: as above.
+    unsafe {
+        let s = graspspan_filter_batch_indexed(
+            grasps[2..].as_ptr(),
+            3,
+            passes.as_mut_ptr(),
+            &mut first,
+        );
+        assert_eq!((s, first), (GRASPSPAN_STATUS_NON_FINITE, 1));
+        let good = [closure_grasp(), same_direction_grasp()];
+        let s = graspspan_filter_batch_indexed(good.as_ptr(), 2, passes.as_mut_ptr(), &mut first);
+        assert_eq!(
+            (s, first, &passes[..2]),
+            (GRASPSPAN_STATUS_OK, 2, &[true, false][..])
+        );
+        let s = graspspan_force_closure_batch(good.as_ptr(), 2, results.as_mut_ptr(), &mut first);
+        assert_eq!((s, first), (GRASPSPAN_STATUS_OK, 2));
+        // An empty batch: OK, index 0, NULL arrays allowed.
+        let s = graspspan_filter_batch_indexed(ptr::null(), 0, ptr::null_mut(), &mut first);
+        assert_eq!((s, first), (GRASPSPAN_STATUS_OK, 0));
+        let s = graspspan_force_closure_batch(ptr::null(), 0, ptr::null_mut(), &mut first);
+        assert_eq!((s, first), (GRASPSPAN_STATUS_OK, 0));
+    }
+}
+
+#[test]
+fn batches_refuse_null_and_oversized_arguments_and_write_nothing() {
+    let g = [closure_grasp()];
+    let mut passes = [false];
+    let mut results = [graspspan_closure::default()];
+    let mut first = 77usize;
+    let layout = aos_layout(&g);
+    let gp = g.as_ptr();
+    let pp = passes.as_mut_ptr();
+    let rp = results.as_mut_ptr();
+    let nul: *mut usize = ptr::null_mut();
+    let no_bools: *mut bool = ptr::null_mut();
+    // SAFETY: one grasp, one output of each kind; the NULL arguments and the
+    // oversized counts are refused before anything is read or written.
+    unsafe {
+        let cases = [
+            graspspan_filter_batch_indexed(ptr::null(), 1, pp, &mut first),
+            graspspan_filter_batch_indexed(gp, 1, no_bools, &mut first),
+            graspspan_filter_batch_indexed(gp, 1, pp, nul),
+            graspspan_filter_batch_indexed(gp, 0, pp, nul),
+            graspspan_force_closure_batch(ptr::null(), 1, rp, &mut first),
+            graspspan_force_closure_batch(gp, 1, ptr::null_mut(), &mut first),
+            graspspan_force_closure_batch(gp, 1, rp, nul),
+            graspspan_filter_batch_strided(ptr::null(), 1, pp, &mut first),
+            graspspan_filter_batch_strided(&layout, 1, no_bools, &mut first),
+            graspspan_filter_batch_strided(&layout, 1, pp, nul),
+            graspspan_force_closure_batch_strided(ptr::null(), 1, rp, &mut first),
+            graspspan_force_closure_batch_strided(&layout, 1, ptr::null_mut(), &mut first),
+            graspspan_force_closure_batch_strided(&layout, 1, rp, nul),
+        ];
+        for (i, s) in cases.into_iter().enumerate() {
+            assert_eq!(s, GRASPSPAN_STATUS_NULL_POINTER, "case {i}");
+        }
+        for count in [usize::MAX, usize::MAX / 8] {
+            assert_eq!(
+                graspspan_filter_batch_indexed(gp, count, pp, &mut first),
+                GRASPSPAN_STATUS_INVALID_ARGUMENT
+            );
+            assert_eq!(
+                graspspan_force_closure_batch(gp, count, rp, &mut first),
+                GRASPSPAN_STATUS_INVALID_ARGUMENT
+            );
+        }
+    }
+    assert_eq!(
+        (first, passes, results),
+        (77, [false], [graspspan_closure::default()])
+    );
+}
+
+/// The strided view of an array of `graspspan_grasp`.
+fn aos_layout(g: &[graspspan_grasp]) -> graspspan_strided_grasps {
+    let base = g.as_ptr() as *const u8;
+    let at = |offset: usize| base.wrapping_add(offset) as *const f32;
+    let gs = size_of::<graspspan_grasp>();
+    let cs = size_of::<graspspan_contact>();
+    graspspan_strided_grasps {
+        positions: graspspan_strided_vec3 {
+            base: at(offset_of!(graspspan_contact, position)),
+            grasp_stride: gs,
+            contact_stride: cs,
+            component_stride: 4,
+        },
+        normals: graspspan_strided_vec3 {
+            base: at(offset_of!(graspspan_contact, normal)),
+            grasp_stride: gs,
+            contact_stride: cs,
+            component_stride: 4,
+        },
+        mu: graspspan_strided_float {
+            base: at(offset_of!(graspspan_contact, mu)),
+            grasp_stride: gs,
+            contact_stride: cs,
+        },
+    }
+}
+
+/// The same grasps as struct-of-arrays: positions and normals column-major
+/// `3 × 4N` (component stride 4·4N bytes, like an Eigen `Matrix3Xf`
+/// transposed), mu as `N × 4`.
+struct Soa {
+    positions: Vec<f32>,
+    normals: Vec<f32>,
+    mu: Vec<f32>,
+    n: usize,
+}
+
+impl Soa {
+    fn of(g: &[graspspan_grasp]) -> Soa {
+        let n = g.len();
+        let mut s = Soa {
+            positions: vec![0.0; 12 * n],
+            normals: vec![0.0; 12 * n],
+            mu: vec![0.0; 4 * n],
+            n,
+        };
+        for (i, grasp) in g.iter().enumerate() {
+            for (k, c) in grasp.contacts.iter().enumerate() {
+                let col = 4 * i + k;
+                for (j, (p, q)) in [
+                    (c.position.x, c.normal.x),
+                    (c.position.y, c.normal.y),
+                    (c.position.z, c.normal.z),
+                ]
+                .into_iter()
+                .enumerate()
+                {
+                    s.positions[j * 4 * n + col] = p;
+                    s.normals[j * 4 * n + col] = q;
+                }
+                s.mu[col] = c.mu;
+            }
+        }
+        s
+    }
+
+    fn layout(&self) -> graspspan_strided_grasps {
+        let vec3 = |base: &Vec<f32>| graspspan_strided_vec3 {
+            base: base.as_ptr(),
+            grasp_stride: 16,
+            contact_stride: 4,
+            component_stride: 16 * self.n,
+        };
+        graspspan_strided_grasps {
+            positions: vec3(&self.positions),
+            normals: vec3(&self.normals),
+            mu: graspspan_strided_float {
+                base: self.mu.as_ptr(),
+                grasp_stride: 16,
+                contact_stride: 4,
+            },
+        }
+    }
+}
+
+fn strided_filter(l: &graspspan_strided_grasps, n: usize) -> (graspspan_status, Vec<bool>, usize) {
+    let mut passes = vec![false; n];
+    let mut first = usize::MAX;
+    // SAFETY: the layout describes `n` grasps; `n` bools, one size_t.
+    let s = unsafe { graspspan_filter_batch_strided(l, n, passes.as_mut_ptr(), &mut first) };
+    (s, passes, first)
+}
+
+fn strided_closure(
+    l: &graspspan_strided_grasps,
+    n: usize,
+) -> (graspspan_status, Vec<graspspan_closure>, usize) {
+    let mut results = vec![graspspan_closure::default(); n];
+    let mut first = usize::MAX;
+    // SAFETY: as in `strided_filter`.
+    let s =
+        unsafe { graspspan_force_closure_batch_strided(l, n, results.as_mut_ptr(), &mut first) };
+    (s, results, first)
+}
+
+fn array_filter(g: &[graspspan_grasp]) -> (graspspan_status, Vec<bool>, usize) {
+    let mut passes = vec![false; g.len()];
+    let mut first = usize::MAX;
+    // SAFETY: equal lengths.
+    let s = unsafe {
+        graspspan_filter_batch_indexed(g.as_ptr(), g.len(), passes.as_mut_ptr(), &mut first)
+    };
+    (s, passes, first)
+}
+
+fn array_closure(g: &[graspspan_grasp]) -> (graspspan_status, Vec<graspspan_closure>, usize) {
+    let mut results = vec![graspspan_closure::default(); g.len()];
+    let mut first = usize::MAX;
+    // SAFETY: equal lengths.
+    let s = unsafe {
+        graspspan_force_closure_batch(g.as_ptr(), g.len(), results.as_mut_ptr(), &mut first)
+    };
+    (s, results, first)
+}
+
+#[test]
+fn strided_layouts_read_the_same_grasps() {
+    let grasps = mixed_batch();
+    let expected = (array_filter(&grasps), array_closure(&grasps));
+    assert_eq!(expected.0 .2, 1);
+    let soa = Soa::of(&grasps);
+    for layout in [aos_layout(&grasps), soa.layout()] {
+        assert_eq!(strided_filter(&layout, 5), expected.0);
+        assert_eq!(strided_closure(&layout, 5), expected.1);
+    }
+    // Stride 0 repeats one value: the same mu (0.5) for every contact, and
+    // one grasp read four times.
+    let half = 0.5f32;
+    let mut shared_mu = soa.layout();
+    shared_mu.mu = graspspan_strided_float {
+        base: &half,
+        grasp_stride: 0,
+        contact_stride: 0,
+    };
+    let mut fixed = grasps;
+    for g in fixed.iter_mut() {
+        for c in g.contacts.iter_mut() {
+            c.mu = 0.5;
+        }
+    }
+    assert_eq!(strided_filter(&shared_mu, 5), array_filter(&fixed));
+    let one = [same_direction_grasp()];
+    let mut repeated = aos_layout(&one);
+    repeated.positions.grasp_stride = 0;
+    repeated.normals.grasp_stride = 0;
+    repeated.mu.grasp_stride = 0;
+    assert_eq!(strided_closure(&repeated, 4), array_closure(&[one[0]; 4]));
+    // count = 0: nothing read, NULL bases allowed.
+    let mut empty = soa.layout();
+    empty.positions.base = ptr::null();
+    empty.normals.base = ptr::null();
+    empty.mu.base = ptr::null();
+    assert_eq!(strided_filter(&empty, 0), (GRASPSPAN_STATUS_OK, vec![], 0));
+    assert_eq!(strided_closure(&empty, 0), (GRASPSPAN_STATUS_OK, vec![], 0));
+}
+
+#[test]
+fn strided_layouts_are_checked_before_anything_is_read() {
+    let grasps = mixed_batch();
+    let good = aos_layout(&grasps);
+    type Edit = fn(&mut graspspan_strided_grasps);
+    let null: [Edit; 3] = [
+        |l| l.positions.base = ptr::null(),
+        |l| l.normals.base = ptr::null(),
+        |l| l.mu.base = ptr::null(),
+    ];
+    let invalid: [Edit; 9] = [
+        |l| l.positions.base = (l.positions.base as *const u8).wrapping_add(1) as *const f32,
+        |l| l.normals.base = (l.normals.base as *const u8).wrapping_add(2) as *const f32,
+        |l| l.mu.base = (l.mu.base as *const u8).wrapping_add(3) as *const f32,
+        |l| l.positions.grasp_stride += 1,
+        |l| l.normals.contact_stride += 2,
+        |l| l.positions.component_stride = 6,
+        |l| l.mu.contact_stride = 5,
+        // Offsets beyond isize::MAX or the address space.
+        |l| l.normals.grasp_stride = usize::MAX / 4 * 4,
+        |l| l.mu.contact_stride = isize::MAX as usize / 4 * 4,
+    ];
+    let mut passes = vec![true; 5];
+    let mut results = vec![graspspan_closure::default(); 5];
+    let mut first = 77usize;
+    for (edits, expected) in [
+        (&null[..], GRASPSPAN_STATUS_NULL_POINTER),
+        (&invalid[..], GRASPSPAN_STATUS_INVALID_ARGUMENT),
+    ] {
+        for (i, edit) in edits.iter().enumerate() {
+            let mut l = good;
+            edit(&mut l);
+            // SAFETY: the layout is refused before anything is read.
+            unsafe {
+                assert_eq!(
+                    graspspan_filter_batch_strided(&l, 5, passes.as_mut_ptr(), &mut first),
+                    expected,
+                    "edit {i}"
+                );
+                assert_eq!(
+                    graspspan_force_closure_batch_strided(&l, 5, results.as_mut_ptr(), &mut first),
+                    expected,
+                    "edit {i}"
+                );
+            }
+        }
+    }
+    // A misaligned layout struct itself.
+    let buf = [0u64; 16];
+    let misaligned = (buf.as_ptr() as *const u8).wrapping_add(4) as *const graspspan_strided_grasps;
+    // SAFETY: refused before the read.
+    let s =
+        unsafe { graspspan_filter_batch_strided(misaligned, 5, passes.as_mut_ptr(), &mut first) };
+    assert_eq!(s, GRASPSPAN_STATUS_INVALID_ARGUMENT);
+    assert_eq!(first, 77);
+    assert!(passes.iter().all(|&p| p));
+    assert!(results.iter().all(|r| *r == graspspan_closure::default()));
+}
+
+#[test]
+#[cfg_attr(miri, ignore = "2,800 grasps: too slow under Miri")]
+fn batches_and_strided_batches_on_the_reference_set() {
+    let grasps: Vec<graspspan_grasp> = include_str!("data/grasps.txt")
+        .lines()
+        .map(parse_grasp)
+        .collect();
+    let labels: Vec<u8> = include_str!("data/labels.txt")
+        .lines()
+        .map(|l| l.split_whitespace().last().unwrap().parse().unwrap())
+        .collect();
+    let (s, passes, first) = array_filter(&grasps);
+    assert_eq!((s, first), (GRASPSPAN_STATUS_OK, grasps.len()));
+    let (s, results, first) = array_closure(&grasps);
+    assert_eq!((s, first), (GRASPSPAN_STATUS_OK, grasps.len()));
+    for (i, (g, r)) in grasps.iter().zip(&results).enumerate() {
+        assert!(agrees(labels[i], r.force_closure), "grasp {}", i + 1);
+        assert!(
+            r.force_closure || wrench_certificate_ok(g, r),
+            "grasp {}",
+            i + 1
+        );
+        assert!(!r.force_closure || passes[i], "grasp {}", i + 1);
+        assert_eq!(filter(g), (GRASPSPAN_STATUS_OK, passes[i]));
+    }
+    let soa = Soa::of(&grasps);
+    let l = soa.layout();
+    assert_eq!(
+        strided_filter(&l, grasps.len()),
+        (GRASPSPAN_STATUS_OK, passes, grasps.len())
+    );
+    assert_eq!(
+        strided_closure(&l, grasps.len()),
+        (GRASPSPAN_STATUS_OK, results, grasps.len())
+    );
+}
+
+#[cfg(feature = "std")]
+mod parallel {
+    use super::*;
+
+    fn par_filter(g: &[graspspan_grasp], threads: usize) -> (graspspan_status, Vec<bool>, usize) {
+        let mut passes = vec![false; g.len()];
+        let mut first = usize::MAX;
+        // SAFETY: equal lengths.
+        let s = unsafe {
+            graspspan_filter_batch_parallel(
+                g.as_ptr(),
+                g.len(),
+                passes.as_mut_ptr(),
+                threads,
+                &mut first,
+            )
+        };
+        (s, passes, first)
+    }
+
+    fn par_closure(
+        g: &[graspspan_grasp],
+        threads: usize,
+    ) -> (graspspan_status, Vec<graspspan_closure>, usize) {
+        let mut results = vec![graspspan_closure::default(); g.len()];
+        let mut first = usize::MAX;
+        // SAFETY: equal lengths.
+        let s = unsafe {
+            graspspan_force_closure_batch_parallel(
+                g.as_ptr(),
+                g.len(),
+                results.as_mut_ptr(),
+                threads,
+                &mut first,
+            )
+        };
+        (s, results, first)
+    }
+
+    /// 40 grasps cycling through the mixed batch, with extra bad grasps
+    /// only in the later chunks: the first error is the earliest, whatever
+    /// thread finds it first.
+    fn long_batch(first_bad: Option<usize>) -> Vec<graspspan_grasp> {
+        let mut g: Vec<graspspan_grasp> = (0..40)
+            .map(|i| {
+                if i % 2 == 0 {
+                    closure_grasp()
+                } else {
+                    same_direction_grasp()
+                }
+            })
+            .collect();
+        if let Some(i) = first_bad {
+            g[i].contacts[1].normal = ORIGIN;
+            g[39].contacts[0].mu = -1.0;
+            g[i + (40 - i) / 2].contacts[3].position.y = f32::NAN;
+        }
+        g
+    }
+
+    #[test]
+    fn parallel_batches_answer_as_the_single_threaded_ones() {
+        for first_bad in [None, Some(0), Some(3), Some(17), Some(38)] {
+            let g = long_batch(first_bad);
+            let f = array_filter(&g);
+            let c = array_closure(&g);
+            assert_eq!(f.2, first_bad.unwrap_or(40));
+            for threads in [0, 1, 2, 3, 7, 20, 21, 1000, usize::MAX] {
+                assert_eq!(
+                    par_filter(&g, threads),
+                    f,
+                    "{first_bad:?}, {threads} threads"
+                );
+                assert_eq!(
+                    par_closure(&g, threads),
+                    c,
+                    "{first_bad:?}, {threads} threads"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn parallel_batches_refuse_null_and_empty_is_fine() {
+        let g = [closure_grasp()];
+        let mut passes = [false];
+        let mut results = [graspspan_closure::default()];
+        let mut first = 77usize;
+        // SAFETY: NULL arguments are refused before anything is touched.
+        unsafe {
+            let cases = [
+                graspspan_filter_batch_parallel(ptr::null(), 1, passes.as_mut_ptr(), 2, &mut first),
+                graspspan_filter_batch_parallel(g.as_ptr(), 1, ptr::null_mut(), 2, &mut first),
+                graspspan_filter_batch_parallel(
+                    g.as_ptr(),
+                    1,
+                    passes.as_mut_ptr(),
+                    2,
+                    ptr::null_mut(),
+                ),
+                graspspan_force_closure_batch_parallel(
+                    ptr::null(),
+                    1,
+                    results.as_mut_ptr(),
+                    2,
+                    &mut first,
+                ),
+                graspspan_force_closure_batch_parallel(
+                    g.as_ptr(),
+                    1,
+                    ptr::null_mut(),
+                    2,
+                    &mut first,
+                ),
+                graspspan_force_closure_batch_parallel(
+                    g.as_ptr(),
+                    1,
+                    results.as_mut_ptr(),
+                    2,
+                    ptr::null_mut(),
+                ),
+            ];
+            assert!(cases.iter().all(|&s| s == GRASPSPAN_STATUS_NULL_POINTER));
+            assert_eq!(first, 77);
+            let s = graspspan_filter_batch_parallel(ptr::null(), 0, ptr::null_mut(), 4, &mut first);
+            assert_eq!((s, first), (GRASPSPAN_STATUS_OK, 0));
+        }
+    }
+
+    #[test]
+    #[cfg_attr(miri, ignore = "2,800 grasps: too slow under Miri")]
+    fn parallel_batches_on_the_reference_set() {
+        let grasps: Vec<graspspan_grasp> = include_str!("data/grasps.txt")
+            .lines()
+            .map(parse_grasp)
+            .collect();
+        let f = array_filter(&grasps);
+        let c = array_closure(&grasps);
+        for threads in [2, 3] {
+            assert_eq!(par_filter(&grasps, threads), f);
+            assert_eq!(par_closure(&grasps, threads), c);
+        }
+    }
+}
