@@ -6,7 +6,10 @@
  *               cmake --build build/example && build/example/grasp
  *   pkg-config: export PKG_CONFIG_PATH=PREFIX/lib/pkgconfig
  *               cc -std=c99 examples/c/grasp.c $(pkg-config --cflags --libs graspspan) -o grasp
- *               ./grasp
+ *               ./grasp    (shared library: PREFIX/lib must be known to the
+ *                           loader, e.g. ldconfig for /usr/local)
+ *   static, without Rust's std:
+ *               cc -std=c99 examples/c/grasp.c $(pkg-config --cflags --libs graspspan-nostd) -o grasp
  */
 #include <stdio.h>
 
