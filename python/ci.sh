@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# CI of the Python package, from a fresh virtual environment: install the
+# build and test tools, build and install the package as a user would
+# (`pip install ./python`), import it, run the test suite (pytest's "no tests
+# ran" counts as a failure) and the mesh example on a small data set.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+
+if ! python3 -c "import venv, ensurepip" >/dev/null 2>&1; then
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y python3-venv
+fi
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+python3 -m venv "$work/venv"
+py="$work/venv/bin/python"
+"$py" -m pip install --quiet --upgrade pip
+# Tests: pytest, hypothesis, numpy; the example: trimesh, matplotlib, tqdm.
+for pkg in maturin pytest hypothesis numpy trimesh matplotlib tqdm; do
+  "$py" -m pip install --quiet "$pkg"
+done
+
+"$py" -m pip install ./python
+# Import from outside the source tree, so the installed package is the one found.
+(cd "$work" && "$py" -c "import graspspan; print('graspspan', graspspan.__version__)")
+
+set +e
+(cd "$work" && CI=true "$work/venv/bin/pytest" "$repo/python/tests" -q -p no:cacheprovider)
+status=$?
+set -e
+if [ "$status" -eq 5 ]; then
+  echo "python/ci.sh: pytest collected no tests" >&2
+  exit 1
+fi
+if [ "$status" -ne 0 ]; then
+  exit "$status"
+fi
+
+(cd "$work" && MPLBACKEND=Agg "$py" "$repo/python/examples/mesh_dataset.py" \
+  --grasps 20000 --output "$work/force-closure.png")
+test -s "$work/force-closure.png"
+echo "python/ci.sh: ok"
