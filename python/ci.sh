@@ -12,6 +12,12 @@ if ! python3 -c "import venv, ensurepip" >/dev/null 2>&1; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y python3-venv
 fi
 
+# The bindings' Rust code meets the kernel's bar (its own workspace, so the
+# root's fmt and clippy runs do not see it).
+cargo fmt --check --manifest-path python/Cargo.toml
+cargo clippy --manifest-path python/Cargo.toml --all-targets -- -D warnings
+cargo clippy --manifest-path python/Cargo.toml --all-targets --no-default-features -- -D warnings
+
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 python3 -m venv "$work/venv"

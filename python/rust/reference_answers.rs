@@ -40,7 +40,11 @@ fn main() {
         }
     };
     let mut out = String::new();
-    for (line_no, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+    for (line_no, line) in text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+    {
         let values: Result<Vec<f32>, _> = line.split_whitespace().map(str::parse::<f32>).collect();
         let values = match values {
             Ok(v) if v.len() == 28 => v,

@@ -101,7 +101,12 @@ fn locate(block: &[Grasp], start: usize, batch_error: Error) -> Located {
 }
 
 /// `answer` of every grasp into `out` (one slot per grasp).
-pub fn map_all<R, F>(grasps: &Grasps<'_>, out: &mut [R], threads: usize, answer: F) -> Result<(), Located>
+pub fn map_all<R, F>(
+    grasps: &Grasps<'_>,
+    out: &mut [R],
+    threads: usize,
+    answer: F,
+) -> Result<(), Located>
 where
     R: Send,
     F: Fn(&Grasp) -> Result<R, Error> + Sync,

@@ -77,7 +77,11 @@ fn shape_text(shape: &[usize]) -> String {
         [d] => format!("({d},)"),
         _ => format!(
             "({})",
-            shape.iter().map(usize::to_string).collect::<Vec<_>>().join(", ")
+            shape
+                .iter()
+                .map(usize::to_string)
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
     }
 }
@@ -249,7 +253,8 @@ fn filter_report<'py>(
         .map_err(|e| batch.error(py, e))?;
     let n = reports.len();
     let (mut forces, mut torques) = (Vec::with_capacity(n), Vec::with_capacity(4 * n));
-    let (mut force_cert, mut torque_certs) = (Vec::with_capacity(3 * n), Vec::with_capacity(12 * n));
+    let (mut force_cert, mut torque_certs) =
+        (Vec::with_capacity(3 * n), Vec::with_capacity(12 * n));
     let certificate = |s: &Span| components(s.certificate().unwrap_or(Vec3::ZERO));
     for r in &reports {
         forces.push(r.forces.spans());
@@ -289,8 +294,11 @@ fn force_closure<'py>(
         .map_err(|e| batch.error(py, e))?;
     let n = answers.len();
     let mut closure = Vec::with_capacity(n);
-    let (mut force, mut torque, mut origin) =
-        (Vec::with_capacity(3 * n), Vec::with_capacity(3 * n), Vec::with_capacity(3 * n));
+    let (mut force, mut torque, mut origin) = (
+        Vec::with_capacity(3 * n),
+        Vec::with_capacity(3 * n),
+        Vec::with_capacity(3 * n),
+    );
     for a in &answers {
         closure.push(a.is_force_closure());
         let c = a.certificate();
