@@ -20,8 +20,10 @@ target_include_directories(support_plain PUBLIC ${GRASPSPAN_INCLUDE})
 target_compile_options(support_plain PRIVATE -std=c99 ${STRICT})
 target_link_libraries(support_plain PUBLIC m)
 
-# C99 under AddressSanitizer + UndefinedBehaviorSanitizer, static and shared.
-foreach(lib graspspan graspspan_shared)
+# C99 under AddressSanitizer + UndefinedBehaviorSanitizer: the static library
+# with threads, the shared one, and the static one without Rust's std (which
+# has no *_parallel batches: GRASPSPAN_PARALLEL is not defined for it).
+foreach(lib graspspan graspspan_shared graspspan_nostd)
   add_executable(test_c_asan_${lib} test_c.c)
   target_compile_options(test_c_asan_${lib} PRIVATE -std=c99 ${STRICT} ${SANITIZE})
   target_link_options(test_c_asan_${lib} PRIVATE ${SANITIZE})
@@ -42,6 +44,50 @@ target_compile_options(test_cpp PRIVATE ${STRICT} -fno-exceptions -fno-rtti ${SA
 target_link_options(test_cpp PRIVATE ${SANITIZE})
 target_link_libraries(test_cpp PRIVATE support_asan graspspan::graspspan)
 add_test(NAME cpp17_asan_ubsan COMMAND test_cpp ${GRASPSPAN_DATA_DIR})
+
+# The same C++ test as C++20: graspspan::Span is std::span there.
+add_executable(test_cpp20 test_cpp.cpp)
+set_target_properties(test_cpp20 PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(test_cpp20 PRIVATE ${STRICT} -fno-exceptions -fno-rtti ${SANITIZE})
+target_link_options(test_cpp20 PRIVATE ${SANITIZE})
+target_link_libraries(test_cpp20 PRIVATE support_asan graspspan::graspspan)
+add_test(NAME cpp20_asan_ubsan COMMAND test_cpp20 ${GRASPSPAN_DATA_DIR})
+
+# Strided batches read from Eigen matrices in place (libeigen3-dev), C++17.
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+if(TARGET Eigen3::Eigen)
+  add_executable(test_eigen test_eigen.cpp)
+  set_target_properties(test_eigen PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(test_eigen PRIVATE ${STRICT} -fno-exceptions -fno-rtti ${SANITIZE})
+  target_link_options(test_eigen PRIVATE ${SANITIZE})
+  target_link_libraries(test_eigen PRIVATE support_asan graspspan::graspspan Eigen3::Eigen)
+  add_test(NAME eigen_strided COMMAND test_eigen ${GRASPSPAN_DATA_DIR})
+else()
+  message(WARNING "Eigen3 not found (libeigen3-dev): test_eigen is not available")
+endif()
+
+# Every entry point from several threads at once, under ThreadSanitizer.
+find_package(Threads REQUIRED)
+add_library(support_tsan STATIC data.c alloc_counter_stub.c)
+target_include_directories(support_tsan PUBLIC ${GRASPSPAN_INCLUDE})
+target_compile_options(support_tsan PRIVATE -std=c99 ${STRICT} -fsanitize=thread)
+target_link_libraries(support_tsan PUBLIC m)
+add_executable(test_threads test_threads.cpp)
+set_target_properties(test_threads PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(test_threads PRIVATE ${STRICT} -fno-exceptions -fno-rtti -fsanitize=thread -g)
+target_link_options(test_threads PRIVATE -fsanitize=thread)
+target_link_libraries(test_threads PRIVATE support_tsan graspspan::graspspan Threads::Threads)
+add_test(NAME threads_tsan COMMAND test_threads ${GRASPSPAN_DATA_DIR})
+
+# A C program linking graspspan_nostd beside another Rust static library
+# (built by run.sh from other_rust/lib.rs with std): no duplicate symbols.
+set(GRASPSPAN_OTHER_RUST_LIB "" CACHE FILEPATH "A second Rust static library (with std)")
+if(GRASPSPAN_OTHER_RUST_LIB)
+  add_executable(two_rust_libs two_rust_libs.c)
+  target_compile_options(two_rust_libs PRIVATE -std=c99 ${STRICT})
+  target_link_libraries(two_rust_libs PRIVATE graspspan::graspspan_nostd ${GRASPSPAN_OTHER_RUST_LIB}
+                        Threads::Threads ${CMAKE_DL_LIBS} m)
+endif()
 
 # The header alone compiles as C99 and C++17 (no other include needed).
 add_library(header_c99 OBJECT header_only.c)

@@ -1,16 +1,27 @@
 #!/usr/bin/env bash
 # Consumer tests of the C ABI, the way a user builds against it:
-#  1. the Rust tests of the extern "C" functions (tests/capi.rs);
+#  1. the Rust tests of the extern "C" functions (tests/capi.rs, with the
+#     parallel batches: --features capi,std);
 #  2. the committed header equals cbindgen's output (if cbindgen is on PATH);
-#  3. the staticlib and cdylib installed into a temporary prefix
-#     (scripts/install.sh);
-#  4. ffi-tests/ configured with find_package(graspspan) against that prefix,
-#     built, and run: C99 under ASan+UBSan (static and shared library), C99
-#     with the malloc interposer (static and shared), C++17 via graspspan.hpp;
-#  5. the Bullet and FCL harnesses (ffi-tests/harness/, issue 7): contacts
-#     from ray casts and fingertip distance queries on models/, checked
-#     against a qhull peer and long-double certificate checks;
-#  6. examples/c built with the CMake package and with pkg-config, and run.
+#  3. the crate package holds what users need and nothing else;
+#  4. the libraries installed into a temporary prefix (scripts/install.sh);
+#  5. ffi-tests/ configured with find_package(graspspan) against that prefix,
+#     built, and run: C99 under ASan+UBSan and C99 with the malloc
+#     interposer, each against the static library, the shared one and the
+#     one without Rust's std; C++17 and C++20 via graspspan.hpp; strided
+#     batches from Eigen matrices; every entry point from several threads at
+#     once under ThreadSanitizer; libgraspspan_nostd.a beside a second Rust
+#     static library in one C program;
+#  6. the Bullet and FCL harnesses (ffi-tests/harness/): contacts from ray
+#     casts and fingertip distance queries on models/, checked against a
+#     qhull peer and long-double certificate checks;
+#  7. examples/c built with the CMake package (without and with Rust's std:
+#     sizes printed) and with pkg-config, and run;
+#  8. the README's consumer programs (find_package C++17, pkg-config C99),
+#     extracted from README.md, built out of tree and run;
+#  9. a DESTDIR staging install with --libdir, a consumer built against the
+#     staged tree (CMake and pkg-config with PKG_CONFIG_SYSROOT_DIR), and
+#     --uninstall leaving nothing behind.
 # Ends with "N passed, M failed"; exits non-zero on any failure.
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -54,7 +65,7 @@ run_counted() {
 }
 
 echo "=== Rust tests of the C entry points"
-if out="$(cargo test --release --features capi --test capi 2>&1)"; then rc=0; else rc=$?; fi
+if out="$(cargo test --release --features capi,std --test capi 2>&1)"; then rc=0; else rc=$?; fi
 printf '%s\n' "$out" | grep -E '^test |test result|panicked' | tail -n 30
 line="$(printf '%s\n' "$out" | grep -E '^test result:' | tail -n 1)"
 if [ -n "$line" ]; then
@@ -63,7 +74,7 @@ if [ -n "$line" ]; then
   passed=$((passed + p))
   failed=$((failed + f))
 fi
-[ "$rc" -eq 0 ] || [ -n "$line" ] || fail "cargo test --features capi --test capi (exit $rc)"
+[ "$rc" -eq 0 ] || [ -n "$line" ] || fail "cargo test --features capi,std --test capi (exit $rc)"
 
 echo "=== header in sync with cbindgen"
 if command -v cbindgen >/dev/null 2>&1; then
@@ -76,6 +87,24 @@ else
   echo "(cbindgen not on PATH: skipped; .ci/run checks it)"
 fi
 
+echo "=== crate package contents (cargo package --list)"
+if list="$(cargo package --list --allow-dirty 2>"$work/package.log")"; then
+  leaked="$(printf '%s\n' "$list" | grep -E '^(models|tests|ffi-tests|fuzz|python|benches|docs|\.ci|examples/(firmware|c-firmware|support)|target)/|\.(obj|stl|ply)$' || true)"
+  missing=""
+  for f in Cargo.toml README.md LICENSE-MIT LICENSE-APACHE src/lib.rs src/capi.rs include/graspspan.h \
+           include/graspspan.hpp scripts/install.sh packaging/graspspan.pc.in examples/c/grasp.c; do
+    printf '%s\n' "$list" | grep -qx "$f" || missing="$missing $f"
+  done
+  if [ -z "$leaked" ] && [ -z "$missing" ]; then
+    pass "crate package: $(printf '%s\n' "$list" | wc -l) files, no meshes, tests, harnesses, firmware or CI"
+  else
+    fail "crate package: unwanted [$(echo $leaked)] missing [$missing ]"
+  fi
+else
+  cat "$work/package.log"
+  fail "cargo package --list"
+fi
+
 echo "=== install into $prefix"
 if scripts/install.sh "$prefix" >"$work/install.log" 2>&1; then
   pass "scripts/install.sh"
@@ -86,15 +115,35 @@ else
 fi
 
 echo "=== ffi-tests (CMake, find_package(graspspan))"
+# A second Rust static library with std, to link beside libgraspspan_nostd.a.
+other="$work/libother_rust.a"
+if ! rustc --edition 2021 -O -C panic=abort --crate-type staticlib --crate-name other_rust \
+     ffi-tests/other_rust/lib.rs -o "$other" >"$work/other.log" 2>&1; then
+  cat "$work/other.log"
+  fail "second Rust static library (ffi-tests/other_rust)"
+  other=""
+fi
 if cmake -S ffi-tests -B "$work/ffi" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Debug \
-     -DGRASPSPAN_DATA_DIR="$root/tests/data" >"$work/ffi-configure.log" 2>&1 \
+     -DGRASPSPAN_DATA_DIR="$root/tests/data" -DGRASPSPAN_OTHER_RUST_LIB="$other" \
+     >"$work/ffi-configure.log" 2>&1 \
    && cmake --build "$work/ffi" -j 2 >"$work/ffi-build.log" 2>&1; then
-  pass "ffi-tests configure and build (-Werror, C99 and C++17)"
-  for t in test_c_asan_graspspan test_c_asan_graspspan_shared test_c_noalloc_graspspan \
-           test_c_noalloc_graspspan_shared test_cpp; do
+  pass "ffi-tests configure and build (-Werror; C99, C++17, C++20, Eigen, TSan)"
+  for t in test_c_asan_graspspan test_c_asan_graspspan_shared test_c_asan_graspspan_nostd \
+           test_c_noalloc_graspspan test_c_noalloc_graspspan_shared test_c_noalloc_graspspan_nostd \
+           test_cpp test_cpp20 test_eigen test_threads; do
     echo "--- $t"
-    run_counted "$t" "$work/ffi/$t" "$root/tests/data"
+    if [ -x "$work/ffi/$t" ]; then
+      run_counted "$t" "$work/ffi/$t" "$root/tests/data"
+    else
+      fail "$t was not built (test_eigen needs libeigen3-dev)"
+    fi
   done
+  echo "--- two_rust_libs"
+  if [ -x "$work/ffi/two_rust_libs" ]; then
+    run_counted two_rust_libs "$work/ffi/two_rust_libs"
+  else
+    fail "two_rust_libs was not built"
+  fi
 else
   cat "$work/ffi-configure.log" "$work/ffi-build.log" | tail -n 40
   fail "ffi-tests configure and build"
@@ -119,22 +168,131 @@ else
   fail "harness build (needs libbullet-dev libfcl-dev libqhull-dev)"
 fi
 
-echo "=== examples/c with the CMake package"
-if cmake -S examples/c -B "$work/example" -DCMAKE_PREFIX_PATH="$prefix" >"$work/ex.log" 2>&1 \
-   && cmake --build "$work/example" >>"$work/ex.log" 2>&1 && "$work/example/grasp"; then
-  pass "examples/c via CMake"
+echo "=== examples/c with the CMake package (sizes of the static program)"
+size_of() { stat -c %s "$1"; }
+for lib in graspspan_nostd graspspan; do
+  b="$work/example-$lib"
+  if cmake -S examples/c -B "$b" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+       -DGRASPSPAN_LIBRARY="graspspan::$lib" >"$b.log" 2>&1 \
+     && cmake --build "$b" >>"$b.log" 2>&1 && "$b/grasp" >/dev/null; then
+    strip -o "$b/grasp.stripped" "$b/grasp"
+    pass "examples/c via CMake, graspspan::$lib: $(size_of "$b/grasp") bytes, $(size_of "$b/grasp.stripped") stripped"
+  else
+    tail -n 30 "$b.log"
+    fail "examples/c via CMake, graspspan::$lib"
+  fi
+done
+if [ -x "$work/example-graspspan_nostd/grasp" ] \
+   && ! nm "$work/example-graspspan_nostd/grasp" | grep -qE ' [TtWw] .*(rust_begin_unwind|__rust_alloc|std[0-9]+thread)'; then
+  pass "examples/c without Rust's std: no Rust runtime in the program"
 else
-  tail -n 30 "$work/ex.log"
-  fail "examples/c via CMake"
+  fail "examples/c without Rust's std carries Rust runtime symbols"
 fi
 
 echo "=== examples/c with pkg-config"
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
+# The shared library (found through an rpath here; ldconfig for /usr/local).
 if cc -std=c99 -Wall -Wextra -Wpedantic -Werror examples/c/grasp.c \
-     $(pkg-config --cflags --libs graspspan) -o "$work/grasp-pc" && "$work/grasp-pc" >/dev/null; then
-  pass "examples/c via pkg-config ($(pkg-config --modversion graspspan))"
+     $(pkg-config --cflags --libs graspspan) -Wl,-rpath,"$(pkg-config --variable=libdir graspspan)" \
+     -o "$work/grasp-pc" && "$work/grasp-pc" >/dev/null \
+   && readelf -d "$work/grasp-pc" | grep -q 'NEEDED.*libgraspspan\.so\.0\.1\]'; then
+  pass "examples/c via pkg-config, shared, NEEDED libgraspspan.so.0.1 ($(pkg-config --modversion graspspan))"
 else
-  fail "examples/c via pkg-config"
+  fail "examples/c via pkg-config, shared"
+fi
+# Static, without Rust's std.
+if cc -std=c99 -Wall -Wextra -Wpedantic -Werror examples/c/grasp.c \
+     $(pkg-config --cflags --libs --static graspspan-nostd) -o "$work/grasp-pc-nostd" \
+   && "$work/grasp-pc-nostd" >/dev/null && ! readelf -d "$work/grasp-pc-nostd" | grep -q libgraspspan; then
+  pass "examples/c via pkg-config graspspan-nostd, static"
+else
+  fail "examples/c via pkg-config graspspan-nostd"
+fi
+# The static library with threads, the way a static link asks for it.
+if cc -std=c99 -Wall -Wextra -Wpedantic -Werror examples/c/grasp.c $(pkg-config --cflags graspspan) \
+     "$(pkg-config --variable=libdir graspspan)/libgraspspan.a" \
+     $(pkg-config --libs-only-other --libs-only-l --static graspspan | sed 's/-lgraspspan//') \
+     -o "$work/grasp-pc-static" && "$work/grasp-pc-static" >/dev/null; then
+  pass "examples/c with libgraspspan.a and pkg-config's Libs.private"
+else
+  fail "examples/c with libgraspspan.a and pkg-config's Libs.private"
+fi
+unset PKG_CONFIG_PATH
+
+# Copies the fenced block after "<!-- file: NAME -->" in README.md to DIR/NAME.
+readme_file() {
+  awk -v name="$1" '
+    $0 == "<!-- file: " name " -->" { want = 1; next }
+    want && /^```/ { if (inside) exit; inside = 1; next }
+    inside { print }
+  ' README.md >"$2/$1"
+  [ -s "$2/$1" ]
+}
+
+echo "=== the README's consumer programs, out of tree"
+consumer="$work/readme-consumer"
+mkdir -p "$consumer"
+if readme_file CMakeLists.txt "$consumer" && readme_file hello.cpp "$consumer" \
+   && readme_file hello.c "$consumer"; then
+  if (cd "$consumer" && cmake -S . -B build -DCMAKE_PREFIX_PATH="$prefix" >build.log 2>&1 \
+        && cmake --build build >>build.log 2>&1 && ./build/hello) >"$work/readme-cmake.out" 2>&1; then
+    pass "README find_package program (C++17): $(tail -n 1 "$work/readme-cmake.out")"
+  else
+    tail -n 30 "$consumer/build.log" "$work/readme-cmake.out"
+    fail "README find_package program"
+  fi
+  if (cd "$consumer" && export PKG_CONFIG_PATH="$prefix/lib/pkgconfig" \
+        && cc -std=c99 -Wall -Wextra -Wpedantic -Werror hello.c \
+             $(pkg-config --cflags --libs graspspan) -Wl,-rpath,"$prefix/lib" -o hello-c && ./hello-c) \
+       >"$work/readme-pc.out" 2>&1; then
+    pass "README pkg-config program (C99): $(tail -n 1 "$work/readme-pc.out")"
+  else
+    cat "$work/readme-pc.out"
+    fail "README pkg-config program"
+  fi
+else
+  fail "README.md: consumer files not found (<!-- file: ... --> blocks)"
+fi
+
+echo "=== DESTDIR staging install, --libdir, out-of-tree consumer, --uninstall"
+stage="$work/stage"
+staged_prefix=/opt/graspspan-test
+multiarch=lib/x86_64-linux-gnu
+if DESTDIR="$stage" scripts/install.sh --libdir "$multiarch" "$staged_prefix" >"$work/stage.log" 2>&1 \
+   && [ -z "$(find "$stage" -mindepth 1 -maxdepth 1 ! -name opt)" ] \
+   && [ -L "$stage$staged_prefix/$multiarch/libgraspspan.so" ] \
+   && grep -qx "prefix=$staged_prefix" "$stage$staged_prefix/$multiarch/pkgconfig/graspspan.pc" \
+   && ! grep -rq "$stage" "$stage$staged_prefix/$multiarch/pkgconfig" "$stage$staged_prefix/$multiarch/cmake"; then
+  pass "DESTDIR install: everything under DESTDIR, no DESTDIR in the .pc or CMake files"
+else
+  tail -n 20 "$work/stage.log"
+  fail "DESTDIR install"
+fi
+out_of_tree="$work/out-of-tree"
+mkdir -p "$out_of_tree"
+cp "$consumer/CMakeLists.txt" "$consumer/hello.cpp" "$consumer/hello.c" "$out_of_tree/" 2>/dev/null
+if (cd "$out_of_tree" && cmake -S . -B build -DCMAKE_PREFIX_PATH="$stage$staged_prefix" >build.log 2>&1 \
+      && cmake --build build >>build.log 2>&1 && ./build/hello) >"$work/staged-cmake.out" 2>&1; then
+  pass "out-of-tree find_package consumer against the staged tree"
+else
+  tail -n 30 "$out_of_tree/build.log" "$work/staged-cmake.out"
+  fail "out-of-tree find_package consumer against the staged tree"
+fi
+if (cd "$out_of_tree" && export PKG_CONFIG_SYSROOT_DIR="$stage" \
+      PKG_CONFIG_PATH="$stage$staged_prefix/$multiarch/pkgconfig" \
+      && cc -std=c99 -Wall -Werror hello.c $(pkg-config --cflags --libs --static graspspan-nostd) -o hello-nostd \
+      && ./hello-nostd) >"$work/staged-pc.out" 2>&1; then
+  pass "out-of-tree pkg-config consumer against the staged tree (PKG_CONFIG_SYSROOT_DIR)"
+else
+  cat "$work/staged-pc.out"
+  fail "out-of-tree pkg-config consumer against the staged tree"
+fi
+if DESTDIR="$stage" scripts/install.sh --libdir "$multiarch" --uninstall "$staged_prefix" >>"$work/stage.log" 2>&1 \
+   && [ -z "$(find "$stage" ! -type d)" ]; then
+  pass "--uninstall removes every installed file"
+else
+  find "$stage" ! -type d
+  fail "--uninstall"
 fi
 
 finish

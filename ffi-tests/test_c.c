@@ -7,7 +7,14 @@
  *   values call for, outputs untouched;
  * - NULL for each pointer argument, count = 0, counts > 4, facets out of
  *   range, non-finite origins, unknown status codes, the version;
- * - in the *_noalloc builds, no library call allocates (alloc_counter.c).
+ * - the certificate verifiers on the library's certificates and their
+ *   opposites, against the independent checks of data.c;
+ * - the batches with the first invalid grasp's index (plain, strided from a
+ *   struct-of-arrays, an N x 4 x 3 array and a padded vertex buffer, and on
+ *   several threads when GRASPSPAN_PARALLEL is defined), equal to the
+ *   single-grasp calls; every bad layout and NULL argument refused;
+ * - in the *_noalloc builds, no library call allocates (alloc_counter.c),
+ *   except the *_parallel batches with more than one thread (LIB_THREADS).
  * Ends with "N passed, M failed"; exits non-zero on any failure. */
 #include <math.h>
 #include <stdint.h>
@@ -47,6 +54,9 @@ static void no_alloc(const char *call) {
   (allocs_before = alloc_calls(), lib_status = (call), no_alloc("no allocation in " #call), lib_status)
 #define LIBSTR(call) \
   (allocs_before = alloc_calls(), lib_string = (call), no_alloc("no allocation in " #call), lib_string)
+
+/* A call that may allocate (a parallel batch starting threads). */
+#define LIB_THREADS(call) (call)
 
 static const graspspan_vec3 ORIGIN = {0.0f, 0.0f, 0.0f};
 
@@ -281,6 +291,587 @@ static void test_reference(const graspspan_grasp *grasps, const labels *l, size_
   free(batch);
 }
 
+static graspspan_vec3 negated(graspspan_vec3 v) {
+  graspspan_vec3 n;
+  n.x = -v.x;
+  n.y = -v.y;
+  n.z = -v.z;
+  return n;
+}
+
+/* The verifiers accept every certificate the library gives (each checked
+ * independently by data.c) and answer for the opposite directions what the
+ * independent check answers. */
+static void test_verifiers_reference(const graspspan_grasp *grasps, size_t n) {
+  size_t i;
+  int k;
+  unsigned long refuted = 0;
+  for (i = 0; i < n; i++) {
+    const graspspan_grasp *g = &grasps[i];
+    const long item = (long)i + 1;
+    graspspan_report r;
+    graspspan_closure c;
+    bool holds = false;
+    CHECK(LIB(graspspan_filter_report(g, &r)) == GRASPSPAN_STATUS_OK, item);
+    CHECK(LIB(graspspan_force_closure(g, &c)) == GRASPSPAN_STATUS_OK, item);
+    if (!r.forces_span) {
+      CHECK(LIB(graspspan_verify_force_certificate(g->contacts, 4, r.force_certificate, &holds)) ==
+                    GRASPSPAN_STATUS_OK && holds,
+            item);
+      CHECK(LIB(graspspan_verify_force_certificate(g->contacts, 4, negated(r.force_certificate),
+                                                   &holds)) == GRASPSPAN_STATUS_OK &&
+                holds == force_certificate_ok(g->contacts, 4, negated(r.force_certificate)),
+            item);
+    }
+    for (k = 0; k < 4; k++) {
+      const graspspan_vec3 o = g->contacts[k].position;
+      const graspspan_vec3 t = r.torque_certificates[k];
+      if (r.torques_span[k]) {
+        continue;
+      }
+      CHECK(LIB(graspspan_verify_torque_certificate(g->contacts, 4, o, t, &holds)) ==
+                    GRASPSPAN_STATUS_OK && holds,
+            item);
+      CHECK(LIB(graspspan_verify_torque_certificate(g->contacts, 4, o, negated(t), &holds)) ==
+                    GRASPSPAN_STATUS_OK &&
+                holds == torque_certificate_ok(g->contacts, 4, o, negated(t)),
+            item);
+    }
+    if (!c.force_closure) {
+      graspspan_closure opposite = c;
+      refuted++;
+      CHECK(LIB(graspspan_verify_wrench_certificate(g, c.certificate_force, c.certificate_torque,
+                                                    c.certificate_origin, &holds)) ==
+                    GRASPSPAN_STATUS_OK && holds,
+            item);
+      opposite.certificate_force = negated(c.certificate_force);
+      opposite.certificate_torque = negated(c.certificate_torque);
+      CHECK(LIB(graspspan_verify_wrench_certificate(g, opposite.certificate_force,
+                                                    opposite.certificate_torque,
+                                                    opposite.certificate_origin, &holds)) ==
+                    GRASPSPAN_STATUS_OK &&
+                holds == wrench_certificate_ok(g, &opposite),
+            item);
+    } else {
+      /* Force closure: the all-zero answer is no certificate. */
+      CHECK(LIB(graspspan_verify_wrench_certificate(g, c.certificate_force, c.certificate_torque,
+                                                    c.certificate_origin, &holds)) ==
+                    GRASPSPAN_STATUS_OK && !holds,
+            item);
+    }
+  }
+  CHECK(refuted > 100, refuted);
+}
+
+/* Bad contacts, NULL pointers, counts and origins the verifiers refuse,
+ * without writing the answer. */
+static void test_verifiers_refuse(const graspspan_grasp *bad, size_t nbad) {
+  const graspspan_grasp g = tetrahedron_grasp();
+  const graspspan_vec3 up = {0.0f, 0.0f, 1.0f};
+  graspspan_vec3 o = ORIGIN;
+  bool holds = true;
+  size_t i;
+  for (i = 0; i < nbad; i++) {
+    const graspspan_status want = expected_status(&bad[i]);
+    CHECK(LIB(graspspan_verify_force_certificate(bad[i].contacts, 4, up, &holds)) == want, i + 1);
+    CHECK(LIB(graspspan_verify_torque_certificate(bad[i].contacts, 4, ORIGIN, up, &holds)) == want,
+          i + 1);
+    CHECK(LIB(graspspan_verify_wrench_certificate(&bad[i], up, up, ORIGIN, &holds)) == want, i + 1);
+  }
+  CHECK(LIB(graspspan_verify_force_certificate(NULL, 4, up, &holds)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_verify_force_certificate(g.contacts, 4, up, NULL)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_verify_torque_certificate(NULL, 4, ORIGIN, up, &holds)) ==
+            GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+  CHECK(LIB(graspspan_verify_torque_certificate(g.contacts, 4, ORIGIN, up, NULL)) ==
+            GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+  CHECK(LIB(graspspan_verify_wrench_certificate(NULL, up, up, ORIGIN, &holds)) ==
+            GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+  CHECK(LIB(graspspan_verify_wrench_certificate(&g, up, up, ORIGIN, NULL)) == GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+  CHECK(LIB(graspspan_verify_force_certificate(g.contacts, 0, up, &holds)) ==
+            GRASPSPAN_STATUS_INVALID_ARGUMENT,
+        0);
+  CHECK(LIB(graspspan_verify_force_certificate(g.contacts, 5, up, &holds)) ==
+            GRASPSPAN_STATUS_INVALID_ARGUMENT,
+        5);
+  CHECK(LIB(graspspan_verify_torque_certificate(g.contacts, SIZE_MAX, ORIGIN, up, &holds)) ==
+            GRASPSPAN_STATUS_INVALID_ARGUMENT,
+        0);
+  o.z = NAN;
+  CHECK(LIB(graspspan_verify_torque_certificate(g.contacts, 4, o, up, &holds)) == GRASPSPAN_STATUS_NON_FINITE,
+        0);
+  CHECK(holds, 0);
+  /* Zero and non-finite directions are no certificate (answered false). */
+  CHECK(LIB(graspspan_verify_force_certificate(g.contacts, 4, ORIGIN, &holds)) == GRASPSPAN_STATUS_OK && !holds,
+        0);
+  holds = true;
+  CHECK(LIB(graspspan_verify_force_certificate(g.contacts, 4, o, &holds)) == GRASPSPAN_STATUS_OK && !holds, 0);
+  holds = true;
+  CHECK(LIB(graspspan_verify_wrench_certificate(&g, o, ORIGIN, ORIGIN, &holds)) == GRASPSPAN_STATUS_OK && !holds,
+        0);
+}
+
+/* The batches' answers must equal the single-grasp calls. */
+static bool vec_equal(graspspan_vec3 a, graspspan_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+/* Field by field: the padding after force_closure is unspecified. */
+static bool closure_equal(const graspspan_closure *a, const graspspan_closure *b) {
+  return a->force_closure == b->force_closure && vec_equal(a->certificate_force, b->certificate_force) &&
+         vec_equal(a->certificate_torque, b->certificate_torque) &&
+         vec_equal(a->certificate_origin, b->certificate_origin);
+}
+
+static bool closure_refused(const graspspan_closure *c) {
+  graspspan_closure zero;
+  memset(&zero, 0, sizeof zero);
+  return closure_equal(c, &zero);
+}
+
+/* Single-grasp answers of a batch: the filter and the complete test, and
+ * the first invalid grasp (count if none) with its status. */
+typedef struct batch_answers {
+  bool *passes;
+  graspspan_closure *closures;
+  size_t first;
+  graspspan_status status;
+} batch_answers;
+
+static bool single_answers(const graspspan_grasp *g, size_t n, batch_answers *a) {
+  size_t i;
+  a->passes = (bool *)malloc(n * sizeof *a->passes + 1);
+  a->closures = (graspspan_closure *)malloc(n * sizeof *a->closures + 1);
+  a->first = n;
+  a->status = GRASPSPAN_STATUS_OK;
+  if (a->passes == NULL || a->closures == NULL) {
+    return false;
+  }
+  for (i = 0; i < n; i++) {
+    graspspan_status s = LIB(graspspan_filter(&g[i], &a->passes[i]));
+    CHECK(LIB(graspspan_force_closure(&g[i], &a->closures[i])) == s, i);
+    if (s != GRASPSPAN_STATUS_OK) {
+      a->passes[i] = false;
+      memset(&a->closures[i], 0, sizeof a->closures[i]);
+      if (a->first == n) {
+        a->first = i;
+        a->status = s;
+      }
+    }
+  }
+  return true;
+}
+
+static void free_answers(batch_answers *a) {
+  free(a->passes);
+  free(a->closures);
+}
+
+/* Checks a batch's outputs against the single-grasp answers. */
+static void check_batch(const char *what, const batch_answers *want, size_t n, graspspan_status s,
+                        size_t first, const bool *passes, const graspspan_closure *closures) {
+  size_t i;
+  size_t wrong = 0;
+  check(s == want->status && first == want->first, what, (long)first);
+  for (i = 0; i < n; i++) {
+    if ((passes != NULL && passes[i] != want->passes[i]) ||
+        (closures != NULL && !closure_equal(&closures[i], &want->closures[i]))) {
+      wrong++;
+    }
+  }
+  check(wrong == 0, what, (long)wrong);
+}
+
+static void run_array_batches(const char *what, const graspspan_grasp *g, size_t n,
+                              const batch_answers *want) {
+  bool *passes = (bool *)malloc(n * sizeof *passes + 1);
+  graspspan_closure *closures = (graspspan_closure *)malloc(n * sizeof *closures + 1);
+  size_t first = 0;
+  graspspan_status s;
+  char label[128];
+  if (passes == NULL || closures == NULL) {
+    CHECK(false, n);
+    free(passes);
+    free(closures);
+    return;
+  }
+  s = LIB(graspspan_filter_batch_indexed(g, n, passes, &first));
+  snprintf(label, sizeof label, "%s: graspspan_filter_batch_indexed", what);
+  check_batch(label, want, n, s, first, passes, NULL);
+  s = LIB(graspspan_force_closure_batch(g, n, closures, &first));
+  snprintf(label, sizeof label, "%s: graspspan_force_closure_batch", what);
+  check_batch(label, want, n, s, first, NULL, closures);
+  /* The original batch call answers the same, without the index. */
+  CHECK(LIB(graspspan_filter_batch(g, n, passes)) == want->status, n);
+#if defined(GRASPSPAN_PARALLEL)
+  {
+    static const size_t threads[] = {0, 1, 2, 3, 8};
+    size_t t;
+    for (t = 0; t < sizeof threads / sizeof threads[0]; t++) {
+      memset(passes, 0, n * sizeof *passes);
+      memset(closures, 0x5a, n * sizeof *closures);
+      if (threads[t] <= 1) {
+        s = LIB(graspspan_filter_batch_parallel(g, n, passes, threads[t], &first));
+      } else {
+        s = LIB_THREADS(graspspan_filter_batch_parallel(g, n, passes, threads[t], &first));
+      }
+      snprintf(label, sizeof label, "%s: graspspan_filter_batch_parallel, %zu threads", what, threads[t]);
+      check_batch(label, want, n, s, first, passes, NULL);
+      if (threads[t] <= 1) {
+        s = LIB(graspspan_force_closure_batch_parallel(g, n, closures, threads[t], &first));
+      } else {
+        s = LIB_THREADS(graspspan_force_closure_batch_parallel(g, n, closures, threads[t], &first));
+      }
+      snprintf(label, sizeof label, "%s: graspspan_force_closure_batch_parallel, %zu threads", what,
+               threads[t]);
+      check_batch(label, want, n, s, first, NULL, closures);
+    }
+  }
+#endif
+  free(passes);
+  free(closures);
+}
+
+static void run_strided_batches(const char *what, const graspspan_strided_grasps *layout, size_t n,
+                                const batch_answers *want) {
+  bool *passes = (bool *)malloc(n * sizeof *passes + 1);
+  graspspan_closure *closures = (graspspan_closure *)malloc(n * sizeof *closures + 1);
+  size_t first = 0;
+  graspspan_status s;
+  char label[128];
+  if (passes == NULL || closures == NULL) {
+    CHECK(false, n);
+    free(passes);
+    free(closures);
+    return;
+  }
+  s = LIB(graspspan_filter_batch_strided(layout, n, passes, &first));
+  snprintf(label, sizeof label, "%s: graspspan_filter_batch_strided", what);
+  check_batch(label, want, n, s, first, passes, NULL);
+  s = LIB(graspspan_force_closure_batch_strided(layout, n, closures, &first));
+  snprintf(label, sizeof label, "%s: graspspan_force_closure_batch_strided", what);
+  check_batch(label, want, n, s, first, NULL, closures);
+  free(passes);
+  free(closures);
+}
+
+/* A struct-of-arrays copy: all x, then all y, then all z of the 4n
+ * contacts (positions and normals), and mu as n rows of 4. */
+typedef struct soa {
+  float *position; /* 3 blocks of 4n */
+  float *normal;   /* 3 blocks of 4n */
+  float *mu;       /* n x 4 */
+} soa;
+
+static bool soa_of(const graspspan_grasp *g, size_t n, soa *s) {
+  size_t i;
+  int k;
+  s->position = (float *)malloc(12 * n * sizeof(float) + 4);
+  s->normal = (float *)malloc(12 * n * sizeof(float) + 4);
+  s->mu = (float *)malloc(4 * n * sizeof(float) + 4);
+  if (s->position == NULL || s->normal == NULL || s->mu == NULL) {
+    return false;
+  }
+  for (i = 0; i < n; i++) {
+    for (k = 0; k < 4; k++) {
+      const graspspan_contact *c = &g[i].contacts[k];
+      const size_t col = 4 * i + (size_t)k;
+      s->position[col] = c->position.x;
+      s->position[4 * n + col] = c->position.y;
+      s->position[8 * n + col] = c->position.z;
+      s->normal[col] = c->normal.x;
+      s->normal[4 * n + col] = c->normal.y;
+      s->normal[8 * n + col] = c->normal.z;
+      s->mu[col] = c->mu;
+    }
+  }
+  return true;
+}
+
+static graspspan_strided_grasps soa_layout(const soa *s, size_t n) {
+  graspspan_strided_grasps l;
+  l.positions.base = s->position;
+  l.positions.grasp_stride = 4 * sizeof(float);
+  l.positions.contact_stride = sizeof(float);
+  l.positions.component_stride = 4 * n * sizeof(float);
+  l.normals = l.positions;
+  l.normals.base = s->normal;
+  l.mu.base = s->mu;
+  l.mu.grasp_stride = 4 * sizeof(float);
+  l.mu.contact_stride = sizeof(float);
+  return l;
+}
+
+/* A padded vertex buffer (Embree style): per contact
+ * {px, py, pz, pad, nx, ny, nz, mu}, 32 bytes. */
+static float *vertex_buffer_of(const graspspan_grasp *g, size_t n) {
+  float *b = (float *)malloc(32 * n * sizeof(float) + 4);
+  size_t i;
+  int k;
+  if (b == NULL) {
+    return NULL;
+  }
+  for (i = 0; i < n; i++) {
+    for (k = 0; k < 4; k++) {
+      const graspspan_contact *c = &g[i].contacts[k];
+      float *v = b + 8 * (4 * i + (size_t)k);
+      v[0] = c->position.x;
+      v[1] = c->position.y;
+      v[2] = c->position.z;
+      v[3] = NAN; /* padding: must never be read */
+      v[4] = c->normal.x;
+      v[5] = c->normal.y;
+      v[6] = c->normal.z;
+      v[7] = c->mu;
+    }
+  }
+  return b;
+}
+
+static graspspan_strided_grasps vertex_layout(const float *b) {
+  graspspan_strided_grasps l;
+  l.positions.base = b;
+  l.positions.grasp_stride = 4 * 32;
+  l.positions.contact_stride = 32;
+  l.positions.component_stride = sizeof(float);
+  l.normals = l.positions;
+  l.normals.base = b + 4;
+  l.mu.base = b + 7;
+  l.mu.grasp_stride = 4 * 32;
+  l.mu.contact_stride = 32;
+  return l;
+}
+
+/* The array of graspspan_grasp itself, seen through a layout. */
+static graspspan_strided_grasps aos_layout(const graspspan_grasp *g) {
+  graspspan_strided_grasps l;
+  l.positions.base = &g[0].contacts[0].position.x;
+  l.positions.grasp_stride = sizeof(graspspan_grasp);
+  l.positions.contact_stride = sizeof(graspspan_contact);
+  l.positions.component_stride = sizeof(float);
+  l.normals = l.positions;
+  l.normals.base = &g[0].contacts[0].normal.x;
+  l.mu.base = &g[0].contacts[0].mu;
+  l.mu.grasp_stride = sizeof(graspspan_grasp);
+  l.mu.contact_stride = sizeof(graspspan_contact);
+  return l;
+}
+
+/* Every batch on one set of grasps, in every layout. */
+static void test_batches_on(const char *what, const graspspan_grasp *g, size_t n) {
+  batch_answers want;
+  soa s;
+  float *vb;
+  graspspan_strided_grasps l;
+  char label[96];
+  if (!single_answers(g, n, &want) || !soa_of(g, n, &s)) {
+    CHECK(false, n);
+    return;
+  }
+  run_array_batches(what, g, n, &want);
+  l = soa_layout(&s, n);
+  snprintf(label, sizeof label, "%s, struct-of-arrays", what);
+  run_strided_batches(label, &l, n, &want);
+  l = aos_layout(g);
+  snprintf(label, sizeof label, "%s, graspspan_grasp array", what);
+  run_strided_batches(label, &l, n, &want);
+  vb = vertex_buffer_of(g, n);
+  CHECK(vb != NULL, n);
+  if (vb != NULL) {
+    l = vertex_layout(vb);
+    snprintf(label, sizeof label, "%s, padded vertex buffer", what);
+    run_strided_batches(label, &l, n, &want);
+  }
+  /* N x 4 x 3 arrays: the struct-of-arrays' transposes. */
+  {
+    float(*p)[4][3] = (float(*)[4][3])malloc(n * sizeof *p + 4);
+    float(*q)[4][3] = (float(*)[4][3])malloc(n * sizeof *q + 4);
+    size_t i;
+    int k;
+    CHECK(p != NULL && q != NULL, n);
+    if (p != NULL && q != NULL) {
+      for (i = 0; i < n; i++) {
+        for (k = 0; k < 4; k++) {
+          const graspspan_contact *c = &g[i].contacts[k];
+          p[i][k][0] = c->position.x;
+          p[i][k][1] = c->position.y;
+          p[i][k][2] = c->position.z;
+          q[i][k][0] = c->normal.x;
+          q[i][k][1] = c->normal.y;
+          q[i][k][2] = c->normal.z;
+        }
+      }
+      l = soa_layout(&s, n);
+      l.positions.base = &p[0][0][0];
+      l.positions.grasp_stride = sizeof p[0];
+      l.positions.contact_stride = sizeof p[0][0];
+      l.positions.component_stride = sizeof(float);
+      l.normals = l.positions;
+      l.normals.base = &q[0][0][0];
+      snprintf(label, sizeof label, "%s, N x 4 x 3 arrays", what);
+      run_strided_batches(label, &l, n, &want);
+    }
+    free(p);
+    free(q);
+  }
+  free(vb);
+  free(s.position);
+  free(s.normal);
+  free(s.mu);
+  free_answers(&want);
+}
+
+/* Bad grasps mixed into good ones at several places: the index of the
+ * first, whatever layout or thread count. */
+static void test_batches_with_bad(const graspspan_grasp *good, size_t ngood, const graspspan_grasp *bad,
+                                  size_t nbad) {
+  const size_t n = 64;
+  graspspan_grasp *g = (graspspan_grasp *)malloc(n * sizeof *g);
+  static const size_t places[] = {0, 1, 31, 32, 63};
+  size_t p;
+  size_t i;
+  if (g == NULL || ngood < n || nbad < 3) {
+    CHECK(false, ngood);
+    free(g);
+    return;
+  }
+  for (p = 0; p < sizeof places / sizeof places[0]; p++) {
+    char what[64];
+    memcpy(g, good, n * sizeof *g);
+    g[places[p]] = bad[p % nbad];
+    if (places[p] + 7 < n) {
+      g[places[p] + 7] = bad[(p + 1) % nbad];
+    }
+    g[n - 1 - (places[p] == n - 1)] = bad[(p + 2) % nbad];
+    snprintf(what, sizeof what, "bad grasp at %zu", places[p]);
+    test_batches_on(what, g, n);
+  }
+  /* The whole bad set: every grasp refused. */
+  test_batches_on("bad.txt", bad, nbad);
+  {
+    graspspan_closure *c = (graspspan_closure *)malloc(nbad * sizeof *c);
+    size_t first = 0;
+    CHECK(c != NULL, nbad);
+    if (c != NULL) {
+      memset(c, 0x5a, nbad * sizeof *c);
+      CHECK(LIB(graspspan_force_closure_batch(bad, nbad, c, &first)) == expected_status(&bad[0]) && first == 0,
+            0);
+      for (i = 0; i < nbad; i++) {
+        /* Refused: not force closure, and the all-zero certificate. */
+        CHECK(closure_refused(&c[i]), i + 1);
+      }
+    }
+    free(c);
+  }
+  free(g);
+}
+
+/* NULL arguments, empty batches, sizes that overflow and bad layouts:
+ * refused, nothing written. */
+static void test_batch_arguments(void) {
+  graspspan_grasp g[2];
+  bool passes[2] = {true, true};
+  graspspan_closure closures[2];
+  graspspan_closure untouched[2];
+  size_t first = 77;
+  graspspan_strided_grasps good;
+  graspspan_strided_grasps l;
+  float buffer[64];
+  int e;
+  g[0] = tetrahedron_grasp();
+  g[1] = g[0];
+  good = aos_layout(g);
+  memset(closures, 0x5a, sizeof closures);
+  memcpy(untouched, closures, sizeof closures);
+  CHECK(LIB(graspspan_filter_batch_indexed(NULL, 2, passes, &first)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_filter_batch_indexed(g, 2, NULL, &first)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_filter_batch_indexed(g, 2, passes, NULL)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_filter_batch_indexed(NULL, 0, NULL, NULL)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_force_closure_batch(NULL, 2, closures, &first)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_force_closure_batch(g, 2, NULL, &first)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_force_closure_batch(g, 2, closures, NULL)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_filter_batch_strided(NULL, 2, passes, &first)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_filter_batch_strided(&good, 2, NULL, &first)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_filter_batch_strided(&good, 2, passes, NULL)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_force_closure_batch_strided(NULL, 2, closures, &first)) == GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+  CHECK(LIB(graspspan_force_closure_batch_strided(&good, 2, NULL, &first)) == GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+  CHECK(LIB(graspspan_force_closure_batch_strided(&good, 2, closures, NULL)) == GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+#if defined(GRASPSPAN_PARALLEL)
+  CHECK(LIB(graspspan_filter_batch_parallel(NULL, 2, passes, 2, &first)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_filter_batch_parallel(g, 2, NULL, 2, &first)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_filter_batch_parallel(g, 2, passes, 2, NULL)) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(LIB(graspspan_force_closure_batch_parallel(NULL, 2, closures, 2, &first)) ==
+            GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+  CHECK(LIB(graspspan_force_closure_batch_parallel(g, 2, NULL, 2, &first)) == GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+  CHECK(LIB(graspspan_force_closure_batch_parallel(g, 2, closures, 2, NULL)) == GRASPSPAN_STATUS_NULL_POINTER,
+        0);
+  CHECK(LIB(graspspan_filter_batch_parallel(g, SIZE_MAX, passes, 2, &first)) ==
+            GRASPSPAN_STATUS_INVALID_ARGUMENT,
+        0);
+#endif
+  CHECK(LIB(graspspan_filter_batch_indexed(g, SIZE_MAX, passes, &first)) == GRASPSPAN_STATUS_INVALID_ARGUMENT, 0);
+  CHECK(LIB(graspspan_force_closure_batch(g, SIZE_MAX / 8, closures, &first)) ==
+            GRASPSPAN_STATUS_INVALID_ARGUMENT,
+        0);
+  /* Each array of a layout: NULL, misaligned, a stride that is not a
+   * multiple of sizeof(float), a last address past the address space. */
+  for (e = 0; e < 12; e++) {
+    const graspspan_status want = e < 3 ? GRASPSPAN_STATUS_NULL_POINTER : GRASPSPAN_STATUS_INVALID_ARGUMENT;
+    l = good;
+    switch (e) {
+      case 0: l.positions.base = NULL; break;
+      case 1: l.normals.base = NULL; break;
+      case 2: l.mu.base = NULL; break;
+      case 3: l.positions.base = (const float *)((const char *)good.positions.base + 1); break;
+      case 4: l.normals.base = (const float *)((const char *)good.normals.base + 2); break;
+      case 5: l.mu.base = (const float *)((const char *)good.mu.base + 3); break;
+      case 6: l.positions.grasp_stride = 2; break;
+      case 7: l.normals.contact_stride = 13; break;
+      case 8: l.positions.component_stride = 6; break;
+      case 9: l.mu.contact_stride = 1; break;
+      case 10: l.normals.grasp_stride = SIZE_MAX / 4 * 4; break;
+      default: l.mu.grasp_stride = (SIZE_MAX / 2) / 4 * 4; break;
+    }
+    CHECK(LIB(graspspan_filter_batch_strided(&l, 2, passes, &first)) == want, e);
+    CHECK(LIB(graspspan_force_closure_batch_strided(&l, 2, closures, &first)) == want, e);
+  }
+  CHECK(first == 77 && passes[0] && passes[1] && memcmp(closures, untouched, sizeof closures) == 0, 0);
+  /* A misaligned layout struct. */
+  memset(buffer, 0, sizeof buffer);
+  CHECK(LIB(graspspan_filter_batch_strided((const graspspan_strided_grasps *)(const void *)((char *)buffer + 2),
+                                           2, passes, &first)) == GRASPSPAN_STATUS_INVALID_ARGUMENT,
+        0);
+  /* Empty batches: OK, index 0; arrays and bases may be NULL. */
+  l = good;
+  l.positions.base = NULL;
+  l.normals.base = NULL;
+  l.mu.base = NULL;
+  CHECK(LIB(graspspan_filter_batch_indexed(NULL, 0, NULL, &first)) == GRASPSPAN_STATUS_OK && first == 0, 0);
+  first = 77;
+  CHECK(LIB(graspspan_force_closure_batch(NULL, 0, NULL, &first)) == GRASPSPAN_STATUS_OK && first == 0, 0);
+  first = 77;
+  CHECK(LIB(graspspan_filter_batch_strided(&l, 0, NULL, &first)) == GRASPSPAN_STATUS_OK && first == 0, 0);
+  first = 77;
+  CHECK(LIB(graspspan_force_closure_batch_strided(&l, 0, NULL, &first)) == GRASPSPAN_STATUS_OK && first == 0, 0);
+  /* Stride 0: one value for every grasp and contact (mu = 0.5 here). */
+  {
+    const float half = 0.5f;
+    bool b = false;
+    l = good;
+    l.mu.base = &half;
+    l.mu.grasp_stride = 0;
+    l.mu.contact_stride = 0;
+    CHECK(LIB(graspspan_filter_batch_strided(&l, 2, passes, &first)) == GRASPSPAN_STATUS_OK && first == 2, 0);
+    CHECK(LIB(graspspan_filter(&g[0], &b)) == GRASPSPAN_STATUS_OK && passes[0] == b && passes[1] == b, 0);
+  }
+}
+
 int main(int argc, char **argv) {
   graspspan_grasp *grasps = NULL;
   graspspan_grasp *bad = NULL;
@@ -318,7 +909,16 @@ int main(int argc, char **argv) {
   }
   if (grasps != NULL && l != NULL && nl == n) {
     test_reference(grasps, l, n);
+    test_verifiers_reference(grasps, n);
+    test_batches_on("grasps.txt", grasps, n);
   }
+  if (bad != NULL) {
+    test_verifiers_refuse(bad, nbad);
+  }
+  if (grasps != NULL && bad != NULL) {
+    test_batches_with_bad(grasps, n, bad, nbad);
+  }
+  test_batch_arguments();
   free(grasps);
   free(bad);
   free(l);

@@ -1,10 +1,13 @@
-// C++17 test through graspspan.hpp, built against the installed package
-// with -Wall -Wextra -Wpedantic -Werror -fno-exceptions -fno-rtti.
+// C++17 (and C++20: test_cpp20, where graspspan::Span is std::span) test
+// through graspspan.hpp, built against the installed package with -Wall
+// -Wextra -Wpedantic -Werror -fno-exceptions -fno-rtti.
 // Usage: test_cpp DATA_DIR. Ends with "N passed, M failed".
 #include <graspspan.hpp>
 
 #include <array>
+#include <bitset>
 #include <cmath>
+#include <deque>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -32,6 +35,14 @@ void check(bool ok, const char* what, long item) {
 }
 
 #define CHECK(cond, item) check((cond), #cond, static_cast<long>(item))
+
+// Field by field: the padding after force_closure is unspecified.
+inline bool same_closure(const graspspan::Closure& a, const graspspan::Closure& b) {
+  auto eq = [](const graspspan::Vec3& u, const graspspan::Vec3& v) { return u.x == v.x && u.y == v.y && u.z == v.z; };
+  return a.force_closure == b.force_closure && eq(a.certificate_force, b.certificate_force) &&
+         eq(a.certificate_torque, b.certificate_torque) && eq(a.certificate_origin, b.certificate_origin);
+}
+
 
 constexpr graspspan::Vec3 kOrigin{0.0f, 0.0f, 0.0f};
 
@@ -120,6 +131,154 @@ void test_bad(const std::vector<graspspan::Grasp>& bad) {
   }
 }
 
+// Batches: BatchStatus, bool outputs in any container, strided layouts,
+// threads; every answer equal to the single-grasp call.
+void test_batches(const std::vector<graspspan::Grasp>& grasps, const std::vector<graspspan::Grasp>& bad) {
+  std::vector<graspspan::Grasp> g(grasps.begin(), grasps.begin() + (grasps.size() < 500 ? grasps.size() : 500));
+  g[100] = bad[0];
+  g[300] = bad[1];
+  const std::size_t n = g.size();
+  std::vector<bool> single(n);
+  std::vector<graspspan::Closure> single_closure(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto f = graspspan::filter(g[i]);
+    const auto c = graspspan::force_closure(g[i]);
+    CHECK(f.status == c.status, i);
+    single[i] = f.value;
+    single_closure[i] = c.value;
+  }
+  CHECK(!graspspan::filter(g[100]).ok() && !graspspan::filter(g[300]).ok(), 0);
+  const graspspan::Span<const graspspan::Grasp> all(g.data(), n);
+
+  std::vector<bool> packed(n, true);
+  const auto a = graspspan::filter_batch_into(all, packed);
+  CHECK(a.status == expected_status(&bad[0]) && a.first_error_index == 100 && packed == single, 0);
+  std::vector<std::uint8_t> bytes(n, 7);
+  const auto b = graspspan::filter_batch_into(all, bytes);
+  std::deque<bool> deque(n, true);
+  const auto d = graspspan::filter_batch_into(all, deque);
+  CHECK(b.first_error_index == 100 && d.first_error_index == 100, 0);
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    wrong += (bytes[i] != (single[i] ? 1 : 0)) + (deque[i] != single[i]);
+  }
+  CHECK(wrong == 0, wrong);
+  std::bitset<3> bits;
+  const auto t = graspspan::filter_batch_into(graspspan::Span<const graspspan::Grasp>(g.data(), 3), bits);
+  CHECK(t.ok() && t.first_error_index == 3 && bits[0] == single[0] && bits[2] == single[2], 0);
+  std::vector<bool> short_out(n - 1, true);
+  CHECK(graspspan::filter_batch_into(all, short_out).status == GRASPSPAN_STATUS_INVALID_ARGUMENT &&
+            short_out[0],
+        0);
+
+  std::unique_ptr<bool[]> plain(new bool[n]());
+  const auto p = graspspan::filter_batch_indexed(all, graspspan::Span<bool>(plain.get(), n));
+  CHECK(!p.ok() && p.first_error_index == 100, 0);
+  std::vector<graspspan::Closure> closures(n);
+  const auto c = graspspan::force_closure_batch(all, closures);
+  CHECK(!c && c.first_error_index == 100, 0);
+  wrong = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    wrong += plain[i] != single[i];
+    wrong += !same_closure(closures[i], single_closure[i]);
+  }
+  CHECK(wrong == 0, wrong);
+  CHECK(graspspan::force_closure_batch(all, graspspan::Span<graspspan::Closure>(closures.data(), 1)).status ==
+            GRASPSPAN_STATUS_INVALID_ARGUMENT,
+        0);
+
+  // An N x 4 x 3 buffer of positions, normals in the grasp array itself
+  // (stride 28 per contact), one shared mu of 0.5.
+  std::vector<float> positions(12 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 4; ++k) {
+      const auto& q = g[i].contacts[k].position;
+      float* out = &positions[12 * i + 3 * static_cast<std::size_t>(k)];
+      out[0] = q.x;
+      out[1] = q.y;
+      out[2] = q.z;
+    }
+  }
+  std::vector<graspspan::Grasp> half_mu = g;
+  for (auto& grasp : half_mu) {
+    for (auto& contact : grasp.contacts) {
+      contact.mu = 0.5f;
+    }
+  }
+  const float mu = 0.5f;
+  const graspspan::StridedGrasps layout{
+      graspspan::strided_vec3(positions.data(), 12 * sizeof(float), 3 * sizeof(float)),
+      graspspan::strided_vec3(&g[0].contacts[0].normal.x, sizeof(graspspan::Grasp), sizeof(graspspan::Contact)),
+      graspspan::strided_float(&mu, 0, 0)};
+  std::unique_ptr<bool[]> strided(new bool[n]());
+  std::vector<graspspan::Closure> strided_closures(n);
+  const auto sf = graspspan::filter_batch_strided(layout, graspspan::Span<bool>(strided.get(), n));
+  const auto sc = graspspan::force_closure_batch_strided(layout, strided_closures);
+  // The expectation: the single-grasp calls on the same grasps with mu 0.5
+  // (a bad mu of bad.txt becomes valid here).
+  std::size_t first_bad = n;
+  wrong = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto f = graspspan::filter(half_mu[i]);
+    const auto cl = graspspan::force_closure(half_mu[i]);
+    if (!f.ok() && first_bad == n) {
+      first_bad = i;
+      CHECK(sf.status == f.status && sc.status == f.status, i);
+    }
+    wrong += strided[i] != (f.ok() && f.value);
+    graspspan::Closure want = cl.value;
+    wrong += !same_closure(strided_closures[i], want);
+  }
+  CHECK(sf.first_error_index == first_bad && sc.first_error_index == first_bad, first_bad);
+  CHECK(first_bad == n || !sf.ok(), first_bad);
+  CHECK(wrong == 0, wrong);
+
+#if defined(GRASPSPAN_PARALLEL)
+  for (std::size_t threads : {0u, 1u, 2u, 5u}) {
+    std::unique_ptr<bool[]> par(new bool[n]());
+    std::vector<graspspan::Closure> par_closures(n);
+    const auto pf = graspspan::filter_batch_parallel(all, graspspan::Span<bool>(par.get(), n), threads);
+    const auto pc = graspspan::force_closure_batch_parallel(all, par_closures, threads);
+    CHECK(pf.status == p.status && pf.first_error_index == 100 && pc.first_error_index == 100, threads);
+    wrong = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      wrong += par[i] != single[i];
+      wrong += !same_closure(par_closures[i], single_closure[i]);
+    }
+    CHECK(wrong == 0, threads);
+  }
+#endif
+}
+
+// The verifiers through the wrapper, on the library's own certificates.
+void test_verifiers(const std::vector<graspspan::Grasp>& grasps) {
+  std::size_t refuted = 0;
+  for (std::size_t i = 0; i < grasps.size() && i < 500; ++i) {
+    const auto& g = grasps[i];
+    const auto r = graspspan::filter_report(g);
+    const auto c = graspspan::force_closure(g);
+    if (!r.value.forces_span) {
+      const auto v = graspspan::verify_force_certificate(g.contacts, r.value.force_certificate);
+      CHECK(v.ok() && v.value, i);
+    }
+    for (int k = 0; k < 4; ++k) {
+      if (!r.value.torques_span[k]) {
+        const auto v = graspspan::verify_torque_certificate(g.contacts, g.contacts[k].position,
+                                                            r.value.torque_certificates[k]);
+        CHECK(v.ok() && v.value, i);
+      }
+    }
+    const auto w = graspspan::verify_wrench_certificate(g, c.value);
+    CHECK(w.ok() && w.value == !c.value.force_closure, i);
+    refuted += !c.value.force_closure;
+  }
+  CHECK(refuted > 10, refuted);
+  const graspspan::Vec3 up{0.0f, 0.0f, 1.0f};
+  CHECK(graspspan::verify_force_certificate(graspspan::Span<const graspspan::Contact>(), up).status ==
+            GRASPSPAN_STATUS_INVALID_ARGUMENT,
+        0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -131,6 +290,8 @@ int main(int argc, char** argv) {
   test_basics();
   test_reference(grasps_of(dir + "/grasps.txt"), labels_of(dir + "/labels.txt"));
   test_bad(grasps_of(dir + "/bad.txt"));
+  test_batches(grasps_of(dir + "/grasps.txt"), grasps_of(dir + "/bad.txt"));
+  test_verifiers(grasps_of(dir + "/grasps.txt"));
   std::printf("%lu passed, %lu failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }

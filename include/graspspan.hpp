@@ -6,15 +6,30 @@
  * GRASPSPAN_STATUS_OK, the value. The shared structs are the C ones
  * (graspspan::Grasp is graspspan_grasp, ...), so arrays pass straight
  * through. Batches take a graspspan::Span<T>, a pointer-and-size view
- * (std::span is C++20).
+ * (std::span itself when compiled as C++20) and return a BatchStatus (the
+ * status and the index of the first invalid grasp). filter_batch_into
+ * writes any indexable bool sequence (std::vector<bool>, std::bitset,
+ * std::vector<std::uint8_t>, C arrays) without allocating.
+ *
+ * Thread safety: as the C functions, every function is re-entrant and may be
+ * called from any number of threads at once on memory no other thread writes.
+ * Builds with -fno-exceptions -fno-rtti.
  */
 #ifndef GRASPSPAN_HPP
 #define GRASPSPAN_HPP
 
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <type_traits>
 #include <utility>
+
+#if __cplusplus >= 202002L && defined(__has_include)
+#if __has_include(<span>)
+#include <span>
+#define GRASPSPAN_HPP_STD_SPAN 1
+#endif
+#endif
 
 #include "graspspan.h"
 
@@ -69,6 +84,11 @@ struct [[nodiscard]] Result {
   [[nodiscard]] constexpr T value_or(T fallback) const noexcept { return ok() ? value : fallback; }
 };
 
+#if defined(GRASPSPAN_HPP_STD_SPAN)
+/** A non-owning view of consecutive T: std::span in C++20. */
+template <typename T>
+using Span = std::span<T>;
+#else
 /** A non-owning view of size() consecutive T (a minimal std::span). */
 template <typename T>
 class Span {
@@ -100,6 +120,31 @@ class Span {
  private:
   T* data_ = nullptr;
   std::size_t size_ = 0;
+};
+#endif
+
+/** Strided coordinates in the caller's arrays (see graspspan_strided_vec3). */
+using StridedVec3 = graspspan_strided_vec3;
+/** Strided scalars in the caller's arrays (see graspspan_strided_float). */
+using StridedFloat = graspspan_strided_float;
+/** A batch read in place from the caller's arrays (see graspspan_strided_grasps). */
+using StridedGrasps = graspspan_strided_grasps;
+
+/** What a batch call returned and the index of its first invalid grasp. */
+struct [[nodiscard]] BatchStatus {
+  /** GRASPSPAN_STATUS_OK, an invalid grasp's status, or an argument error. */
+  Status status;
+  /**
+   * The first invalid grasp's index; the batch size when status is OK;
+   * meaningless for argument errors (NULL, mismatched sizes), where nothing
+   * is written.
+   */
+  std::size_t first_error_index;
+
+  /** True when every grasp was valid. */
+  [[nodiscard]] constexpr bool ok() const noexcept { return status == GRASPSPAN_STATUS_OK; }
+  /** Same as ok(). */
+  constexpr explicit operator bool() const noexcept { return ok(); }
 };
 
 /** Section III, early exit: false proves the grasp is not force closure. */
@@ -156,6 +201,159 @@ class Span {
   Result<Closure> r{GRASPSPAN_STATUS_OK, Closure{}};
   r.status = graspspan_force_closure_gjk(&grasp, facets, &r.value);
   return r;
+}
+
+/** The status of a call refused for mismatched sizes (nothing written). */
+[[nodiscard]] constexpr BatchStatus size_mismatch() noexcept {
+  return BatchStatus{GRASPSPAN_STATUS_INVALID_ARGUMENT, 0};
+}
+
+/** Section III on a batch, with the first invalid grasp's index. */
+[[nodiscard]] inline BatchStatus filter_batch_indexed(Span<const Grasp> grasps,
+                                                      Span<bool> passes) noexcept {
+  if (grasps.size() != passes.size()) {
+    return size_mismatch();
+  }
+  BatchStatus r{GRASPSPAN_STATUS_OK, 0};
+  r.status = graspspan_filter_batch_indexed(grasps.data(), grasps.size(), passes.data(),
+                                            &r.first_error_index);
+  return r;
+}
+
+/**
+ * Section III on a batch into any indexable sequence of bools with a size
+ * (std::vector<bool>, std::bitset, std::deque<bool>, std::vector<std::uint8_t>,
+ * a C array): passes[i] = answer. Goes through a small buffer on the stack,
+ * so it never allocates.
+ */
+template <typename Bools>
+[[nodiscard]] BatchStatus filter_batch_into(Span<const Grasp> grasps, Bools& passes) noexcept {
+  constexpr std::size_t chunk = 256;
+  if (grasps.size() != static_cast<std::size_t>(std::size(passes))) {
+    return size_mismatch();
+  }
+  BatchStatus first{GRASPSPAN_STATUS_OK, grasps.size()};
+  bool buffer[chunk];
+  for (std::size_t start = 0; start < grasps.size(); start += chunk) {
+    const std::size_t n = grasps.size() - start < chunk ? grasps.size() - start : chunk;
+    std::size_t index = 0;
+    const Status s = graspspan_filter_batch_indexed(grasps.data() + start, n, buffer, &index);
+    if (s != GRASPSPAN_STATUS_OK && first.ok()) {
+      first = BatchStatus{s, start + index};
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      passes[start + i] = buffer[i];
+    }
+  }
+  return first;
+}
+
+/** The complete test on a batch: results[i] for grasps[i]. */
+[[nodiscard]] inline BatchStatus force_closure_batch(Span<const Grasp> grasps,
+                                                     Span<Closure> results) noexcept {
+  if (grasps.size() != results.size()) {
+    return size_mismatch();
+  }
+  BatchStatus r{GRASPSPAN_STATUS_OK, 0};
+  r.status = graspspan_force_closure_batch(grasps.data(), grasps.size(), results.data(),
+                                           &r.first_error_index);
+  return r;
+}
+
+/** Section III on passes.size() grasps read in place through layout. */
+[[nodiscard]] inline BatchStatus filter_batch_strided(const StridedGrasps& layout,
+                                                      Span<bool> passes) noexcept {
+  BatchStatus r{GRASPSPAN_STATUS_OK, 0};
+  r.status = graspspan_filter_batch_strided(&layout, passes.size(), passes.data(),
+                                            &r.first_error_index);
+  return r;
+}
+
+/** The complete test on results.size() grasps read in place through layout. */
+[[nodiscard]] inline BatchStatus force_closure_batch_strided(const StridedGrasps& layout,
+                                                             Span<Closure> results) noexcept {
+  BatchStatus r{GRASPSPAN_STATUS_OK, 0};
+  r.status = graspspan_force_closure_batch_strided(&layout, results.size(), results.data(),
+                                                   &r.first_error_index);
+  return r;
+}
+
+/**
+ * A strided coordinate array: base, then bytes per grasp, per contact and per
+ * component (sizeof(float) for x, y, z side by side).
+ */
+[[nodiscard]] constexpr StridedVec3 strided_vec3(const float* base, std::size_t grasp_stride,
+                                                 std::size_t contact_stride,
+                                                 std::size_t component_stride = sizeof(float)) noexcept {
+  return StridedVec3{base, grasp_stride, contact_stride, component_stride};
+}
+
+/** A strided scalar array: base, then bytes per grasp and per contact. */
+[[nodiscard]] constexpr StridedFloat strided_float(const float* base, std::size_t grasp_stride,
+                                                   std::size_t contact_stride) noexcept {
+  return StridedFloat{base, grasp_stride, contact_stride};
+}
+
+#if defined(GRASPSPAN_PARALLEL)
+/** filter_batch_indexed on up to threads threads (the calling one included). */
+[[nodiscard]] inline BatchStatus filter_batch_parallel(Span<const Grasp> grasps, Span<bool> passes,
+                                                       std::size_t threads) noexcept {
+  if (grasps.size() != passes.size()) {
+    return size_mismatch();
+  }
+  BatchStatus r{GRASPSPAN_STATUS_OK, 0};
+  r.status = graspspan_filter_batch_parallel(grasps.data(), grasps.size(), passes.data(), threads,
+                                             &r.first_error_index);
+  return r;
+}
+
+/** force_closure_batch on up to threads threads (the calling one included). */
+[[nodiscard]] inline BatchStatus force_closure_batch_parallel(Span<const Grasp> grasps,
+                                                              Span<Closure> results,
+                                                              std::size_t threads) noexcept {
+  if (grasps.size() != results.size()) {
+    return size_mismatch();
+  }
+  BatchStatus r{GRASPSPAN_STATUS_OK, 0};
+  r.status = graspspan_force_closure_batch_parallel(grasps.data(), grasps.size(), results.data(),
+                                                    threads, &r.first_error_index);
+  return r;
+}
+#endif
+
+/** Does certificate separate the friction cones of 1 to 4 contacts (Section IV)? */
+[[nodiscard]] inline Result<bool> verify_force_certificate(Span<const Contact> contacts,
+                                                           const Vec3& certificate) noexcept {
+  Result<bool> r{GRASPSPAN_STATUS_OK, false};
+  r.status = graspspan_verify_force_certificate(contacts.data(), contacts.size(), certificate,
+                                                &r.value);
+  return r;
+}
+
+/** Does certificate separate the torque sets of 1 to 4 contacts about origin (Section V)? */
+[[nodiscard]] inline Result<bool> verify_torque_certificate(Span<const Contact> contacts,
+                                                            const Vec3& origin,
+                                                            const Vec3& certificate) noexcept {
+  Result<bool> r{GRASPSPAN_STATUS_OK, false};
+  r.status = graspspan_verify_torque_certificate(contacts.data(), contacts.size(), origin,
+                                                 certificate, &r.value);
+  return r;
+}
+
+/** Does the wrench (force, torque) about origin prove the grasp is not force closure? */
+[[nodiscard]] inline Result<bool> verify_wrench_certificate(const Grasp& grasp, const Vec3& force,
+                                                            const Vec3& torque,
+                                                            const Vec3& origin) noexcept {
+  Result<bool> r{GRASPSPAN_STATUS_OK, false};
+  r.status = graspspan_verify_wrench_certificate(&grasp, force, torque, origin, &r.value);
+  return r;
+}
+
+/** verify_wrench_certificate on the certificate of a complete test's answer. */
+[[nodiscard]] inline Result<bool> verify_wrench_certificate(const Grasp& grasp,
+                                                            const Closure& closure) noexcept {
+  return verify_wrench_certificate(grasp, closure.certificate_force, closure.certificate_torque,
+                                   closure.certificate_origin);
 }
 
 /** A static description of any status code; never null. */
