@@ -36,7 +36,7 @@ fn main() {
     let (mut cpu, mut wall) = (Vec::new(), Vec::new());
     for _ in 0..repeats {
         let (c0, w0) = (thread_cpu_ns(), std::time::Instant::now());
-        if let Err(e) = filter_batch(&grasps, &mut passes) {
+        if let Err(e) = run(&grasps, &mut passes) {
             eprintln!("filter_batch refused a grasp: {e}");
             std::process::exit(1);
         }
@@ -52,6 +52,14 @@ fn main() {
         median(&mut wall) / n,
         repeats
     );
+}
+
+/// The timed call, kept out of line so that instruction counters
+/// (`valgrind --tool=callgrind --toggle-collect=*bench_filter_batch*run*`)
+/// can isolate it.
+#[inline(never)]
+fn run(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), graspspan::Error> {
+    filter_batch(grasps, passes)
 }
 
 fn grasp_of(v: &[f32]) -> Grasp {

@@ -70,8 +70,7 @@ pub fn filter_all(grasps: &Grasps<'_>, passes: &mut [bool], threads: usize) -> R
         let mut block: Vec<Grasp> = Vec::with_capacity(BLOCK);
         for (b, out) in chunk.chunks_mut(BLOCK).enumerate() {
             let start = first + b * BLOCK;
-            block.clear();
-            block.extend((start..start + out.len()).map(|i| grasps.grasp(i)));
+            grasps.fill(start, out.len(), &mut block);
             if let Err(error) = filter_batch(&block, out) {
                 return Err(locate(&block, start, error));
             }

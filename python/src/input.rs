@@ -121,6 +121,80 @@ impl<'a, const K: usize> Source<'a, K> {
     }
 }
 
+impl<const K: usize> Source<'_, K> {
+    /// Calls `put(j, values)` for grasps `start + j`, `j < len`: one match
+    /// per call, then a tight loop (the filter's block conversion). Should
+    /// the range exceed the data (it cannot: callers stay in the batch),
+    /// nothing is put and the caller's NaN placeholders stay.
+    #[inline]
+    pub fn for_each(&self, start: usize, len: usize, mut put: impl FnMut(usize, [f32; K])) {
+        let range = start.saturating_mul(K)..start.saturating_add(len).saturating_mul(K);
+        match self {
+            Source::Shared(values) => (0..len).for_each(|j| put(j, *values)),
+            Source::F32(values) => {
+                let chunks = values.get(range).unwrap_or(&[]).chunks_exact(K);
+                for (j, c) in chunks.enumerate() {
+                    let mut v = [0.0; K];
+                    v.copy_from_slice(c);
+                    put(j, v);
+                }
+            }
+            Source::F64(values) => {
+                let chunks = values.get(range).unwrap_or(&[]).chunks_exact(K);
+                for (j, c) in chunks.enumerate() {
+                    let mut v = [0.0; K];
+                    for (o, x) in v.iter_mut().zip(c) {
+                        *o = *x as f32;
+                    }
+                    put(j, v);
+                }
+            }
+            Source::Owned(values) => {
+                let chunks = values.get(range).unwrap_or(&[]).chunks_exact(K);
+                for (j, c) in chunks.enumerate() {
+                    let mut v = [0.0; K];
+                    v.copy_from_slice(c);
+                    put(j, v);
+                }
+            }
+        }
+    }
+}
+
+/// A contact of NaNs: a grasp slot nothing was written to is refused by the
+/// kernel, never answered.
+const NAN_CONTACT: Contact = Contact::new(
+    Vec3::new(f32::NAN, f32::NAN, f32::NAN),
+    Vec3::new(f32::NAN, f32::NAN, f32::NAN),
+    f32::NAN,
+);
+
+/// Three contact vectors (12 values, C order) as `Vec3`s of the four contacts.
+#[inline]
+fn vectors(v: &[f32; 12]) -> [Vec3; 4] {
+    let at = |k: usize| v.get(k).copied().unwrap_or(f32::NAN);
+    let vector = |c: usize| Vec3::new(at(3 * c), at(3 * c + 1), at(3 * c + 2));
+    [vector(0), vector(1), vector(2), vector(3)]
+}
+
+/// A grasp from 12 position values, 12 normal values (C order, contact by
+/// contact) and four `mu`; a missing value reads as NaN (refused by the
+/// kernel).
+#[inline(always)]
+fn assemble<T: Float>(p: &[T], n: &[T], mu: [f32; 4]) -> Grasp {
+    let vector = |s: &[T], c: usize| {
+        let at = |k: usize| s.get(3 * c + k).map_or(f32::NAN, |x| x.to_f32());
+        Vec3::new(at(0), at(1), at(2))
+    };
+    // Four explicit calls: `[0, 1, 2, 3].map(..)` is not inlined here and
+    // costs about 200 instructions per grasp.
+    let contact = |c: usize| {
+        let mu = mu.get(c).copied().unwrap_or(f32::NAN);
+        Contact::new(vector(p, c), vector(n, c), mu)
+    };
+    Grasp::new([contact(0), contact(1), contact(2), contact(3)])
+}
+
 /// A batch of grasps read from three broadcast arrays.
 pub struct Grasps<'a> {
     /// Positions, 12 values per grasp.
@@ -134,6 +208,69 @@ pub struct Grasps<'a> {
 }
 
 impl Grasps<'_> {
+    /// Grasps `start..start + len` into `block` (cleared first). Positions
+    /// and normals both contiguous of one type (the common case) are read in
+    /// one pass, row by row; any other layout one input array at a time.
+    #[inline(never)]
+    pub fn fill(&self, start: usize, len: usize, block: &mut Vec<Grasp>) {
+        block.clear();
+        match (&self.positions, &self.normals) {
+            (Source::F32(p), Source::F32(n)) => self.fill_rows(p, n, start, len, block),
+            (Source::F64(p), Source::F64(n)) => self.fill_rows(p, n, start, len, block),
+            _ => self.fill_by_array(start, len, block),
+        }
+    }
+
+    /// One pass over contiguous positions and normals.
+    fn fill_rows<T: Float>(
+        &self,
+        p: &[T],
+        n: &[T],
+        start: usize,
+        len: usize,
+        block: &mut Vec<Grasp>,
+    ) {
+        let range = start.saturating_mul(12)..start.saturating_add(len).saturating_mul(12);
+        let (Some(p), Some(n)) = (p.get(range.clone()), n.get(range)) else {
+            return self.fill_by_array(start, len, block);
+        };
+        let rows = p.chunks_exact(12).zip(n.chunks_exact(12));
+        match &self.mu {
+            Source::Shared(mu) => block.extend(rows.map(|(p, n)| assemble(p, n, *mu))),
+            mu => block.extend(
+                rows.enumerate()
+                    .map(|(j, (p, n))| assemble(p, n, mu.get(start + j))),
+            ),
+        }
+    }
+
+    /// One input array at a time, over NaN placeholders.
+    fn fill_by_array(&self, start: usize, len: usize, block: &mut Vec<Grasp>) {
+        block.clear();
+        block.resize(len, Grasp::new([NAN_CONTACT; 4]));
+        self.positions.for_each(start, len, |j, v| {
+            if let Some(g) = block.get_mut(j) {
+                for (c, p) in g.contacts.iter_mut().zip(vectors(&v)) {
+                    c.position = p;
+                }
+            }
+        });
+        self.normals.for_each(start, len, |j, v| {
+            if let Some(g) = block.get_mut(j) {
+                for (c, n) in g.contacts.iter_mut().zip(vectors(&v)) {
+                    c.normal = n;
+                }
+            }
+        });
+        self.mu.for_each(start, len, |j, v| {
+            if let Some(g) = block.get_mut(j) {
+                for (c, mu) in g.contacts.iter_mut().zip(v) {
+                    c.mu = mu;
+                }
+            }
+        });
+    }
+
     /// Grasp `i` of the batch (flat C-order index).
     #[inline]
     pub fn grasp(&self, i: usize) -> Grasp {
