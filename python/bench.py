@@ -12,6 +12,13 @@ medians are printed.
 
     python python/bench.py                      # 10^6 grasps, 5 rounds
     python python/bench.py --grasps 1e5 --rounds 3
+    python python/bench.py --callgrind 1e5      # instruction counts (valgrind)
+
+``--callgrind N`` counts instructions instead (valgrind's callgrind, which
+a shared machine's load does not disturb): the Rust timed call
+(``bench_filter_batch``'s ``run``) against the Python extension's whole
+``filter`` call (argument checks, conversion, output array), on the same N
+grasps, one thread.
 """
 
 from __future__ import annotations
@@ -46,6 +53,47 @@ def rust_filter_batch(path: Path) -> dict:
     return {out[i]: float(out[i + 1]) for i in range(0, len(out), 2)}
 
 
+def callgrind_instructions(command, toggle: str, tmp: Path) -> int:
+    out = tmp / "callgrind.out"
+    subprocess.run(
+        ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
+         "--collect-atstart=no", f"--toggle-collect={toggle}", *command],
+        check=True, capture_output=True, env=os.environ,
+    )
+    for line in out.read_text().splitlines():
+        if line.startswith("summary:") or line.startswith("totals:"):
+            return int(line.split()[1])
+    raise SystemExit(f"no instruction total in {out}")
+
+
+PYTHON_CALL = """
+import numpy as np, sys, graspspan
+p, n = np.load(sys.argv[1]), np.load(sys.argv[2])
+graspspan.filter(p, n, np.float32(np.tan(np.radians(10.0))), threads=1)
+"""
+
+
+def callgrind(positions, normals, rows) -> int:
+    if not shutil.which("valgrind"):
+        raise SystemExit("--callgrind needs valgrind (apt-get install -y valgrind)")
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        rows.astype("<f4").tofile(tmp / "grasps.f32")
+        np.save(tmp / "p.npy", positions)
+        np.save(tmp / "n.npy", normals)
+        rust_filter_batch(tmp / "grasps.f32")  # build
+        binary = Path(os.environ.get("CARGO_TARGET_DIR", HERE / "target")) / "release" / "examples" / "bench_filter_batch"
+        rust = callgrind_instructions([str(binary), str(tmp / "grasps.f32"), "1"],
+                                      "*bench_filter_batch*run*", tmp)
+        py = callgrind_instructions([sys.executable, "-c", PYTHON_CALL, str(tmp / "p.npy"),
+                                     str(tmp / "n.npy")], "*__pyfunction_filter*", tmp)
+    n = len(positions)
+    print(f"{n} grasps, one thread, instructions per grasp (callgrind):")
+    print(f"  Rust filter_batch   {rust / n:9.1f}")
+    print(f"  graspspan.filter    {py / n:9.1f}   ratio {py / rust:.3f}")
+    return 0
+
+
 def python_filter(positions, normals, mu, threads: int):
     wall, cpu = time.perf_counter(), time.process_time()
     passes = graspspan.filter(positions, normals, mu, threads=threads)
@@ -59,12 +107,18 @@ def main(argv=None) -> int:
     parser.add_argument("--grasps", type=lambda s: int(float(s)), default=10**6)
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--model", choices=MODELS, default="stanford-bunny")
+    parser.add_argument("--callgrind", type=lambda s: int(float(s)), default=None, metavar="N",
+                        help="count instructions on N grasps instead of timing")
     args = parser.parse_args(argv)
+    if args.callgrind:
+        args.grasps = args.callgrind
 
     positions, normals = sample_grasps(load_mesh(args.model), args.grasps, seed=1)
     mu = np.float32(np.tan(np.radians(10.0)))
     rows = np.concatenate(
         [positions, normals, np.full(positions.shape[:-1] + (1,), mu, np.float32)], axis=-1)
+    if args.callgrind:
+        return callgrind(positions, normals, rows)
 
     rust_cpu, rust_wall = [], []
     py = {1: ([], []), 2: ([], [])}

@@ -35,17 +35,28 @@ def load_mesh(name: str):
     return trimesh.load(REPO / "models" / f"{name}.obj", process=False, force="mesh")
 
 
-def sample_grasps(mesh, count: int, seed: int = 1):
+SAMPLING_CHUNK = 100_000  # grasps per call of trimesh's sampler
+
+
+def sample_grasps(mesh, count: int, seed: int = 1, show_progress: bool = False):
     """`count` grasps of four independent area-weighted surface samples:
-    float32 positions and unit inward normals, each (count, 4, 3)."""
+    float32 positions and unit inward normals, each (count, 4, 3). Drawn in
+    chunks of SAMPLING_CHUNK grasps, chunk k from seed `seed + k`, so the
+    grasps depend only on `count` and `seed`."""
     import trimesh
 
-    points, faces = trimesh.sample.sample_surface(mesh, 4 * count, seed=seed)
-    inward = -np.asarray(mesh.face_normals)[faces]
-    return (
-        np.asarray(points, np.float32).reshape(count, 4, 3),
-        inward.astype(np.float32).reshape(count, 4, 3),
-    )
+    positions = np.empty((count, 4, 3), np.float32)
+    normals = np.empty((count, 4, 3), np.float32)
+    face_normals = np.asarray(mesh.face_normals)
+    starts = range(0, count, SAMPLING_CHUNK)
+    if show_progress:
+        starts = progress(starts, len(starts), "sampling")
+    for k, start in enumerate(starts):
+        stop = min(start + SAMPLING_CHUNK, count)
+        points, faces = trimesh.sample.sample_surface(mesh, 4 * (stop - start), seed=seed + k)
+        positions[start:stop] = np.asarray(points).reshape(-1, 4, 3)
+        normals[start:stop] = -face_normals[faces].reshape(-1, 4, 3)
+    return positions, normals
 
 
 def wrench_certificates_hold(positions, normals, mu, answer: graspspan.ForceClosure):
@@ -146,7 +157,8 @@ def main(argv=None) -> int:
     output = args.output or Path(f"{args.model}-force-closure.png")
 
     mesh, load_s, _ = timed(load_mesh, args.model)
-    (positions, normals), sample_s, _ = timed(sample_grasps, mesh, args.grasps, args.seed)
+    (positions, normals), sample_s, _ = timed(sample_grasps, mesh, args.grasps, args.seed,
+                                              show_progress=True)
     mu = np.float32(np.tan(np.radians(args.half_angle)))
     print(f"{args.model}: {len(mesh.faces)} triangles, loaded in {load_s:.2f} s; "
           f"{args.grasps} grasps sampled in {sample_s:.2f} s; mu = tan {args.half_angle}° = {mu:.6f}")

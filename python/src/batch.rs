@@ -20,11 +20,20 @@ pub struct Located {
     pub error: Error,
 }
 
-/// The number of threads to use for `requested` (`0`: every core the
-/// process may use), never more than the number of grasps, at least 1.
+/// Fewest grasps per thread when the thread count is left to the library:
+/// starting a thread costs about as much as filtering 50 grasps.
+const MIN_GRASPS_PER_THREAD: usize = 256;
+
+/// The number of threads for a batch of `grasps`: `requested` (never more
+/// than the number of grasps, at least 1), or for `0` every core the process
+/// may use, with at least [`MIN_GRASPS_PER_THREAD`] grasps each.
 pub fn thread_count(requested: usize, grasps: usize) -> usize {
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let wanted = if requested == 0 { cores } else { requested };
+    let wanted = if requested == 0 {
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        cores.min(grasps.div_ceil(MIN_GRASPS_PER_THREAD))
+    } else {
+        requested
+    };
     wanted.min(grasps).max(1)
 }
 

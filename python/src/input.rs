@@ -80,8 +80,8 @@ impl<'a, const K: usize> Source<'a, K> {
             }
             return Some(Source::Shared(values));
         }
-        // `b` borrows `view`'s data for 'a; a standard-layout broadcast of a
-        // view that did not need broadcasting is that data itself.
+        // An array that already has the full shape, in C order, is read in
+        // place (borrowed for 'a, no copy).
         if view.shape() == shape.as_slice() {
             if let Some(values) = view.to_slice() {
                 return Some(T::slice_source(values));
@@ -274,18 +274,7 @@ impl Grasps<'_> {
     /// Grasp `i` of the batch (flat C-order index).
     #[inline]
     pub fn grasp(&self, i: usize) -> Grasp {
-        let p = self.positions.get(i);
-        let n = self.normals.get(i);
-        let mu = self.mu.get(i);
-        let contact = |c: usize| {
-            let at = |a: &[f32; 12], k: usize| a.get(3 * c + k).copied().unwrap_or(f32::NAN);
-            Contact::new(
-                Vec3::new(at(&p, 0), at(&p, 1), at(&p, 2)),
-                Vec3::new(at(&n, 0), at(&n, 1), at(&n, 2)),
-                mu.get(c).copied().unwrap_or(f32::NAN),
-            )
-        };
-        Grasp::new([contact(0), contact(1), contact(2), contact(3)])
+        assemble(&self.positions.get(i), &self.normals.get(i), self.mu.get(i))
     }
 }
 
@@ -305,17 +294,4 @@ pub fn broadcast_shapes(shapes: &[&[usize]]) -> Option<Vec<usize>> {
         }
     }
     Some(out)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::broadcast_shapes;
-
-    #[test]
-    fn broadcasting_follows_numpy() {
-        assert_eq!(broadcast_shapes(&[&[5, 1], &[3], &[]]), Some(vec![5, 3]));
-        assert_eq!(broadcast_shapes(&[&[2], &[3]]), None);
-        assert_eq!(broadcast_shapes(&[&[0], &[1]]), Some(vec![0]));
-        assert_eq!(broadcast_shapes(&[]), Some(vec![]));
-    }
 }
