@@ -12,6 +12,8 @@
 #     batches from Eigen matrices; every entry point from several threads at
 #     once under ThreadSanitizer; libgraspspan_nostd.a beside a second Rust
 #     static library in one C program;
+#     the threaded test again with the library itself built with
+#     -Zsanitizer=thread (pinned nightly), and a racy control it must catch;
 #  6. the Bullet and FCL harnesses (ffi-tests/harness/): contacts from ray
 #     casts and fingertip distance queries on models/, checked against a
 #     qhull peer and long-double certificate checks;
@@ -147,6 +149,61 @@ if cmake -S ffi-tests -B "$work/ffi" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD
 else
   cat "$work/ffi-configure.log" "$work/ffi-build.log" | tail -n 40
   fail "ffi-tests configure and build"
+fi
+
+echo "=== threads under ThreadSanitizer with the library instrumented too"
+# test_threads above instruments the C++ side only. Here the library itself
+# (and Rust's std) is built with -Zsanitizer=thread on the pinned nightly of
+# scripts/ci-verify.sh (installed if missing, with rust-src for build-std),
+# and linked with that toolchain's ThreadSanitizer runtime, which also
+# serves the GCC-instrumented test; a deliberately racy control program must
+# be caught, or the clean run would prove nothing.
+nightly="${GRASPSPAN_NIGHTLY:-nightly-2026-05-20}"
+host="$(rustc -vV | sed -n 's/^host: //p')"
+tsan_dir="${CARGO_TARGET_DIR:-$root/target}/tsan"
+if { rustc "+$nightly" -V >/dev/null 2>&1 && rustup component list --toolchain "$nightly" --installed | grep -q rust-src; } \
+   || rustup toolchain install "$nightly" --profile minimal --component rust-src >"$work/nightly.log" 2>&1; then
+  if RUSTFLAGS="-Zsanitizer=thread" CARGO_TARGET_DIR="$tsan_dir" cargo "+$nightly" rustc -Zbuild-std=std,panic_abort \
+       --target "$host" --release --features capi,std --crate-type staticlib >"$work/tsan-lib.log" 2>&1; then
+    tsan_rt="$(rustc "+$nightly" --print sysroot)/lib/rustlib/$host/lib/librustc-nightly_rt.tsan.a"
+    # Compiled with GCC's instrumentation, linked without GCC's runtime.
+    tsan_cxx() {
+      g++ -std=c++17 -Wall -Wextra -Werror -fno-exceptions -fno-rtti -fsanitize=thread -g \
+        -DGRASPSPAN_PARALLEL -I include -I ffi-tests -c "$1" -o "$2"
+    }
+    tsan_link() {
+      g++ "$@" "$tsan_dir/$host/release/libgraspspan.a" -Wl,--whole-archive "$tsan_rt" \
+        -Wl,--no-whole-archive -lutil -lrt -lpthread -lm -ldl
+    }
+    if gcc -std=c99 -c -fsanitize=thread -I include ffi-tests/data.c -o "$work/data-tsan.o" \
+       && gcc -std=c99 -c ffi-tests/alloc_counter_stub.c -o "$work/stub-tsan.o" \
+       && tsan_cxx ffi-tests/test_threads.cpp "$work/threads-tsan.o" \
+       && tsan_cxx ffi-tests/tsan_race_control.cpp "$work/race-tsan.o" \
+       && tsan_link "$work/threads-tsan.o" "$work/data-tsan.o" "$work/stub-tsan.o" \
+            -o "$work/test_threads_rust_tsan" 2>"$work/tsan-link.log" \
+       && tsan_link "$work/race-tsan.o" -o "$work/tsan_race_control" 2>>"$work/tsan-link.log"; then
+      echo "--- test_threads, library instrumented"
+      run_counted test_threads_rust_tsan "$work/test_threads_rust_tsan" "$root/tests/data"
+      TSAN_OPTIONS=exitcode=66 "$work/tsan_race_control" >"$work/race.out" 2>&1
+      rc=$?
+      if [ "$rc" -eq 66 ] && grep -q "ThreadSanitizer: data race" "$work/race.out" \
+         && grep -q "graspspan_filter_batch_indexed" "$work/race.out"; then
+        pass "control: a race inside the library on a shared output is reported by ThreadSanitizer"
+      else
+        tail -n 20 "$work/race.out"
+        fail "control: ThreadSanitizer did not report the race on a shared output (exit $rc)"
+      fi
+    else
+      grep -v 'warning' "$work/tsan-link.log" | tail -n 20
+      fail "link against the instrumented library"
+    fi
+  else
+    tail -n 20 "$work/tsan-lib.log"
+    fail "library built with -Zsanitizer=thread ($nightly)"
+  fi
+else
+  tail -n 5 "$work/nightly.log"
+  fail "install $nightly with rust-src (for -Zsanitizer=thread)"
 fi
 
 echo "=== harnesses: Bullet and FCL contacts against a qhull peer (ffi-tests/harness, issue 7)"

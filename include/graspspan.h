@@ -43,7 +43,7 @@
 /**
  * Result of every entry point. `GRASPSPAN_STATUS_OK` (0) means the outputs
  * were written; any other value means the input was refused and (except for
- * `graspspan_filter_batch`) nothing was written.
+ * the batch functions, which answer every grasp) nothing was written.
  */
 enum graspspan_status
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L

@@ -1,15 +1,24 @@
 //! The C ABI (Sections III–V of the paper behind `extern "C"`): the filter
-//! of Section III, the force test of Section IV and the torque test of
-//! Section V, with `#[repr(C)]` mirrors of the kernel's types.
+//! of Section III, the force test of Section IV, the torque test of
+//! Section V, the complete test, the certificate checks, and batches of all
+//! of these, with `#[repr(C)]` mirrors of the kernel's types.
 //!
 //! One thin layer, the only `unsafe` code of the crate. Every function
 //! checks every pointer (NULL or misaligned → an error status, nothing read
 //! or written), copies the C structs into the kernel's own types, calls the
 //! safe kernel, and writes its outputs only when it returns
-//! [`graspspan_status::GRASPSPAN_STATUS_OK`] (the one exception,
-//! [`graspspan_filter_batch`], is documented there). Nothing allocates and
-//! nothing can unwind across the boundary: the kernel has no panicking path
-//! and the release profile aborts on panic.
+//! [`graspspan_status::GRASPSPAN_STATUS_OK`]. The batch functions are the
+//! documented exception: they answer every grasp and report the first
+//! invalid one (its status, and its index in `*first_error_index`). Strided
+//! batches read the caller's own arrays in place after checking every
+//! address they can form ([`graspspan_strided_grasps`]).
+//!
+//! Nothing allocates except the `*_parallel` batches (feature `std`: the
+//! threads they start), and nothing can unwind across the boundary: the
+//! kernel has no panicking path and the release profile aborts on panic.
+//! Nothing has global or thread-local state, so every function is
+//! re-entrant: any number of threads may call any of them at once on memory
+//! no other thread writes.
 //!
 //! `include/graspspan.h` is generated from this file by cbindgen (see
 //! `cbindgen.toml`); the C names are a published contract.
@@ -32,7 +41,7 @@ use crate::{Closure, Contact, Error, FilterReport, Grasp, Span, Vec3, WrenchCert
 
 /// Result of every entry point. `GRASPSPAN_STATUS_OK` (0) means the outputs
 /// were written; any other value means the input was refused and (except for
-/// `graspspan_filter_batch`) nothing was written.
+/// the batch functions, which answer every grasp) nothing was written.
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum graspspan_status {

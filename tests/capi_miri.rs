@@ -11,7 +11,11 @@
 //!   and left uninitialised on error;
 //! - misaligned pointers at the very end of an allocation: refused before
 //!   the (out-of-bounds) read;
-//! - every status string read to its NUL for every code and edge values.
+//! - every status string read to its NUL for every code and edge values;
+//! - strided batches over allocations of exactly the size their layout
+//!   addresses, stride 0, count 0 with dangling bases, and layouts whose
+//!   last address overflows (refused before any read); the verifiers and
+//!   the indexed batches over exact allocations.
 //!
 //! Small and I/O-free, so it also runs in `cargo test --release`.
 #![cfg(feature = "capi")]
@@ -310,4 +314,206 @@ fn nan_payloads_and_subnormals_through_c() {
     assert_eq!(s, GRASPSPAN_STATUS_OK);
     // SAFETY: written on OK.
     assert!(unsafe { out.assume_init() }.force_closure);
+}
+
+/// A struct-of-arrays of `n` grasps in allocations of exactly the size the
+/// layout addresses: x, y, z blocks of `4n` floats for positions and
+/// normals, `4n` mu.
+struct ExactSoa {
+    positions: Box<[f32]>,
+    normals: Box<[f32]>,
+    mu: Box<[f32]>,
+}
+
+impl ExactSoa {
+    fn of(g: &[graspspan_grasp]) -> ExactSoa {
+        let n = g.len();
+        let mut s = ExactSoa {
+            positions: vec![0.0; 12 * n].into_boxed_slice(),
+            normals: vec![0.0; 12 * n].into_boxed_slice(),
+            mu: vec![0.0; 4 * n].into_boxed_slice(),
+        };
+        for (i, grasp) in g.iter().enumerate() {
+            for (k, c) in grasp.contacts.iter().enumerate() {
+                let col = 4 * i + k;
+                let p = [c.position.x, c.position.y, c.position.z];
+                let q = [c.normal.x, c.normal.y, c.normal.z];
+                for j in 0..3 {
+                    s.positions[j * 4 * n + col] = p[j];
+                    s.normals[j * 4 * n + col] = q[j];
+                }
+                s.mu[col] = c.mu;
+            }
+        }
+        s
+    }
+
+    fn layout(&self) -> graspspan_strided_grasps {
+        let n = self.mu.len() / 4;
+        let vec3 = |base: &[f32]| graspspan_strided_vec3 {
+            base: base.as_ptr(),
+            grasp_stride: 16,
+            contact_stride: 4,
+            component_stride: 16 * n,
+        };
+        graspspan_strided_grasps {
+            positions: vec3(&self.positions),
+            normals: vec3(&self.normals),
+            mu: graspspan_strided_float {
+                base: self.mu.as_ptr(),
+                grasp_stride: 16,
+                contact_stride: 4,
+            },
+        }
+    }
+}
+
+#[test]
+fn strided_batches_read_exactly_the_addressed_floats() {
+    let grasps = [tetra(), pushed(), tetra()];
+    let soa = ExactSoa::of(&grasps);
+    let layout = soa.layout();
+    // Outputs in allocations of exactly `count` elements, uninitialised.
+    let mut passes: Box<[MaybeUninit<bool>]> = Box::new_uninit_slice(3);
+    let mut closures: Box<[MaybeUninit<graspspan_closure>]> = Box::new_uninit_slice(3);
+    let mut first = MaybeUninit::<usize>::uninit();
+    // SAFETY: the layout addresses exactly the three allocations; outputs
+    // hold three elements.
+    unsafe {
+        let s = graspspan_filter_batch_strided(
+            &layout,
+            3,
+            passes.as_mut_ptr().cast(),
+            first.as_mut_ptr(),
+        );
+        assert_eq!((s, first.assume_init()), (GRASPSPAN_STATUS_OK, 3));
+        let p: Vec<bool> = passes.iter().map(|b| b.assume_init()).collect();
+        assert_eq!(p, [true, false, true]);
+        let s = graspspan_force_closure_batch_strided(
+            &layout,
+            3,
+            closures.as_mut_ptr().cast(),
+            first.as_mut_ptr(),
+        );
+        assert_eq!((s, first.assume_init()), (GRASPSPAN_STATUS_OK, 3));
+        let c: Vec<bool> = closures
+            .iter()
+            .map(|c| c.assume_init().force_closure)
+            .collect();
+        assert_eq!(c, [true, false, true]);
+    }
+    // A layout one grasp longer than the allocations would read past them:
+    // the count is the caller's promise, so only count = 3 is tested; a
+    // stride of 0 reads one float over and over.
+    let one = [0.5f32];
+    let mut shared = layout;
+    shared.mu = graspspan_strided_float {
+        base: one.as_ptr(),
+        grasp_stride: 0,
+        contact_stride: 0,
+    };
+    let mut passes = [MaybeUninit::<bool>::uninit(); 3];
+    // SAFETY: as above, mu is one float.
+    let s = unsafe {
+        graspspan_filter_batch_strided(&shared, 3, passes.as_mut_ptr().cast(), first.as_mut_ptr())
+    };
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+}
+
+#[test]
+fn strided_count_zero_and_refused_layouts_touch_nothing() {
+    let dangling = NonNull::<f32>::dangling().as_ptr() as *const f32;
+    let v = graspspan_strided_vec3 {
+        base: dangling,
+        grasp_stride: 48,
+        contact_stride: 12,
+        component_stride: 4,
+    };
+    let layout = graspspan_strided_grasps {
+        positions: v,
+        normals: v,
+        mu: graspspan_strided_float {
+            base: dangling,
+            grasp_stride: 16,
+            contact_stride: 4,
+        },
+    };
+    let out = NonNull::<bool>::dangling().as_ptr();
+    let results = NonNull::<graspspan_closure>::dangling().as_ptr();
+    let mut first = MaybeUninit::<usize>::uninit();
+    // SAFETY: count 0: nothing is read through the dangling pointers.
+    unsafe {
+        assert_eq!(
+            graspspan_filter_batch_strided(&layout, 0, out, first.as_mut_ptr()),
+            GRASPSPAN_STATUS_OK
+        );
+        assert_eq!(first.assume_init(), 0);
+        assert_eq!(
+            graspspan_force_closure_batch_strided(&layout, 0, results, first.as_mut_ptr()),
+            GRASPSPAN_STATUS_OK
+        );
+        assert_eq!(
+            graspspan_force_closure_batch(ptr::null(), 0, results, first.as_mut_ptr()),
+            GRASPSPAN_STATUS_OK
+        );
+    }
+    // Strides whose last address overflows: refused before any read, the
+    // outputs left uninitialised.
+    let mut huge = layout;
+    huge.normals.grasp_stride = usize::MAX / 4 * 4;
+    let mut passes = [MaybeUninit::<bool>::uninit(); 2];
+    let mut untouched = MaybeUninit::<usize>::uninit();
+    // SAFETY: refused before anything is read or written.
+    let s = unsafe {
+        graspspan_filter_batch_strided(&huge, 2, passes.as_mut_ptr().cast(), untouched.as_mut_ptr())
+    };
+    assert_eq!(s, GRASPSPAN_STATUS_INVALID_ARGUMENT);
+}
+
+#[test]
+fn verifiers_and_indexed_batches_in_exact_allocations() {
+    let g = pushed();
+    let contacts: Box<[graspspan_contact]> = g.contacts.to_vec().into_boxed_slice();
+    let mut holds = MaybeUninit::<bool>::uninit();
+    // SAFETY: four contacts, one bool.
+    unsafe {
+        let s = graspspan_verify_force_certificate(
+            contacts.as_ptr(),
+            4,
+            v(0.0, 0.0, 1.0),
+            holds.as_mut_ptr(),
+        );
+        assert_eq!((s, holds.assume_init()), (GRASPSPAN_STATUS_OK, true));
+        let s = graspspan_verify_torque_certificate(
+            contacts.as_ptr(),
+            4,
+            v(0.0, 0.0, 0.0),
+            v(0.0, 0.0, 1.0),
+            holds.as_mut_ptr(),
+        );
+        assert_eq!(s, GRASPSPAN_STATUS_OK);
+        let s = graspspan_verify_wrench_certificate(
+            &g,
+            v(0.0, 0.0, 1.0),
+            v(0.0, 0.0, 0.0),
+            v(0.0, 0.0, 0.0),
+            holds.as_mut_ptr(),
+        );
+        assert_eq!((s, holds.assume_init()), (GRASPSPAN_STATUS_OK, true));
+    }
+    let grasps: Box<[graspspan_grasp]> = vec![tetra(), g].into_boxed_slice();
+    let mut closures: Box<[MaybeUninit<graspspan_closure>]> = Box::new_uninit_slice(2);
+    let mut first = MaybeUninit::<usize>::uninit();
+    // SAFETY: two grasps, two closures, one size_t.
+    unsafe {
+        let s = graspspan_force_closure_batch(
+            grasps.as_ptr(),
+            2,
+            closures.as_mut_ptr().cast(),
+            first.as_mut_ptr(),
+        );
+        assert_eq!((s, first.assume_init()), (GRASPSPAN_STATUS_OK, 2));
+        assert!(closures[0].assume_init().force_closure);
+        assert!(!closures[1].assume_init().force_closure);
+    }
 }
