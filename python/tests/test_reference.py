@@ -24,15 +24,30 @@ def test_inputs_are_parsed_as_rust_parses_them(reference_grasps, rust_reference)
     )
 
 
-def test_filter_equals_rust(reference_grasps, rust_reference):
+# The same values in the layouts the bindings read differently: strided views
+# into the (N, 4, 7) rows (copied), contiguous float32 (read in place) and
+# contiguous float64 (rounded to float32 when read).
+LAYOUTS = {
+    "views": lambda g: split(g),
+    "contiguous-f32": lambda g: tuple(np.ascontiguousarray(a) for a in split(g)),
+    "contiguous-f64": lambda g: tuple(a.astype(np.float64) for a in split(g)),
+}
+
+
+@pytest.fixture(params=sorted(LAYOUTS))
+def reference_inputs(request, reference_grasps):
+    return LAYOUTS[request.param](reference_grasps)
+
+
+def test_filter_equals_rust(reference_inputs, rust_reference):
     assert all(e is None for e in rust_reference.error)
-    got = graspspan.filter(*split(reference_grasps))
-    assert got.dtype == np.bool_ and got.shape == (len(reference_grasps),)
+    got = graspspan.filter(*reference_inputs)
+    assert got.dtype == np.bool_ and got.shape == (len(rust_reference.filter),)
     assert np.array_equal(got, rust_reference.filter)
 
 
-def test_filter_report_equals_rust_bit_for_bit(reference_grasps, rust_reference):
-    r = graspspan.filter_report(*split(reference_grasps))
+def test_filter_report_equals_rust_bit_for_bit(reference_inputs, rust_reference):
+    r = graspspan.filter_report(*reference_inputs)
     assert np.array_equal(r.forces, rust_reference.forces)
     assert np.array_equal(r.torques, rust_reference.torques)
     assert np.array_equal(bits(r.force_certificate), rust_reference.force_certificate)
@@ -40,16 +55,16 @@ def test_filter_report_equals_rust_bit_for_bit(reference_grasps, rust_reference)
     assert np.array_equal(r.passes, rust_reference.filter)
 
 
-def test_force_closure_equals_rust_bit_for_bit(reference_grasps, rust_reference):
-    c = graspspan.force_closure(*split(reference_grasps))
+def test_force_closure_equals_rust_bit_for_bit(reference_inputs, rust_reference):
+    c = graspspan.force_closure(*reference_inputs)
     assert np.array_equal(c.force_closure, rust_reference.force_closure)
     assert np.array_equal(bits(c.certificate_force), rust_reference.certificate_force)
     assert np.array_equal(bits(c.certificate_torque), rust_reference.certificate_torque)
     assert np.array_equal(bits(c.certificate_origin), rust_reference.certificate_origin)
 
 
-def test_baseline_equals_rust(reference_grasps, rust_reference):
-    got = graspspan.force_closure_gjk(*split(reference_grasps), 32)
+def test_baseline_equals_rust(reference_inputs, rust_reference):
+    got = graspspan.force_closure_gjk(*reference_inputs, 32)
     assert np.array_equal(got, rust_reference.gjk32)
 
 
@@ -69,13 +84,6 @@ def test_reference_answers_for_any_thread_count(reference_grasps, rust_reference
     c = graspspan.force_closure(p, n, mu, threads=threads)
     assert np.array_equal(c.force_closure, rust_reference.force_closure)
     assert np.array_equal(bits(c.certificate_torque), rust_reference.certificate_torque)
-
-
-def test_float64_input_gives_the_same_answers(reference_grasps, rust_reference):
-    p, n, mu = (a.astype(np.float64) for a in split(reference_grasps))
-    assert np.array_equal(graspspan.filter(p, n, mu), rust_reference.filter)
-    r = graspspan.filter_report(p, n, mu)
-    assert np.array_equal(bits(r.torque_certificates), rust_reference.torque_certificates)
 
 
 # --- independent ground truth: the labels --------------------------------
