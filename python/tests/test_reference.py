@@ -180,3 +180,28 @@ def test_every_bad_grasp_is_refused_naming_grasp_and_contact(
         assert isinstance(e, ValueError)
         assert (e.grasp, e.contact, e.reason) == ((at,), contact, reason), (k, str(e))
         assert str(e).startswith(f"grasp {at}, contact {contact}: ")
+
+
+def test_wrench_certificates_hold_in_float64(reference_grasps):
+    """Each "not force closure" certificate (force a, torque b about o),
+    re-checked in f64 independently of the library: with
+    g_i = a + b × (p_i − o), every force of contact i's cone has g_i·f >= 0,
+    i.e. g_i·n̂_i >= |g_i| sin(atan mu_i), up to the published slack
+    1e-5·(|a| + |b|·|p_i − o|)."""
+    p, n, mu = (a.astype(np.float64) for a in split(reference_grasps))
+    c = graspspan.force_closure(p, n, mu)
+    rejected = ~c.force_closure
+    a = c.certificate_force[rejected].astype(np.float64)
+    b = c.certificate_torque[rejected].astype(np.float64)
+    o = c.certificate_origin[rejected].astype(np.float64)
+    lever = p[rejected] - o[:, None, :]
+    g = a[:, None, :] + np.cross(b[:, None, :], lever)
+    n_hat = n[rejected] / np.linalg.norm(n[rejected], axis=-1, keepdims=True)
+    sin_half = mu[rejected] / np.sqrt(1 + mu[rejected] ** 2)
+    slack = 1e-5 * (np.linalg.norm(a, axis=-1)[:, None]
+                    + np.linalg.norm(b, axis=-1)[:, None] * np.linalg.norm(lever, axis=-1))
+    holds = np.einsum("gck,gck->gc", g, n_hat) >= np.linalg.norm(g, axis=-1) * sin_half - slack
+    # Some certificates come from the complete test proper (force and torque
+    # parts), not only from the filter's rejections.
+    assert rejected.sum() > 100 and (np.abs(a).max(axis=-1) * np.abs(b).max(axis=-1) > 0).any()
+    assert holds.all(), np.flatnonzero(~holds.all(axis=1))[:10]
