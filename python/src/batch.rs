@@ -37,33 +37,56 @@ pub fn thread_count(requested: usize, grasps: usize) -> usize {
     wanted.min(grasps).max(1)
 }
 
+/// Why a batch was not answered.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Failure {
+    /// The kernel refused a grasp (the first in batch order).
+    Grasp(Located),
+    /// The operating system could not start a worker thread.
+    NoThread,
+}
+
+/// Most threads used, whatever is requested: more than four per core cannot
+/// speed anything up, and the answers do not depend on the count.
+fn thread_cap() -> usize {
+    4 * std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
 /// Runs `work(first, chunk)` on contiguous chunks of `out` (`first` is the
 /// flat index of the chunk's first grasp) on `threads` threads, the first
 /// chunk on the calling thread; returns the error of the earliest chunk that
 /// failed (each chunk stops at its own first error).
-fn run_chunks<R, W>(out: &mut [R], threads: usize, work: W) -> Result<(), Located>
+fn run_chunks<R, W>(out: &mut [R], threads: usize, work: W) -> Result<(), Failure>
 where
     R: Send,
     W: Fn(usize, &mut [R]) -> Result<(), Located> + Sync,
 {
+    let threads = threads.min(thread_cap());
     let chunk = out.len().div_ceil(threads.max(1)).max(1);
     if threads <= 1 || out.len() <= chunk {
-        return work(0, out);
+        return work(0, out).map_err(Failure::Grasp);
     }
     let work = &work;
     std::thread::scope(|scope| {
         let mut chunks = out.chunks_mut(chunk).enumerate();
         let first = chunks.next();
         let workers: Vec<_> = chunks
-            .map(|(c, part)| scope.spawn(move || work(c * chunk, part)))
+            .map(|(c, part)| {
+                std::thread::Builder::new().spawn_scoped(scope, move || work(c * chunk, part))
+            })
             .collect();
-        let mut result = first.map_or(Ok(()), |(_, part)| work(0, part));
+        let mut result = first.map_or(Ok(()), |(_, part)| work(0, part).map_err(Failure::Grasp));
         for worker in workers {
-            let answer = match worker.join() {
-                Ok(answer) => answer,
-                // No path of the kernel or of the conversion panics; should
-                // one ever, the panic goes on to Python as an exception.
-                Err(payload) => std::panic::resume_unwind(payload),
+            let answer = match worker {
+                Ok(handle) => match handle.join() {
+                    Ok(answer) => answer.map_err(Failure::Grasp),
+                    // No path of the kernel or of the conversion panics;
+                    // should one ever, the panic goes on to Python as an
+                    // exception.
+                    Err(payload) => std::panic::resume_unwind(payload),
+                },
+                // That chunk was not processed: the batch has no answer.
+                Err(_) => Err(Failure::NoThread),
             };
             result = result.and(answer);
         }
@@ -74,7 +97,7 @@ where
 /// The filter (Section III) of every grasp into `passes`, by
 /// [`filter_batch`] on blocks of [`BLOCK`] grasps converted on the thread
 /// that filters them.
-pub fn filter_all(grasps: &Grasps<'_>, passes: &mut [bool], threads: usize) -> Result<(), Located> {
+pub fn filter_all(grasps: &Grasps<'_>, passes: &mut [bool], threads: usize) -> Result<(), Failure> {
     run_chunks(passes, threads, |first, chunk| {
         let mut block: Vec<Grasp> = Vec::with_capacity(BLOCK);
         for (b, out) in chunk.chunks_mut(BLOCK).enumerate() {
@@ -114,7 +137,7 @@ pub fn map_all<R, F>(
     out: &mut [R],
     threads: usize,
     answer: F,
-) -> Result<(), Located>
+) -> Result<(), Failure>
 where
     R: Send,
     F: Fn(&Grasp) -> Result<R, Error> + Sync,

@@ -14,11 +14,11 @@ pub mod input;
 
 use graspspan::{Closure, Error, FilterReport, Span, Vec3};
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use batch::Located;
+use batch::{Failure, Located};
 use input::{broadcast_shapes, Grasps, Source};
 
 pyo3::create_exception!(
@@ -167,9 +167,19 @@ impl<'py> Batch<'py> {
         PyArray1::from_vec(py, values).reshape(shape)
     }
 
+    /// The Python exception of a batch that was not answered.
+    fn error(&self, py: Python<'_>, failure: Failure) -> PyErr {
+        match failure {
+            Failure::Grasp(located) => self.grasp_error(py, located),
+            Failure::NoThread => {
+                PyRuntimeError::new_err("the operating system could not start a worker thread")
+            }
+        }
+    }
+
     /// The error naming the grasp (its index in the batch shape), the
     /// contact and the reason.
-    fn error(&self, py: Python<'_>, located: Located) -> PyErr {
+    fn grasp_error(&self, py: Python<'_>, located: Located) -> PyErr {
         let index = unravel(located.grasp, &self.shape);
         let grasp = match index.as_slice() {
             [i] => i.to_string(),

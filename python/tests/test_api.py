@@ -240,7 +240,7 @@ def test_results_are_identical_for_any_thread_count():
     p, n, mu = random_batch(20001, seed=7)
     one = graspspan.filter(p, n, mu, threads=1)
     assert 0 < one.sum() < len(one)
-    for threads in (2, 3, 8, None):
+    for threads in (2, 3, 8, 10**6, None):  # 10**6 exceeds the cap
         assert np.array_equal(graspspan.filter(p, n, mu, threads=threads), one)
     r1 = graspspan.filter_report(p[:3000], n[:3000], mu[:3000], threads=1)
     r2 = graspspan.filter_report(p[:3000], n[:3000], mu[:3000], threads=2)
