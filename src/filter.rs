@@ -10,9 +10,11 @@ use crate::certificate::{levers_about, placeholder_lever, LeverCone, Span};
 use crate::cone::FrictionCone;
 use crate::contact::Grasp;
 use crate::error::Error;
-use crate::force::cones_span;
+use crate::force;
+use crate::math::lanes::{or, Mask, V3s};
 use crate::math::Vec3;
-use crate::torque::lever_cones_span;
+use crate::screen::{Block, OTHERS};
+use crate::torque;
 
 /// The verdicts of all five tests of the filter.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,14 +51,56 @@ pub enum Rejection {
 }
 
 /// The filter with early exit: `None` when all five tests span (the grasp
-/// may be force closure), else the first rejection and its certificate.
+/// may be force closure), else a rejection and its certificate.
+///
+/// The first cheap certificate of each test is tried first (the screen of
+/// the crate's `screen` module), then the tests in order (forces, then
+/// torques about `p_0..p_3`), each as: its quick "spans" proof, its further
+/// cheap certificates, its exhaustive search. The rejection returned is the
+/// first one found, so a grasp that several tests reject may be reported by
+/// any of them.
 pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
+    grasp.validate()?;
+    let block = Block::<1>::of_grasps(&[grasp]);
+    if let Some(rejection) = first_candidates(&block) {
+        return Ok(Some(rejection));
+    }
+    staged_rejection(grasp, &block)
+}
+
+/// The screen's first candidates of the five tests on a one-grasp block
+/// (forces, then torques about `p_0..p_3`).
+#[inline]
+fn first_candidates(block: &Block<1>) -> Option<Rejection> {
+    accepted(block.force_certificate())
+        .map(Rejection::Forces)
+        .or_else(|| {
+            (0..4).find_map(|about| {
+                accepted(block.torque_certificate(about))
+                    .map(|certificate| Rejection::Torques { about, certificate })
+            })
+        })
+}
+
+/// The unit certificate of a one-lane screen answer, if accepted.
+#[inline]
+fn accepted((v, ok): (V3s<1>, Mask<1>)) -> Option<Vec3> {
+    if ok[0] {
+        v.lane(0).normalized()
+    } else {
+        None
+    }
+}
+
+/// The five tests in order on a validated grasp whose first candidates
+/// failed.
+fn staged_rejection(grasp: &Grasp, block: &Block<1>) -> Result<Option<Rejection>, Error> {
     let prepared = Prepared::new(grasp)?;
-    if let Some(v) = cones_span(&prepared.cones).certificate() {
+    if let Some(v) = prepared.forces(block).certificate() {
         return Ok(Some(Rejection::Forces(v)));
     }
     for about in 0..4 {
-        if let Some(certificate) = prepared.torques_about(about)?.certificate() {
+        if let Some(certificate) = prepared.torques(block, about)?.certificate() {
             return Ok(Some(Rejection::Torques { about, certificate }));
         }
     }
@@ -81,11 +125,19 @@ pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
 
 /// All five tests, with their certificates.
 pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
+    grasp.validate()?;
+    let block = Block::<1>::of_grasps(&[grasp]);
     let prepared = Prepared::new(grasp)?;
-    let forces = cones_span(&prepared.cones);
+    let forces = match accepted(block.force_certificate()) {
+        Some(certificate) => Span::DoesNotSpan { certificate },
+        None => prepared.forces(&block),
+    };
     let mut torques = [Span::Spans; 4];
     for (k, t) in torques.iter_mut().enumerate() {
-        *t = prepared.torques_about(k)?;
+        *t = match accepted(block.torque_certificate(k)) {
+            Some(certificate) => Span::DoesNotSpan { certificate },
+            None => prepared.torques(&block, k)?,
+        };
     }
     Ok(FilterReport { forces, torques })
 }
@@ -97,8 +149,8 @@ struct Prepared {
 }
 
 impl Prepared {
+    /// The cones of a grasp that passed [`Grasp::validate`].
     fn new(grasp: &Grasp) -> Result<Prepared, Error> {
-        grasp.validate()?;
         let mut cones = [FrictionCone::PLACEHOLDER; 4];
         for (i, (cone, c)) in cones.iter_mut().zip(grasp.contacts.iter()).enumerate() {
             *cone = FrictionCone::of_valid_contact(c, i)?;
@@ -109,20 +161,61 @@ impl Prepared {
         })
     }
 
-    /// Section V about contact `k`: the other three sets (contact `k`'s own
-    /// is `{0}` and drops out).
-    fn torques_about(&self, k: usize) -> Result<Span, Error> {
+    /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the
+    /// further cheap candidates, then the exhaustive search.
+    fn forces(&self, block: &Block<1>) -> Span {
+        if force::spans_quickly(&self.cones) {
+            return Span::Spans;
+        }
+        match accepted(block.force_certificate_extra()) {
+            Some(certificate) => Span::DoesNotSpan { certificate },
+            None => force::search(&self.cones),
+        }
+    }
+
+    /// Section V about contact `k` after the first candidate (contact `k`'s
+    /// own set is `{0}` and drops out): Lemma 3.1 on the fans, the further
+    /// cheap candidates, then the exhaustive search.
+    fn torques(&self, block: &Block<1>, k: usize) -> Result<Span, Error> {
         let origin = self.positions.get(k).copied().unwrap_or(Vec3::ZERO);
+        let others = OTHERS.get(k).copied().unwrap_or_default().map(|j| {
+            let p = self.positions.get(j).copied().unwrap_or(Vec3::ZERO);
+            (
+                p - origin,
+                self.cones.get(j).unwrap_or(&FrictionCone::PLACEHOLDER),
+            )
+        });
+        if torque::three_span_quickly(others) {
+            return Ok(Span::Spans);
+        }
         let mut levers: [LeverCone; 4] = [placeholder_lever(); 4];
         let n = levers_about(&self.cones, &self.positions, origin, &mut levers)?;
-        Ok(lever_cones_span(levers.get(..n).unwrap_or(&[])))
+        let levers = levers.get(..n).unwrap_or(&[]);
+        if torque::spans_quickly(levers) {
+            return Ok(Span::Spans);
+        }
+        Ok(match accepted(block.torque_certificate_extra(k)) {
+            Some(certificate) => Span::DoesNotSpan { certificate },
+            None => torque::search(levers),
+        })
     }
 }
 
-/// The filter over many grasps: `passes[i]` answers for `grasps[i]`. Every
-/// grasp is processed; an invalid grasp gets `false` and the first error is
-/// returned after the whole batch. Slices of different lengths are refused
-/// with [`Error::InvalidCount`] before anything is written.
+/// Grasps per block of [`filter_batch`]: eight f32 lanes fill one AVX
+/// register (two SSE or NEON registers).
+pub const BATCH_LANES: usize = 4;
+
+/// The filter over many grasps: `passes[i]` answers for `grasps[i]`, exactly
+/// as [`filter`] would. Every grasp is processed; an invalid grasp gets
+/// `false` and the first error is returned after the whole batch. Slices of
+/// different lengths are refused with [`Error::InvalidCount`] before
+/// anything is written.
+///
+/// Grasps go through the screen's cheap certificates [`BATCH_LANES`] at a
+/// time, in structure-of-arrays lanes that the compiler vectorises; only the
+/// survivors (typically under a tenth) take the general tests one by one.
+/// The lanes compute bit for bit what the single call computes, so the
+/// answers are identical.
 pub fn filter_batch(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     if grasps.len() != passes.len() {
         return Err(Error::InvalidCount {
@@ -130,17 +223,62 @@ pub fn filter_batch(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> 
         });
     }
     let mut first_error = None;
-    for (grasp, pass) in grasps.iter().zip(passes.iter_mut()) {
-        *pass = match filter(grasp) {
-            Ok(p) => p,
-            Err(e) => {
-                first_error = first_error.or(Some(e));
-                false
-            }
-        };
+    for (block, out) in grasps
+        .chunks(BATCH_LANES)
+        .zip(passes.chunks_mut(BATCH_LANES))
+    {
+        if let Err(e) = filter_block(block, out) {
+            first_error = first_error.or(Some(e));
+        }
     }
     match first_error {
         Some(e) => Err(e),
         None => Ok(()),
     }
+}
+
+/// [`filter_batch`] on at most [`BATCH_LANES`] grasps: validation, the
+/// screen on all lanes at once, then the general tests on the survivors.
+fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
+    let mut first_error = None;
+    let mut valid = [false; BATCH_LANES];
+    for (ok, g) in valid.iter_mut().zip(grasps) {
+        match g.validate() {
+            Ok(()) => *ok = true,
+            Err(e) => first_error = first_error.or(Some(e)),
+        }
+    }
+    // Lanes past the end or holding an invalid grasp compute on a valid
+    // grasp of the block; their results are never read.
+    let Some(filler) = grasps
+        .iter()
+        .zip(&valid)
+        .find_map(|(g, &ok)| ok.then_some(g))
+    else {
+        passes.iter_mut().for_each(|p| *p = false);
+        return first_error.map_or(Ok(()), Err);
+    };
+    let mut lanes = [filler; BATCH_LANES];
+    for ((slot, g), &ok) in lanes.iter_mut().zip(grasps).zip(&valid) {
+        if ok {
+            *slot = g;
+        }
+    }
+    let block = Block::<BATCH_LANES>::of_grasps(&lanes);
+    let mut rejected = block.force_certificate().1;
+    for about in 0..4 {
+        rejected = or(&rejected, &block.torque_certificate(about).1);
+    }
+    for (((pass, g), &ok), &rejected) in passes.iter_mut().zip(grasps).zip(&valid).zip(&rejected) {
+        *pass = ok
+            && !rejected
+            && match staged_rejection(g, &Block::<1>::of_grasps(&[g])) {
+                Ok(r) => r.is_none(),
+                Err(e) => {
+                    first_error = first_error.or(Some(e));
+                    false
+                }
+            };
+    }
+    first_error.map_or(Ok(()), Err)
 }

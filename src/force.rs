@@ -52,9 +52,22 @@ pub fn forces_span(contacts: &[Contact]) -> Result<Span, Error> {
 
 /// Section IV on validated cones (1 to 4 of them).
 pub fn cones_span(cones: &[FrictionCone]) -> Span {
-    if some_pair_spans(cones) || axes_span(cones) {
+    if spans_quickly(cones) {
         return Span::Spans;
     }
+    search(cones)
+}
+
+/// The cheap sufficient conditions for spanning: Lemma 4.2 on every pair,
+/// Lemma 3.1 on the four axes.
+#[inline]
+pub(crate) fn spans_quickly(cones: &[FrictionCone]) -> bool {
+    some_pair_spans(cones) || axes_span(cones)
+}
+
+/// The exhaustive search of the candidate deepest points (module docs):
+/// "spans" when none verifies.
+pub(crate) fn search(cones: &[FrictionCone]) -> Span {
     match find_separating_direction(cones) {
         Some(certificate) => Span::DoesNotSpan { certificate },
         None => Span::Spans,

@@ -61,6 +61,7 @@ pub mod force;
 pub mod math;
 #[cfg(feature = "std")]
 pub mod parallel;
+mod screen;
 pub mod separation;
 pub mod torque;
 

@@ -38,6 +38,7 @@
 use heapless::Vec as BoundedVec;
 
 use crate::certificate::{kernel_torque_admits, lever_cones, placeholder_lever, LeverCone, Span};
+use crate::cone::FrictionCone;
 use crate::contact::Contact;
 use crate::error::Error;
 use crate::math::{scalar, Vec3};
@@ -139,10 +140,157 @@ pub fn torques_span(contacts: &[Contact], origin: Vec3) -> Result<Span, Error> {
 
 /// Section V-A on lever cones (1 to 4 of them, levers already scaled).
 pub fn lever_cones_span(levers: &[LeverCone]) -> Span {
+    if spans_quickly(levers) {
+        return Span::Spans;
+    }
+    search(levers)
+}
+
+/// The exhaustive search for a separating direction (module docs):
+/// "spans" when none verifies.
+pub(crate) fn search(levers: &[LeverCone]) -> Span {
     match find_separating_direction(levers) {
         Some(certificate) => Span::DoesNotSpan { certificate },
         None => Span::Spans,
     }
+}
+
+/// Cheap sufficient conditions for three torque sets to span R^3:
+/// - with a whole-plane set `r_p^⊥` among them: the other sets reach both
+///   sides of that plane (a torque with `r_p·τ > 0` and one with `r_p·τ <
+///   0`; a plane and one vector on each side positively span R^3);
+/// - three fans: Lemma 3.1 on their boundary torques. Two edges of one fan
+///   and one edge of each other fan whose four Cramer coefficients share a
+///   strict sign positively span R^3, and so do the sets that contain them.
+///   Generic spanning sets always contain such a four (Carathéodory), so
+///   this settles the common case; the twelve choices are tried in turn.
+///
+/// Only sets well clear of the half-plane case take part (fans with `h² >=
+/// |m|²/100`, planes with `h² <= −sin²θ·|r|²/100`), whose unit edges are
+/// within `1e-5` of the exact ones; thresholds of `1e-4` on products of unit
+/// vectors keep that rounding from deciding. Anything else (half-planes,
+/// `{0}`, near-boundary sets, four sets) answers false: the search decides.
+pub(crate) fn spans_quickly(levers: &[LeverCone]) -> bool {
+    // A contact at the origin has the set {0}, which adds nothing.
+    let mut present = levers.iter().filter(|lc| lc.lever != Vec3::ZERO);
+    match (
+        present.next(),
+        present.next(),
+        present.next(),
+        present.next(),
+    ) {
+        (Some(a), Some(b), Some(c), None) => shapes_span(&[a, b, c].map(Shape::of)),
+        _ => false,
+    }
+}
+
+/// [`spans_quickly`] for three sets given by their levers (any scale, as
+/// long as finite) and cones.
+#[inline]
+pub(crate) fn three_span_quickly(sets: [(Vec3, &FrictionCone); 3]) -> bool {
+    shapes_span(&sets.map(|(r, cone)| Shape::of_lever(r, cone)))
+}
+
+/// The quick proofs on three classified sets.
+#[inline]
+fn shapes_span(sets: &[Shape; 3]) -> bool {
+    if let Some(plane) = sets.iter().position(|s| matches!(s, Shape::Plane(_))) {
+        return plane_is_crossed(sets, plane);
+    }
+    let [Shape::Fan(a), Shape::Fan(b), Shape::Fan(c)] = *sets else {
+        return false;
+    };
+    [(a, b, c), (b, a, c), (c, a, b)]
+        .into_iter()
+        .any(|((p, q), (x1, x2), (y1, y2))| {
+            let pq = p.cross(q);
+            [(x1, y1), (x1, y2), (x2, y1), (x2, y2)]
+                .into_iter()
+                .any(|(x, y)| four_span(p, q, pq, x, y))
+        })
+}
+
+/// Threshold of the quick proofs on products of unit vectors.
+const QUICK_MARGIN: f32 = 1e-4;
+
+/// A torque set as the quick proofs see it.
+#[derive(Clone, Copy)]
+enum Shape {
+    /// A well-conditioned fan: its two unit edges.
+    Fan((Vec3, Vec3)),
+    /// Clearly the whole plane orthogonal to this unit lever.
+    Plane(Vec3),
+    /// Anything else.
+    Unclear,
+}
+
+impl Shape {
+    #[inline]
+    fn of(lc: &LeverCone) -> Shape {
+        Shape::of_lever(lc.lever, &lc.cone)
+    }
+
+    /// The shape of the torque set of `cone` with lever `r` (any scale).
+    #[inline]
+    fn of_lever(r: Vec3, cone: &FrictionCone) -> Shape {
+        let s = cone.sin_half_angle;
+        let m = r.cross(cone.axis);
+        let m2 = m.norm_squared();
+        let r2 = r.norm_squared();
+        let h2 = m2 - s * s * r2;
+        if !(r2 > 1e-30) || !(r2 < 1e30) {
+            return Shape::Unclear;
+        }
+        if h2 <= -0.01 * s * s * r2 {
+            return Shape::Plane(r * (1.0 / scalar::sqrt(r2)));
+        }
+        if !(h2 >= 0.01 * m2) {
+            return Shape::Unclear;
+        }
+        // Unit edges t±/|m|² (both edges have norm |m|², module docs).
+        let inv = 1.0 / m2;
+        let hm = m * (scalar::sqrt(h2) * inv);
+        let side = r.cross(m) * (s * inv);
+        Shape::Fan((hm + side, hm - side))
+    }
+}
+
+/// Do the sets other than `sets[plane]` reach both sides of that plane?
+fn plane_is_crossed(sets: &[Shape; 3], plane: usize) -> bool {
+    let Some(Shape::Plane(normal)) = sets.get(plane).copied() else {
+        return false;
+    };
+    let (mut above, mut below) = (false, false);
+    for (i, set) in sets.iter().enumerate() {
+        if i == plane {
+            continue;
+        }
+        match *set {
+            Shape::Fan((t1, t2)) => {
+                for d in [normal.dot(t1), normal.dot(t2)] {
+                    above |= d > QUICK_MARGIN;
+                    below |= d < -QUICK_MARGIN;
+                }
+            }
+            // Another plane reaches both sides unless it is the same plane.
+            Shape::Plane(other) => {
+                let both = other.cross(normal).norm_squared() > QUICK_MARGIN;
+                above |= both;
+                below |= both;
+            }
+            Shape::Unclear => return false,
+        }
+    }
+    above && below
+}
+
+/// Lemma 3.1 on `p, q, x, y` (unit vectors, `pq = p × q`): the Cramer
+/// coefficients of `λ_p p + λ_q q + λ_x x + λ_y y = 0` share a strict sign.
+#[inline]
+fn four_span(p: Vec3, q: Vec3, pq: Vec3, x: Vec3, y: Vec3) -> bool {
+    let xy = x.cross(y);
+    let l = [q.dot(xy), -p.dot(xy), pq.dot(y), -pq.dot(x)];
+    l.iter().all(|&l| l > QUICK_MARGIN) || l.iter().all(|&l| l < -QUICK_MARGIN)
 }
 
 /// Does the axis line of the lever cone pass within `1e-4·|r|` of the

@@ -422,10 +422,16 @@ fn ask(
     match test {
         Test::Force => {
             let report = filter_report(g).expect("valid grasp refused");
+            // The filter tries cheap certificates first, so its certificate
+            // may differ from the stand-alone test's; the verdict may not,
+            // and both certificates must hold.
             let direct = forces_span(c).expect("valid contacts refused");
-            if direct != report.forces {
+            let direct_ok = direct
+                .certificate()
+                .is_none_or(|v| force_certificate_ok(c, v));
+            if direct.spans() != report.forces.spans() || !direct_ok {
                 fail(format!(
-                    "forces_span {direct:?} != filter_report {:?}",
+                    "forces_span {direct:?} (certificate ok {direct_ok}) vs filter_report {:?}",
                     report.forces
                 ));
             }

@@ -100,7 +100,13 @@ impl Campaign {
             );
         }
         assert_eq!(filter(g).unwrap(), report.passes());
-        assert_eq!(forces_span(c).unwrap(), report.forces);
+        // The filter tries cheap certificates first: same verdict as the
+        // stand-alone test, possibly another (also checked) certificate.
+        let direct = forces_span(c).unwrap();
+        assert_eq!(direct.spans(), report.forces.spans());
+        if let Some(v) = direct.certificate() {
+            assert!(force_certificate_ok(c, v), "{v:?}\n{}", describe(g));
+        }
 
         if subset {
             self.run_subset(t, g, rng);

@@ -4,6 +4,7 @@
 //!
 //! Nothing here knows about grasps; data flows one way, from this module up.
 
+pub(crate) mod lanes;
 pub mod scalar;
 pub mod vec3;
 

@@ -1,0 +1,257 @@
+//! Fixed-width lanes: `L` independent 3-vectors in structure-of-arrays form,
+//! for the cheap-certificate screen that the filter runs on one grasp
+//! (`L = 1`) and the batch runs on blocks of grasps (`L = 8`).
+//!
+//! Every operation is a plain loop over the `L` lanes with the same IEEE f32
+//! operations, in the same order, as [`crate::Vec3`]'s scalar code, so a lane
+//! computes bit for bit what `L = 1` computes: the batch and the single call
+//! give identical answers by construction. The loops have no branches and no
+//! calls, which is what lets the compiler turn them into vector instructions
+//! on stable Rust; nothing here takes a square root or divides except
+//! [`div`].
+
+/// `L` lanes of `f32`.
+pub type Lanes<const L: usize> = [f32; L];
+
+/// `L` lanes of a condition.
+pub type Mask<const L: usize> = [bool; L];
+
+/// `out[l] = f(a[l], b[l])` for every lane.
+#[inline(always)]
+pub fn map2<const L: usize>(a: &Lanes<L>, b: &Lanes<L>, f: impl Fn(f32, f32) -> f32) -> Lanes<L> {
+    let mut out = [0.0; L];
+    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
+        *o = f(a, b);
+    }
+    out
+}
+
+/// `a[l] / b[l]` for every lane.
+#[inline(always)]
+pub fn div<const L: usize>(a: &Lanes<L>, b: &Lanes<L>) -> Lanes<L> {
+    map2(a, b, |a, b| a / b)
+}
+
+/// `a[l] && b[l]` for every lane.
+#[inline(always)]
+pub fn and<const L: usize>(a: &Mask<L>, b: &Mask<L>) -> Mask<L> {
+    let mut out = [false; L];
+    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
+        *o = a & b;
+    }
+    out
+}
+
+/// `out[l] = f(a[l], b[l])` for every lane of two masks.
+#[inline(always)]
+pub fn map_mask<const L: usize>(
+    a: &Mask<L>,
+    b: &Mask<L>,
+    f: impl Fn(bool, bool) -> bool,
+) -> Mask<L> {
+    let mut out = [false; L];
+    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
+        *o = f(a, b);
+    }
+    out
+}
+
+/// `a[l] || b[l]` for every lane.
+#[inline(always)]
+pub fn or<const L: usize>(a: &Mask<L>, b: &Mask<L>) -> Mask<L> {
+    let mut out = [false; L];
+    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
+        *o = a | b;
+    }
+    out
+}
+
+/// Lanes where `lo <= x[l] <= hi` (false for NaN).
+#[inline(always)]
+pub fn within<const L: usize>(x: &Lanes<L>, lo: f32, hi: f32) -> Mask<L> {
+    let mut out = [false; L];
+    for (o, &x) in out.iter_mut().zip(x) {
+        *o = (x >= lo) & (x <= hi);
+    }
+    out
+}
+
+/// An estimate of `1/√x` for normal positive `x`, within 5e-6 relative
+/// (an exponent-halving first guess, then two Newton steps; no square root,
+/// no division). Only ever used to weight a candidate direction, never in a
+/// check, so its error changes which candidate is tried, not what is
+/// accepted. Garbage (but no trap) for other inputs.
+#[inline(always)]
+pub fn rsqrt_estimate<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
+    let mut out = [0.0; L];
+    for (o, &x) in out.iter_mut().zip(x) {
+        // Halving the biased exponent (and the mantissa with it) gives a
+        // first guess within 4 %; each Newton step squares the error.
+        let mut y = f32::from_bits(0x5f37_5a86_u32.wrapping_sub(x.to_bits() >> 1));
+        y *= 1.5 - 0.5 * x * y * y;
+        y *= 1.5 - 0.5 * x * y * y;
+        *o = y;
+    }
+    out
+}
+
+/// `L` 3-vectors, one per lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct V3s<const L: usize> {
+    /// First components.
+    pub x: Lanes<L>,
+    /// Second components.
+    pub y: Lanes<L>,
+    /// Third components.
+    pub z: Lanes<L>,
+}
+
+impl<const L: usize> V3s<L> {
+    /// All lanes zero.
+    pub const ZERO: V3s<L> = V3s {
+        x: [0.0; L],
+        y: [0.0; L],
+        z: [0.0; L],
+    };
+
+    /// Lane-wise sum.
+    #[inline(always)]
+    pub fn add(&self, o: &V3s<L>) -> V3s<L> {
+        V3s {
+            x: map2(&self.x, &o.x, |a, b| a + b),
+            y: map2(&self.y, &o.y, |a, b| a + b),
+            z: map2(&self.z, &o.z, |a, b| a + b),
+        }
+    }
+
+    /// Lane-wise difference.
+    #[inline(always)]
+    pub fn sub(&self, o: &V3s<L>) -> V3s<L> {
+        V3s {
+            x: map2(&self.x, &o.x, |a, b| a - b),
+            y: map2(&self.y, &o.y, |a, b| a - b),
+            z: map2(&self.z, &o.z, |a, b| a - b),
+        }
+    }
+
+    /// Lane-wise negation (exact).
+    #[inline(always)]
+    pub fn neg(&self) -> V3s<L> {
+        V3s {
+            x: self.x.map(|a| -a),
+            y: self.y.map(|a| -a),
+            z: self.z.map(|a| -a),
+        }
+    }
+
+    /// Each lane scaled by its own factor.
+    #[inline(always)]
+    pub fn scale(&self, s: &Lanes<L>) -> V3s<L> {
+        V3s {
+            x: map2(&self.x, s, |a, s| a * s),
+            y: map2(&self.y, s, |a, s| a * s),
+            z: map2(&self.z, s, |a, s| a * s),
+        }
+    }
+
+    /// Lane-wise dot product, in [`crate::Vec3::dot`]'s order.
+    #[inline(always)]
+    pub fn dot(&self, o: &V3s<L>) -> Lanes<L> {
+        let xy = map2(
+            &map2(&self.x, &o.x, |a, b| a * b),
+            &map2(&self.y, &o.y, |a, b| a * b),
+            |a, b| a + b,
+        );
+        map2(&xy, &map2(&self.z, &o.z, |a, b| a * b), |a, b| a + b)
+    }
+
+    /// Lane-wise squared norm.
+    #[inline(always)]
+    pub fn norm_squared(&self) -> Lanes<L> {
+        self.dot(self)
+    }
+
+    /// Lane-wise cross product `self × o`, in [`crate::Vec3::cross`]'s order.
+    #[inline(always)]
+    pub fn cross(&self, o: &V3s<L>) -> V3s<L> {
+        let c = |a: &Lanes<L>, b: &Lanes<L>, c: &Lanes<L>, d: &Lanes<L>| {
+            map2(
+                &map2(a, b, |a, b| a * b),
+                &map2(c, d, |c, d| c * d),
+                |p, q| p - q,
+            )
+        };
+        V3s {
+            x: c(&self.y, &o.z, &self.z, &o.y),
+            y: c(&self.z, &o.x, &self.x, &o.z),
+            z: c(&self.x, &o.y, &self.y, &o.x),
+        }
+    }
+
+    /// Per lane, `other` where `take`, else `self`.
+    #[inline(always)]
+    pub fn select(&self, take: &Mask<L>, other: &V3s<L>) -> V3s<L> {
+        let pick = |a: &Lanes<L>, b: &Lanes<L>| {
+            let mut out = [0.0; L];
+            for (((o, &a), &b), &t) in out.iter_mut().zip(a).zip(b).zip(take) {
+                *o = if t { b } else { a };
+            }
+            out
+        };
+        V3s {
+            x: pick(&self.x, &other.x),
+            y: pick(&self.y, &other.y),
+            z: pick(&self.z, &other.z),
+        }
+    }
+
+    /// Lane `l` as a [`crate::Vec3`] (zero past the last lane).
+    #[inline(always)]
+    pub fn lane(&self, l: usize) -> crate::Vec3 {
+        let get = |a: &Lanes<L>| a.get(l).copied().unwrap_or(0.0);
+        crate::Vec3::new(get(&self.x), get(&self.y), get(&self.z))
+    }
+
+    /// Writes `v` into lane `l` (no-op past the last lane).
+    #[inline(always)]
+    pub fn set_lane(&mut self, l: usize, v: crate::Vec3) {
+        if let (Some(x), Some(y), Some(z)) =
+            (self.x.get_mut(l), self.y.get_mut(l), self.z.get_mut(l))
+        {
+            (*x, *y, *z) = (v.x, v.y, v.z);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Vec3;
+
+    #[test]
+    fn lanes_match_the_scalar_vector_bit_for_bit() {
+        let a = Vec3::new(0.3, -1.7, 2.9e-3);
+        let b = Vec3::new(-4.1e2, 0.77, 1.0 / 3.0);
+        let mut va = V3s::<4>::ZERO;
+        let mut vb = V3s::<4>::ZERO;
+        for l in 0..4 {
+            va.set_lane(l, a * (l as f32 + 1.0));
+            vb.set_lane(l, b);
+        }
+        for l in 0..4 {
+            let s = l as f32 + 1.0;
+            assert_eq!(va.cross(&vb).lane(l), (a * s).cross(b));
+            assert_eq!(va.dot(&vb)[l].to_bits(), (a * s).dot(b).to_bits());
+            assert_eq!(va.sub(&vb).lane(l), a * s - b);
+        }
+    }
+
+    #[test]
+    fn rsqrt_estimate_is_close() {
+        for &x in &[1e-30f32, 1e-6, 0.25, 1.0, 2.0, 3.0, 1e6, 1e30] {
+            let y = rsqrt_estimate(&[x])[0];
+            let exact = 1.0 / (x as f64).sqrt();
+            assert!(((y as f64 - exact) / exact).abs() < 5e-6, "{x}: {y}");
+        }
+    }
+}

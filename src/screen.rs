@@ -1,0 +1,544 @@
+//! The cheap-certificate screen in front of the five tests of Section III.
+//!
+//! Most grasps that fail the filter fail it by a wide margin, and a direction
+//! that is cheap to form already separates their sets (Lemma 3.2). Before the
+//! general analysis of Sections IV and V, the screen tries one such candidate
+//! per test:
+//! - forces: the sum of the unit normals `Σ n̂_i`;
+//! - torques about `p_k`: the sum of the unit central torques `Σ_j m̂_j`,
+//!   `m_j = (p_j − p_k) × n̂_j` (the bisector of contact `j`'s fan lies along
+//!   `m_j`, Section V).
+//!
+//! A candidate is accepted only if it lies *strictly* inside every dual cone,
+//! by a margin that covers the rounding of the check, in squared,
+//! division-free and square-root-free form (normals of any length `|n|`,
+//! `sin²θ = mu²/(1+mu²)`):
+//! - force, for every contact: `d = v·n > 0` and `d² >= (sin²θ + M)·|v|²·|n|²`;
+//! - torque, for every other contact: with `r = p_j − p_k`, `u = v × r`,
+//!   `e = u·n > 0` and `e² >= sin²θ·|u|²·|n|² + M·|v|²·|r|²·|n|²`;
+//!
+//! with `M` = [`SCREEN_MARGIN`]. Each computed quantity is within a few
+//! ulp (`2^-24` relative to `|v|·|n|`, resp. `|v|·|r|·|n|`) of its exact
+//! value, and the range guards below keep every product clear of underflow
+//! and overflow; so the check's total rounding is below `30·2^-24 ≈ 1.8e-6`
+//! in the units of `M`, and an accepted `v` satisfies the *exact*
+//! inequalities with margin `M − 1.8e-6 > 0`: it lies inside every exact dual
+//! cone, at a positive distance. Normalising it for output (a relative change
+//! below `2^-22`) keeps it inside. So every certificate the screen returns
+//! passes the kernel's own acceptance (the published check with
+//! [`crate::certificate::KERNEL_SLACK`] and the dual-distance check) with
+//! room to spare — the screen is at least as strict as the kernel, and its
+//! "does not span" is as sound. A candidate that fails costs only its check;
+//! the general test then decides as before.
+//!
+//! Guards (outside them no candidate of the grasp is accepted): every `|n|²`
+//! in `[1e-6, 1e6]`, every `|r|²` and the candidate's `|v|²` in `[1e-12,
+//! 1e12]`, so every product of the checks lies in `[1e-30, 1e30]`, far from
+//! f32 underflow and overflow.
+//!
+//! The screen is written on [`V3s`] lanes: `L = 1` for one grasp, `L = 8` for
+//! the batch, with the same operations per lane, so both give identical
+//! answers.
+
+use crate::contact::Grasp;
+use crate::math::lanes::{and, div, map2, map_mask, or, rsqrt_estimate, within, Lanes, Mask, V3s};
+
+/// Margin of the screen's strict acceptance, in units of `|v|²·|n|²` (force)
+/// or `|v|²·|r|²·|n|²` (torque); more than four times the check's rounding
+/// (module docs).
+pub const SCREEN_MARGIN: f32 = 8e-6;
+
+/// The contacts other than `k`, for the torque test about `p_k`.
+pub(crate) const OTHERS: [[usize; 3]; 4] = [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]];
+
+/// Index of the pair `{i, j}` among the six position differences.
+const PAIR: [[usize; 4]; 4] = [[0, 0, 1, 2], [0, 0, 3, 4], [1, 3, 0, 5], [2, 4, 5, 0]];
+
+/// The pairs `(i, j)`, `i < j`, in [`PAIR`]'s order.
+const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+
+/// `L` validated grasps in structure-of-arrays form, with what every test of
+/// the screen needs formed once: normals with `|n|²` and a weight `≈ 1/|n|`,
+/// `sin²θ`, and the six position differences `p_j − p_i` (`i < j`) with
+/// their squared norms — the levers of all four torque tests (a lever about
+/// `p_j` is the negated difference, exactly).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Block<const L: usize> {
+    normals: [V3s<L>; 4],
+    weights: [Lanes<L>; 4],
+    sin2: [Lanes<L>; 4],
+    in_range: Mask<L>,
+    normals_squared: [Lanes<L>; 4],
+    differences: [V3s<L>; 6],
+    differences_squared: [Lanes<L>; 6],
+}
+
+impl<const L: usize> Block<L> {
+    /// The block of `grasps` (each already validated).
+    #[inline(always)]
+    pub fn of_grasps(grasps: &[&Grasp; L]) -> Block<L> {
+        let mut positions = [V3s::<L>::ZERO; 4];
+        let mut normals = [V3s::<L>::ZERO; 4];
+        let mut mu = [[0.0f32; L]; 4];
+        for (l, g) in grasps.iter().enumerate() {
+            for (i, c) in g.contacts.iter().enumerate() {
+                if let (Some(p), Some(n), Some(m)) =
+                    (positions.get_mut(i), normals.get_mut(i), mu.get_mut(i))
+                {
+                    p.set_lane(l, c.position);
+                    n.set_lane(l, c.normal);
+                    if let Some(m) = m.get_mut(l) {
+                        *m = c.mu;
+                    }
+                }
+            }
+        }
+        let normals_squared = normals.map(|n| n.norm_squared());
+        let differences = PAIRS.map(|(i, j)| pick(&positions, j).sub(pick(&positions, i)));
+        let differences_squared = differences.map(|d| d.norm_squared());
+        let in_range = differences_squared.iter().fold(
+            normals_squared
+                .iter()
+                .fold([true; L], |ok, nn| and(&ok, &within(nn, 1e-6, 1e6))),
+            |ok, dd| and(&ok, &within(dd, 1e-12, 1e12)),
+        );
+        let sin2 = mu.map(|m| {
+            let m2 = map2(&m, &m, |a, b| a * b);
+            div(&m2, &m2.map(|x| 1.0 + x))
+        });
+        Block {
+            normals,
+            weights: normals_squared.map(|nn| rsqrt_estimate(&nn)),
+            sin2,
+            in_range,
+            normals_squared,
+            differences_squared,
+            differences,
+        }
+    }
+
+    /// The lever `p_j − p_k` and its squared norm.
+    #[inline(always)]
+    fn lever(&self, k: usize, j: usize) -> (V3s<L>, Lanes<L>) {
+        let pair = *pick(pick(&PAIR, k), j);
+        let d = pick(&self.differences, pair);
+        let dd = pick(&self.differences_squared, pair);
+        (if k < j { *d } else { d.neg() }, *dd)
+    }
+
+    /// Lanes where `v` is accepted as a force certificate (module docs).
+    #[inline(always)]
+    fn force_admits(&self, v: &V3s<L>) -> Mask<L> {
+        let vv = v.norm_squared();
+        let mut ok = and(&self.in_range, &within(&vv, 1e-12, 1e12));
+        for i in 0..4 {
+            let nn = pick(&self.normals_squared, i);
+            let s2 = pick(&self.sin2, i);
+            let d = v.dot(pick(&self.normals, i));
+            let bound = map2(
+                &map2(s2, &vv, |s2, vv| (s2 + SCREEN_MARGIN) * vv),
+                nn,
+                |a, nn| a * nn,
+            );
+            ok = and(&ok, &strictly_inside(&d, &bound));
+            if none(&ok) {
+                break; // every lane has failed: the rest cannot help
+            }
+        }
+        ok
+    }
+
+    /// Lanes where `v` is accepted as a torque certificate about `p_k`
+    /// (module docs). Contact `exempt`, if any, is not checked: `v` is then
+    /// its lever `p_exempt − p_k` itself, bit for bit, so `v × r` is exactly
+    /// zero and `v` is orthogonal to that whole torque set.
+    #[inline(always)]
+    fn torque_admits(&self, k: usize, v: &V3s<L>, exempt: Option<usize>) -> Mask<L> {
+        let vv = v.norm_squared();
+        let mut ok = [true; L];
+        for &j in pick(&OTHERS, k) {
+            if Some(j) == exempt {
+                continue;
+            }
+            let (r, rr) = self.lever(k, j);
+            let u = v.cross(&r);
+            let e = u.dot(pick(&self.normals, j));
+            let fits = self.squared_torque_bound(&e, &u.norm_squared(), j, &vv, &rr);
+            ok = and(&ok, &and(&fits, &positive(&e, false)));
+            if none(&ok) {
+                break; // every lane has failed: the rest cannot help
+            }
+        }
+        ok
+    }
+
+    /// The unit-weighted normal `n̂_i ≈ n_i/|n_i|` (a candidate ingredient).
+    #[inline(always)]
+    fn unit_normal(&self, i: usize) -> V3s<L> {
+        pick(&self.normals, i).scale(pick(&self.weights, i))
+    }
+
+    /// The force test's first candidate `Σ n̂_i` and the lanes where it is
+    /// accepted.
+    #[inline(always)]
+    pub fn force_certificate(&self) -> (V3s<L>, Mask<L>) {
+        let v = (0..4).fold(V3s::<L>::ZERO, |acc, i| acc.add(&self.unit_normal(i)));
+        let ok = self.force_admits(&v);
+        (v, ok)
+    }
+
+    /// The force test's further candidates, the centres of the caps through
+    /// two or three normal tips (the smallest cap holding four points on the
+    /// sphere is centred on one of them, which is the deepest common point of
+    /// the dual caps when the frictions are equal, Section IV-B/C): `n̂_i +
+    /// n̂_j` and `±(n̂_a × n̂_b + n̂_b × n̂_c + n̂_c × n̂_a)`, which makes equal
+    /// angles with `n̂_a, n̂_b, n̂_c`. The first accepted one per lane.
+    #[inline(always)]
+    pub fn force_certificate_extra(&self) -> (V3s<L>, Mask<L>) {
+        let units = [0, 1, 2, 3].map(|i| self.unit_normal(i));
+        let mut found = (V3s::<L>::ZERO, [false; L]);
+        for (i, j) in PAIRS {
+            let v = pick(&units, i).add(pick(&units, j));
+            found = first_of(found, (v, self.force_admits(&v)));
+            if all(&found.1) {
+                return found;
+            }
+        }
+        for [a, b, c] in TRIPLES {
+            let (a, b, c) = (pick(&units, a), pick(&units, b), pick(&units, c));
+            let v = a.cross(b).add(&b.cross(c)).add(&c.cross(a));
+            let toward = v.dot(a).map(|d| if d < 0.0 { -1.0 } else { 1.0 });
+            let v = v.scale(&toward);
+            found = first_of(found, (v, self.force_admits(&v)));
+            if all(&found.1) {
+                return found;
+            }
+        }
+        found
+    }
+
+    /// The torque test's first candidate about `p_k` and the lanes where it
+    /// is accepted: with the unit central torques `m̂_j` (`m_j = (p_j − p_k)
+    /// × n̂_j`, the bisector of contact `j`'s fan), the direction making
+    /// equal angles with all three, `±(m̂_a × m̂_b + m̂_b × m̂_c + m̂_c ×
+    /// m̂_a)`, oriented toward them. Each fan's separating directions form a
+    /// wedge about the half-space `v·m_j >= 0`, narrowed by the fan's width;
+    /// this is the centre of the three half-spaces' intersection.
+    #[inline(always)]
+    pub fn torque_certificate(&self, k: usize) -> (V3s<L>, Mask<L>) {
+        let [a, b, c] = pick(&OTHERS, k).map(|j| {
+            let m = self.lever(k, j).0.cross(pick(&self.normals, j));
+            m.scale(&rsqrt_estimate(&m.norm_squared()))
+        });
+        let v = a.cross(&b).add(&b.cross(&c)).add(&c.cross(&a));
+        let toward = v.dot(&a).map(|d| if d < 0.0 { -1.0 } else { 1.0 });
+        let v = v.scale(&toward);
+        let ok = self.torque_admits(k, &v, None);
+        (v, ok)
+    }
+
+    /// The torque test's further candidates about `p_k`: the levers `±r_a`
+    /// (`r_a = p_a − p_k`), each orthogonal to its own torque set, with the
+    /// sign that the other two sets need. For `v = ±r_a` the other contacts
+    /// see `u = ±r_a × r_b`, the normal of the plane through `p_k`, `p_a`,
+    /// `p_b`; the three such products are formed once and shared (the
+    /// products with swapped factors are their exact negations, so each
+    /// check is the one [`Block::torque_admits`] would make, bit for bit).
+    /// Contact `a` needs no check: `r_a × r_a` is exactly zero. The first
+    /// accepted one per lane.
+    #[inline(always)]
+    pub fn torque_certificate_extra(&self, k: usize) -> (V3s<L>, Mask<L>) {
+        let [a, b, c] = *pick(&OTHERS, k);
+        let [(ra, rra), (rb, rrb), (rc, rrc)] = [a, b, c].map(|j| self.lever(k, j));
+        let (ab, ac, bc) = (ra.cross(&rb), ra.cross(&rc), rb.cross(&rc));
+        // `e` of contact `j` seen through `u = w` (the sign is applied below).
+        let seen = |w: &V3s<L>, j: usize| w.dot(pick(&self.normals, j));
+        let (e_a_ab, e_a_ac) = (seen(&ab, a), seen(&ac, a));
+        let (e_b_ab, e_b_bc) = (seen(&ab, b), seen(&bc, b));
+        let (e_c_ac, e_c_bc) = (seen(&ac, c), seen(&bc, c));
+        let squared = |e: &Lanes<L>, w: &V3s<L>, j: usize, vv: &Lanes<L>| {
+            self.squared_torque_bound(e, &w.norm_squared(), j, vv, &self.lever(k, j).1)
+        };
+        // v = σ r_a: contacts b (u = σ ab) and c (u = σ ac).
+        let fit_a = and(
+            &squared(&e_b_ab, &ab, b, &rra),
+            &squared(&e_c_ac, &ac, c, &rra),
+        );
+        // v = σ r_b: contacts a (u = −σ ab) and c (u = σ bc).
+        let fit_b = and(
+            &squared(&e_a_ab, &ab, a, &rrb),
+            &squared(&e_c_bc, &bc, c, &rrb),
+        );
+        // v = σ r_c: contacts a (u = −σ ac) and b (u = −σ bc).
+        let fit_c = and(
+            &squared(&e_a_ac, &ac, a, &rrc),
+            &squared(&e_b_bc, &bc, b, &rrc),
+        );
+        let mut found = (V3s::<L>::ZERO, [false; L]);
+        for (r, fit, e1, e2, flip1, flip2) in [
+            (&ra, &fit_a, &e_b_ab, &e_c_ac, false, false),
+            (&rb, &fit_b, &e_a_ab, &e_c_bc, true, false),
+            (&rc, &fit_c, &e_a_ac, &e_b_bc, true, true),
+        ] {
+            let plus = and(fit, &and(&positive(e1, flip1), &positive(e2, flip2)));
+            let minus = and(fit, &and(&positive(e1, !flip1), &positive(e2, !flip2)));
+            found = first_of(found, (*r, plus));
+            found = first_of(found, (r.neg(), minus));
+            if all(&found.1) {
+                return found;
+            }
+        }
+        found
+    }
+
+    /// Lanes where `e² >= sin²θ_j·|u|²·|n_j|² + M·|v|²·|r_j|²·|n_j|²` (the
+    /// squared half of the torque acceptance, sign not included) and the
+    /// lever is within its guard.
+    #[inline(always)]
+    fn squared_torque_bound(
+        &self,
+        e: &Lanes<L>,
+        uu: &Lanes<L>,
+        j: usize,
+        vv: &Lanes<L>,
+        rr: &Lanes<L>,
+    ) -> Mask<L> {
+        let nn = pick(&self.normals_squared, j);
+        let cone = map2(
+            &map2(pick(&self.sin2, j), uu, |s2, uu| s2 * uu),
+            nn,
+            |a, nn| a * nn,
+        );
+        let margin = map2(
+            &map2(vv, rr, |vv, rr| SCREEN_MARGIN * vv * rr),
+            nn,
+            |a, nn| a * nn,
+        );
+        let bound = map2(&cone, &margin, |a, b| a + b);
+        let mut ok = and(&self.in_range, &within(vv, 1e-12, 1e12));
+        for ((o, &e), &b) in ok.iter_mut().zip(e).zip(&bound) {
+            *o &= e * e >= b;
+        }
+        ok
+    }
+}
+
+/// No lane is set.
+#[inline(always)]
+fn none<const L: usize>(m: &Mask<L>) -> bool {
+    !m.iter().any(|&b| b)
+}
+
+/// Every lane is set.
+#[inline(always)]
+fn all<const L: usize>(m: &Mask<L>) -> bool {
+    m.iter().all(|&b| b)
+}
+
+/// Lanes where `e > 0` (or `−e > 0` when `flip`); false for NaN.
+#[inline(always)]
+fn positive<const L: usize>(e: &Lanes<L>, flip: bool) -> Mask<L> {
+    let mut out = [false; L];
+    for (o, &e) in out.iter_mut().zip(e) {
+        *o = if flip { e < 0.0 } else { e > 0.0 };
+    }
+    out
+}
+
+/// The index triples of four contacts.
+const TRIPLES: [[usize; 3]; 4] = [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]];
+
+/// Per lane, the earlier answer if it was accepted, else the new one.
+#[inline(always)]
+fn first_of<const L: usize>(
+    (v, ok): (V3s<L>, Mask<L>),
+    (w, ok_w): (V3s<L>, Mask<L>),
+) -> (V3s<L>, Mask<L>) {
+    let take_new: Mask<L> = map_mask(&ok, &ok_w, |old, new| !old & new);
+    (v.select(&take_new, &w), or(&ok, &ok_w))
+}
+
+/// Lanes where `d > 0` and `d² >= bound` (false for NaN).
+#[inline(always)]
+fn strictly_inside<const L: usize>(d: &Lanes<L>, bound: &Lanes<L>) -> Mask<L> {
+    let mut out = [false; L];
+    for ((o, &d), &b) in out.iter_mut().zip(d).zip(bound) {
+        *o = (d > 0.0) & (d * d >= b);
+    }
+    out
+}
+
+/// Element `i` of one of the block's small arrays. Indices are below `N`
+/// already; the reduction makes that visible to the compiler, so no bounds
+/// check (and no panic path) is left.
+#[inline(always)]
+#[allow(clippy::indexing_slicing)]
+fn pick<T, const N: usize>(a: &[T; N], i: usize) -> &T {
+    &a[i % N]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::certificate::{
+        kernel_force_admits, kernel_torque_admits, lever_cones, placeholder_lever,
+    };
+    use crate::cone::cones_of;
+    use crate::{Contact, Vec3};
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Random grasps over many scales: positions far from and near the
+    /// origin, normals of any length, friction from none to nearly 90°, and
+    /// clustered layouts (where the candidates are accepted or missed by
+    /// little).
+    fn random_grasp(rng: &mut ChaCha8Rng) -> Grasp {
+        let scale = 10f32.powi(rng.gen_range(-5..=5));
+        let offset = Vec3::new(1.0, -2.0, 3.0) * (scale * 10f32.powi(rng.gen_range(0..=3)));
+        let spread = if rng.gen_bool(0.3) { 1e-3 } else { 1.0 };
+        let base = Vec3::new(
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+        );
+        let mu = [0.0, 1e-4, 0.05, 0.18, 0.5, 1.0, 3.0, 1e3][rng.gen_range(0..8)];
+        Grasp::new(core::array::from_fn(|_| {
+            let p = Vec3::new(
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+            );
+            let n = base
+                + Vec3::new(
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                ) * spread;
+            let length = 10f32.powi(rng.gen_range(-2..=2));
+            let mu = if rng.gen_bool(0.2) {
+                rng.gen_range(0.0..2.0)
+            } else {
+                mu
+            };
+            Contact::new(offset + p * scale, n * length, mu)
+        }))
+    }
+
+    /// Exact (f64) membership of `v` in the dual of every friction cone of
+    /// the raw contacts: `v·n >= sin θ·|v|·|n|` (force) — the published
+    /// contract with no slack at all.
+    fn inside_force_duals(g: &Grasp, v: Vec3) -> bool {
+        g.contacts.iter().all(|c| {
+            let (v, n) = (f64v(v), f64v(c.normal));
+            let mu = c.mu as f64;
+            dot(v, n) >= mu / (1.0 + mu * mu).sqrt() * norm(v) * norm(n)
+        })
+    }
+
+    /// The same for the torque sets about `p_k`: `u = v × (p_j − p_k)` in
+    /// the dual of cone `j`, with the lever formed in f32 as the kernel
+    /// forms it.
+    fn inside_torque_duals(g: &Grasp, k: usize, v: Vec3, exempt_tolerance: f64) -> bool {
+        let o = g.contacts[k].position;
+        g.contacts
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != k)
+            .all(|(_, c)| {
+                let r = f64v(c.position - o);
+                let u = cross(f64v(v), r);
+                let n = f64v(c.normal);
+                let mu = c.mu as f64;
+                dot(u, n) - mu / (1.0 + mu * mu).sqrt() * norm(u) * norm(n)
+                    >= -exempt_tolerance * norm(f64v(v)) * norm(r) * norm(n)
+            })
+    }
+
+    fn f64v(v: Vec3) -> [f64; 3] {
+        [v.x as f64, v.y as f64, v.z as f64]
+    }
+    fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+        a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    }
+    fn norm(a: [f64; 3]) -> f64 {
+        dot(a, a).sqrt()
+    }
+    fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    }
+
+    /// Every certificate the screen accepts is accepted by the kernel's own
+    /// check and lies inside the exact dual cones (the lever candidates: on
+    /// their own set's boundary, within normalisation rounding); and each
+    /// lane of an eight-lane block answers bit for bit as a one-lane block.
+    #[test]
+    fn accepted_certificates_pass_the_kernel_and_the_exact_check() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let (mut accepted, mut tried) = (0usize, 0usize);
+        for _ in 0..4000 {
+            let grasps: [Grasp; 8] = core::array::from_fn(|_| random_grasp(&mut rng));
+            if grasps.iter().any(|g| g.validate().is_err()) {
+                continue;
+            }
+            let refs: [&Grasp; 8] = core::array::from_fn(|l| &grasps[l]);
+            let wide = Block::<8>::of_grasps(&refs);
+            for (l, g) in grasps.iter().enumerate() {
+                let one = Block::<1>::of_grasps(&[g]);
+                let (cones, _) =
+                    cones_of(&g.contacts).unwrap_or(([crate::FrictionCone::PLACEHOLDER; 4], 0));
+                let forces = [
+                    (one.force_certificate(), wide.force_certificate()),
+                    (
+                        one.force_certificate_extra(),
+                        wide.force_certificate_extra(),
+                    ),
+                ];
+                for ((v1, ok1), (v8, ok8)) in forces {
+                    tried += 1;
+                    assert_eq!(ok1[0], ok8[l]);
+                    if ok1[0] {
+                        assert_eq!(v1.lane(0), v8.lane(l));
+                        let v = v1.lane(0).normalized().unwrap_or(Vec3::ZERO);
+                        accepted += 1;
+                        assert!(kernel_force_admits(&cones, v), "{g:?} {v:?}");
+                        assert!(inside_force_duals(g, v), "{g:?} {v:?}");
+                    }
+                }
+                for k in 0..4 {
+                    let others: Vec<Contact> =
+                        (0..4).filter(|&j| j != k).map(|j| g.contacts[j]).collect();
+                    let mut levers = [placeholder_lever(); 4];
+                    let n = lever_cones(&others, g.contacts[k].position, &mut levers).unwrap_or(0);
+                    let torques = [
+                        (one.torque_certificate(k), wide.torque_certificate(k), 0.0),
+                        (
+                            one.torque_certificate_extra(k),
+                            wide.torque_certificate_extra(k),
+                            1e-6,
+                        ),
+                    ];
+                    for ((v1, ok1), (v8, ok8), tolerance) in torques {
+                        tried += 1;
+                        assert_eq!(ok1[0], ok8[l]);
+                        if ok1[0] {
+                            assert_eq!(v1.lane(0), v8.lane(l));
+                            let v = v1.lane(0).normalized().unwrap_or(Vec3::ZERO);
+                            accepted += 1;
+                            assert!(kernel_torque_admits(&levers[..n], v), "{g:?} {k} {v:?}");
+                            assert!(inside_torque_duals(g, k, v, tolerance), "{g:?} {k} {v:?}");
+                        }
+                    }
+                }
+            }
+        }
+        // The test must exercise both outcomes substantially.
+        assert!(
+            accepted > 20_000 && tried - accepted > 20_000,
+            "{accepted} of {tried}"
+        );
+    }
+}
