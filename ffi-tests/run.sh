@@ -146,6 +146,15 @@ if cmake -S ffi-tests -B "$work/ffi" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD
   else
     fail "two_rust_libs was not built"
   fi
+  # The control: with libgraspspan.a, which carries Rust's std, the same
+  # link fails on the second copy of std's runtime symbols.
+  if [ -n "$other" ] && ! cc -std=c99 -I "$prefix/include" ffi-tests/two_rust_libs.c "$prefix/lib/libgraspspan.a" \
+       "$other" -lpthread -ldl -lm -o "$work/two_std" >"$work/two_std.log" 2>&1 \
+     && grep -q "multiple definition of .rust_eh_personality" "$work/two_std.log"; then
+    pass "control: libgraspspan.a (with std) beside a second Rust library clashes on rust_eh_personality"
+  else
+    fail "control: libgraspspan.a beside a second Rust library did not clash as expected"
+  fi
 else
   cat "$work/ffi-configure.log" "$work/ffi-build.log" | tail -n 40
   fail "ffi-tests configure and build"

@@ -3,8 +3,8 @@
 #   cmake -S examples/c -B build/example -DCMAKE_PREFIX_PATH="$PREFIX"
 #   cmake --build build/example && build/example/grasp
 # It links graspspan::graspspan_nostd, the static library without Rust's std
-# (a ~120 KB program); -DGRASPSPAN_LIBRARY=graspspan::graspspan links the one
-# with the *_parallel batches (and Rust's std: ~1.9 MB), and
+# (a 155 KB program in a Release build); -DGRASPSPAN_LIBRARY=graspspan::graspspan
+# links the one with the *_parallel batches (and Rust's std: 2.1 MB), and
 # graspspan::graspspan_shared the shared library.
 cmake_minimum_required(VERSION 3.16)
 project(graspspan_example LANGUAGES C)
