@@ -500,12 +500,14 @@ graspspan_status graspspan_force_closure_batch_strided(const struct graspspan_st
 #if defined(GRASPSPAN_PARALLEL)
 /**
  * `graspspan_filter_batch_indexed` on up to `threads` threads (the calling
- * thread included; 0 and 1 run on the calling thread alone, as do batches
- * of fewer than `2·threads` grasps). The answers, the status and
- * `*first_error_index` are those of the single-threaded call. Unlike the
- * other functions it allocates (the threads and their handles); a thread
- * the system cannot start leaves its share to the calling thread. Declared
- * when the library was built with threads (`GRASPSPAN_PARALLEL`).
+ * thread included, at most 256; 0 and 1 run on the calling thread alone,
+ * as do batches of fewer than `2·threads` grasps), one contiguous chunk
+ * each. The answers, the status and `*first_error_index` are those of the
+ * single-threaded call. Unlike the other functions it allocates (the
+ * threads and their handles) and waits for the threads it starts; a thread
+ * the system cannot start leaves its chunk to the calling thread. In the
+ * library built with threads (feature `std`); declared when
+ * `GRASPSPAN_PARALLEL` is defined.
  *
  * # Safety
  * As `graspspan_filter_batch_indexed`.
