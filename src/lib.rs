@@ -61,6 +61,7 @@ pub mod force;
 pub mod math;
 #[cfg(feature = "std")]
 pub mod parallel;
+pub mod quality;
 mod screen;
 pub mod separation;
 pub mod torque;
@@ -79,4 +80,7 @@ pub use force::forces_span;
 pub use math::Vec3;
 #[cfg(feature = "std")]
 pub use parallel::filter_batch_parallel;
+pub use quality::{
+    quality, quality_in, Quality, QualityConfig, QualityError, QualityExit, QualityWorkspace,
+};
 pub use torque::{torques_span, TorqueSet};

@@ -533,6 +533,26 @@ pub fn run_with_interior_search<S: SupportMap>(
     }
 }
 
+/// The 7-point simplex of support points of `set` that Wolfe's method
+/// (confirmed by the f64 frame), or the interior search after it, ends on
+/// with the origin inside; `None` when neither proves the origin inside.
+/// No separation is certified. The quality measure starts its polytope
+/// from it.
+pub(crate) fn inside_simplex<S: SupportMap>(
+    set: &S,
+    config: &GjkConfig,
+) -> Option<[Vec6; MAX_SIMPLEX]> {
+    let (result, simplex, margin) = wolfe(set, config, &mut |_: &Vec6| false);
+    if result.exit == GjkExit::Inside && confirms_inside(&simplex.points, margin) {
+        return Some(simplex.points);
+    }
+    let seeds = simplex.points.get(..simplex.len).unwrap_or(&[]);
+    match super::interior::search_with_simplex(set, seeds, margin, SEARCH_PIVOTS) {
+        (Interior::Inside, points) => Some(points),
+        _ => None,
+    }
+}
+
 /// Wolfe's method proper: the result, the simplex it ended on and the
 /// inside margin it used (for [`run_with_interior_search`]).
 fn wolfe<S: SupportMap>(

@@ -395,18 +395,34 @@ fn read_frame(points: &[Vec6; MAX_SIMPLEX], target: &Vec6, tolerance: f64) -> Op
 /// normal separates: [`Interior::Separated`]); once inside, the simplex is
 /// pivoted deeper as the module docs describe. At most `pivots` swaps.
 pub fn search<S: SupportMap>(set: &S, seeds: &[Vec6], margin: f32, pivots: usize) -> Interior {
+    search_with_simplex(set, seeds, margin, pivots).0
+}
+
+/// [`search`], also returning the simplex it ended on (the quality
+/// measure starts its polytope from an [`Interior::Inside`] one).
+pub(crate) fn search_with_simplex<S: SupportMap>(
+    set: &S,
+    seeds: &[Vec6],
+    margin: f32,
+    pivots: usize,
+) -> (Interior, [Vec6; MAX_SIMPLEX]) {
     let start = match start_simplex(set, seeds) {
         Some(p) => p,
-        None => return Interior::Undecided,
+        None => return (Interior::Undecided, [[0.0; 6]; MAX_SIMPLEX]),
     };
     // First at the origin itself; if that ends undecided (structured
     // grasps, e.g. symmetric contacts, put the origin exactly on
     // lower-dimensional faces of many simplices, where the ratio test ties
     // and pivots cycle), again at a target a tenth of the margin away in a
     // fixed generic direction, which has no ties.
-    match pivot_towards(set, start, margin, pivots, 0.0) {
-        Interior::Undecided => pivot_towards(set, start, margin, pivots, 0.1),
-        decided => decided,
+    let mut points = start;
+    match pivot_towards(set, &mut points, margin, pivots, 0.0) {
+        Interior::Undecided => {
+            points = start;
+            let decided = pivot_towards(set, &mut points, margin, pivots, 0.1);
+            (decided, points)
+        }
+        decided => (decided, points),
     }
 }
 
@@ -415,7 +431,7 @@ pub fn search<S: SupportMap>(set: &S, seeds: &[Vec6], margin: f32, pivots: usize
 /// `(1 + offset)·margin` puts the origin inside by the margin.
 fn pivot_towards<S: SupportMap>(
     set: &S,
-    mut points: [Vec6; MAX_SIMPLEX],
+    points: &mut [Vec6; MAX_SIMPLEX],
     margin: f32,
     pivots: usize,
     offset: f32,
@@ -436,7 +452,7 @@ fn pivot_towards<S: SupportMap>(
             frame,
             weights,
             facets,
-        }) = read_frame(&points, &target, tolerance)
+        }) = read_frame(points, &target, tolerance)
         else {
             return Interior::Undecided;
         };

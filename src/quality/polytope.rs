@@ -1,0 +1,753 @@
+//! The expanding polytope whose smallest facet distance is the certified
+//! lower bound of the Ferrari–Canny measure (Ferrari & Canny, "Planning
+//! optimal grasps", ICRA 1992: ε is the radius of the largest ball about
+//! the origin inside the hull W of the wrench disks
+//! `D_i = {(f, (p_i − c) × f / L) : f = n̂_i + t, t ⊥ n̂_i, |t| <= mu_i}`).
+//!
+//! The polytope is a closed complex of 6-vertex facets in R^6 (each ridge
+//! — five vertices — shared by exactly two facets, kept in an adjacency
+//! table), with vertices on the disks. It starts as the boundary of a
+//! simplex that provably contains the origin ([`super::start`]) and grows
+//! by the expanding-polytope step: the facets that a new disk point `p`
+//! sees, connected to the nearest one, are replaced by the cone from `p`
+//! over their horizon.
+//!
+//! Why the smallest facet bound is a lower bound of ε, without trusting
+//! any rounding of the construction (convexity is never assumed): every
+//! facet `F` keeps a vector `ν_F` and a certified `d_F > 0` with
+//! `y·ν_F/|ν_F| >= d_F` for every `y ∈ F` (checked at its vertices, with
+//! rounding, [`FacetPlane`]). The complex is a mod-2 cycle whose winding
+//! number about the origin is 1: true for the starting simplex, and kept by
+//! each step, which adds the boundary of the cones `conv(p, F)` over the
+//! removed facets, none of which contains the origin (each lies in the
+//! half-space `y·ν_F > 0`, checked for `p`). So every ray from the origin
+//! meets some facet, at a distance `>= d_F`: the ball of radius
+//! `min_F d_F` lies in the hull of the vertices, and, the vertices being
+//! within [`super::disks::Disks::vertex_error`] of the exact disks, the
+//! ball of radius `min_F d_F − vertex_error` lies in W.
+//!
+//! Fixed capacity, no heap: at most [`MAX_VERTICES`] vertices and
+//! [`MAX_FACETS`] facets, at most [`MAX_HORIZON`] new facets per step;
+//! running out is reported, never hidden.
+
+use heapless::Vec;
+
+use super::round::{abs_dot, dot, sqrt, Point, MARGIN};
+
+/// Most vertices of the polytope (seven for the simplex, one per step).
+pub(crate) const MAX_VERTICES: usize = 256;
+/// Most facets of the polytope (live and recycled slots together).
+pub(crate) const MAX_FACETS: usize = 4096;
+/// Most facets one step may create (the horizon's ridges).
+pub(crate) const MAX_HORIZON: usize = 384;
+/// Slots of the table that pairs the new facets' ridges (a power of two
+/// above `5·MAX_HORIZON`, the most ridges one step names).
+const TABLE: usize = 2048;
+
+/// A facet: vertex indices, the neighbour across the ridge opposite each
+/// vertex, and its certified plane.
+#[derive(Clone, Copy, Debug)]
+struct Facet {
+    vertices: [u16; 6],
+    neighbours: [u16; 6],
+    plane: FacetPlane,
+    /// Step at which a visibility search last classified this facet
+    /// (`2·step` not visible, `2·step + 1` visible).
+    mark: u32,
+}
+
+/// A facet's plane: an approximately unit normal `ν` pointing away from
+/// the origin, the largest computed `ν·v` over its vertices (for the
+/// visibility test) and the certified bound `lower` with
+/// `y·ν/|ν| >= lower` for every point `y` of the facet.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FacetPlane {
+    pub(crate) normal: Point,
+    offset: f64,
+    pub(crate) lower: f64,
+}
+
+/// How a step ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Step {
+    /// The polytope grew by the new point.
+    Grown,
+    /// A fixed capacity would be exceeded; the polytope is unchanged.
+    Capacity,
+    /// The point sees no facet, the horizon is not a 4-sphere, or a new
+    /// facet could not be certified (rounding); the polytope is unchanged.
+    Degenerate,
+}
+
+/// One slot of the ridge-pairing table.
+#[derive(Clone, Copy, Debug)]
+struct Pairing {
+    key: u64,
+    /// Step that wrote the slot (older slots count as empty).
+    stamp: u32,
+    /// New facet (index into the step's list) and slot, or `NONE` once
+    /// paired.
+    facet: u16,
+    slot: u8,
+}
+
+/// The polytope.
+pub(crate) struct Polytope {
+    points: Vec<Point, MAX_VERTICES>,
+    facets: Vec<Facet, MAX_FACETS>,
+    /// Certified bound of each facet slot (`+∞` for a recycled slot): the
+    /// nearest facet is found by one scan of this array.
+    lowers: Vec<f64, MAX_FACETS>,
+    free: Vec<u16, MAX_FACETS>,
+    table: [Pairing; TABLE],
+    /// The new facets of the step under way (in slot order).
+    stage: Vec<Facet, MAX_HORIZON>,
+    steps: u32,
+}
+
+/// A horizon ridge: the visible facet, the slot of the vertex opposite the
+/// ridge, the invisible neighbour and the neighbour's slot back.
+#[derive(Clone, Copy, Debug)]
+struct Ridge {
+    facet: u16,
+    slot: u8,
+    outside: u16,
+    back: u8,
+}
+
+/// Placeholder for absent neighbours.
+const NONE: u16 = u16::MAX;
+
+impl Polytope {
+    /// An empty polytope (start it with [`Polytope::start`]).
+    pub(crate) fn new() -> Polytope {
+        Polytope {
+            points: Vec::new(),
+            facets: Vec::new(),
+            lowers: Vec::new(),
+            free: Vec::new(),
+            table: [Pairing {
+                key: 0,
+                stamp: 0,
+                facet: NONE,
+                slot: 0,
+            }; TABLE],
+            stage: Vec::new(),
+            steps: 0,
+        }
+    }
+
+    /// Makes the polytope the boundary of the simplex of `simplex` (which
+    /// must contain the origin in its interior, see [`super::start`]);
+    /// false if a facet cannot be certified.
+    pub(crate) fn start(&mut self, simplex: &[Point; 7]) -> bool {
+        self.points.clear();
+        self.facets.clear();
+        self.lowers.clear();
+        self.free.clear();
+        for p in simplex {
+            if self.points.push(*p).is_err() {
+                return false;
+            }
+        }
+        for j in 0..7u16 {
+            // Facet j: every vertex but j, in order; the ridge opposite
+            // vertex k is shared with facet k.
+            let mut vertices = [0u16; 6];
+            for (slot, k) in vertices.iter_mut().zip((0..7u16).filter(|&k| k != j)) {
+                *slot = k;
+            }
+            let Some(plane) = self.plane_of(&vertices) else {
+                return false;
+            };
+            let facet = Facet {
+                vertices,
+                neighbours: vertices,
+                plane,
+                mark: 0,
+            };
+            if self.facets.push(facet).is_err() || self.lowers.push(plane.lower).is_err() {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Advances the step stamp (marks and pairing slots of earlier steps,
+    /// also of earlier uses of the workspace, then count as stale); before
+    /// the marks could wrap, every stamp is cleared.
+    fn next_step(&mut self) {
+        if self.steps >= 1 << 30 {
+            self.steps = 0;
+            for entry in self.table.iter_mut() {
+                entry.stamp = 0;
+            }
+            for facet in self.facets.iter_mut() {
+                facet.mark = 0;
+            }
+        }
+        self.steps += 1;
+    }
+
+    /// The live facet with the smallest certified bound: its index and
+    /// plane (a NaN bound counts as smallest).
+    pub(crate) fn nearest(&self) -> Option<(u16, FacetPlane)> {
+        let mut best: Option<(usize, f64)> = None;
+        for (i, &l) in self.lowers.iter().enumerate() {
+            if best.is_none_or(|(_, b)| !(l >= b)) {
+                best = Some((i, l));
+            }
+        }
+        let (i, l) = best?;
+        if l == f64::INFINITY {
+            return None;
+        }
+        let facet = self.facets.get(i)?;
+        Some((i as u16, facet.plane))
+    }
+
+    /// The six vertices of a facet.
+    fn corners(&self, vertices: &[u16; 6]) -> Option<[Point; 6]> {
+        let mut p = [[0.0f64; 6]; 6];
+        for (slot, &v) in p.iter_mut().zip(vertices.iter()) {
+            *slot = *self.points.get(usize::from(v))?;
+        }
+        Some(p)
+    }
+
+    /// The certified plane of the facet with these vertices, its normal by
+    /// elimination.
+    fn plane_of(&self, vertices: &[u16; 6]) -> Option<FacetPlane> {
+        let p = self.corners(vertices)?;
+        certify(null_vector(&p)?, &p).map(|(plane, _)| plane)
+    }
+
+    /// The certified plane of the new facet over horizon ridge `ridge`
+    /// (vertices `vertices`, new point `p`): its normal is the combination
+    /// of the two old normals at the ridge that is orthogonal to `p − v`
+    /// (both are orthogonal to the ridge), recomputed by elimination when
+    /// rounding leaves its vertices off one plane.
+    fn cone_plane(&self, ridge: &Ridge, vertices: &[u16; 6], p: &Point) -> Option<FacetPlane> {
+        let inside = self.facets.get(usize::from(ridge.facet))?;
+        let outside = self.facets.get(usize::from(ridge.outside))?;
+        let corners = self.corners(vertices)?;
+        let v = corners.get((usize::from(ridge.slot) + 1) % 6)?;
+        let mut along = *p;
+        for (x, y) in along.iter_mut().zip(v.iter()) {
+            *x -= y;
+        }
+        let a = dot(&inside.plane.normal, &along);
+        let b = dot(&outside.plane.normal, &along);
+        let mut combined = outside.plane.normal;
+        for (x, y) in combined.iter_mut().zip(inside.plane.normal.iter()) {
+            *x = a * *x - b * y;
+        }
+        let length = sqrt(dot(&combined, &combined));
+        if length > 0.0 && length.is_finite() {
+            if let Some((plane, flat)) = certify(combined.map(|x| x / length), &corners) {
+                if flat {
+                    return Some(plane);
+                }
+            }
+        }
+        certify(null_vector(&corners)?, &corners).map(|(plane, _)| plane)
+    }
+
+    /// Adds `p` (a disk point beyond the facet `seed`): the facets `p`
+    /// sees, connected to `seed`, are replaced by the cone from `p` over
+    /// their horizon. On any exit but [`Step::Grown`] nothing changes.
+    pub(crate) fn grow(&mut self, seed: u16, p: Point) -> Step {
+        if self.points.is_full() {
+            return Step::Capacity;
+        }
+        self.next_step();
+        let (visible_mark, hidden_mark) = (2 * self.steps + 1, 2 * self.steps);
+        let mut visible: Vec<u16, MAX_FACETS> = Vec::new();
+        let mut horizon: Vec<Ridge, MAX_HORIZON> = Vec::new();
+        match self.facets.get(usize::from(seed)) {
+            Some(f) if self.sees(f, &p) => {}
+            _ => return Step::Degenerate,
+        }
+        if let Some(f) = self.facets.get_mut(usize::from(seed)) {
+            f.mark = visible_mark;
+        }
+        if visible.push(seed).is_err() {
+            return Step::Capacity;
+        }
+        let mut next = 0usize;
+        while let Some(&current) = visible.get(next) {
+            next += 1;
+            let Some(&facet) = self.facets.get(usize::from(current)) else {
+                return Step::Degenerate;
+            };
+            for (slot, &n) in facet.neighbours.iter().enumerate() {
+                let Some(neighbour) = self.facets.get(usize::from(n)) else {
+                    return Step::Degenerate;
+                };
+                if neighbour.mark == visible_mark {
+                    continue;
+                }
+                let seen = neighbour.mark != hidden_mark && self.sees(neighbour, &p);
+                let back = neighbour.neighbours.iter().position(|&b| b == current);
+                if let Some(f) = self.facets.get_mut(usize::from(n)) {
+                    f.mark = if seen { visible_mark } else { hidden_mark };
+                }
+                if seen {
+                    if visible.push(n).is_err() {
+                        return Step::Capacity;
+                    }
+                    continue;
+                }
+                let Some(back) = back else {
+                    return Step::Degenerate;
+                };
+                let ridge = Ridge {
+                    facet: current,
+                    slot: slot as u8,
+                    outside: n,
+                    back: back as u8,
+                };
+                if horizon.push(ridge).is_err() {
+                    return Step::Capacity;
+                }
+            }
+        }
+        self.cone_over(&visible, &horizon, p)
+    }
+
+    /// Does `p` see facet `f` (strictly beyond its computed plane by more
+    /// than the rounding margin, and with `p·ν > 0` and `f`'s bound
+    /// certified positive, so that `conv(p, F)` misses the origin)?
+    fn sees(&self, f: &Facet, p: &Point) -> bool {
+        let value = dot(&f.plane.normal, p);
+        let slack = MARGIN * abs_dot(&f.plane.normal, p);
+        f.plane.lower > 0.0 && value - slack > 0.0 && value - slack > f.plane.offset
+    }
+
+    /// Replaces the `visible` facets by the cone from `p` over the
+    /// `horizon`, after checking that every new ridge is shared by exactly
+    /// two new facets and every new facet is certified.
+    fn cone_over(&mut self, visible: &[u16], horizon: &[Ridge], p: Point) -> Step {
+        let new_index = self.points.len() as u16;
+        // New facets reuse the visible slots, then recycled ones, then
+        // fresh ones; checked up front so that the commit cannot fail.
+        let fresh_needed = horizon
+            .len()
+            .saturating_sub(visible.len() + self.free.len());
+        if self.facets.len() + fresh_needed > MAX_FACETS || self.points.push(p).is_err() {
+            return Step::Capacity;
+        }
+        let mut slots: Vec<u16, MAX_HORIZON> = Vec::new();
+        let mut fresh = self.facets.len() as u16;
+        let mut recycled = self.free.iter().rev();
+        for k in 0..horizon.len() {
+            let slot = match (visible.get(k), recycled.next()) {
+                (Some(&v), _) => v,
+                (None, Some(&r)) => r,
+                (None, None) => {
+                    fresh += 1;
+                    fresh - 1
+                }
+            };
+            if slots.push(slot).is_err() {
+                self.points.pop();
+                return Step::Capacity;
+            }
+        }
+        if let Err(step) = self.build_cone(horizon, &slots, new_index, &p) {
+            self.points.pop();
+            return step;
+        }
+        self.commit(visible, horizon, &slots);
+        Step::Grown
+    }
+
+    /// The new facets, certified and linked (in slot order, into
+    /// `stage`), or why not.
+    fn build_cone(
+        &mut self,
+        horizon: &[Ridge],
+        slots: &[u16],
+        new_index: u16,
+        p: &Point,
+    ) -> Result<(), Step> {
+        self.stage.clear();
+        for ridge in horizon {
+            let base = self
+                .facets
+                .get(usize::from(ridge.facet))
+                .ok_or(Step::Degenerate)?;
+            let mut vertices = base.vertices;
+            let mut neighbours = [NONE; 6];
+            if let (Some(v), Some(n)) = (
+                vertices.get_mut(usize::from(ridge.slot)),
+                neighbours.get_mut(usize::from(ridge.slot)),
+            ) {
+                *v = new_index;
+                *n = ridge.outside;
+            }
+            let plane = self
+                .cone_plane(ridge, &vertices, p)
+                .ok_or(Step::Degenerate)?;
+            if !(plane.lower > 0.0) {
+                return Err(Step::Degenerate);
+            }
+            let facet = Facet {
+                vertices,
+                neighbours,
+                plane,
+                mark: 0,
+            };
+            self.stage.push(facet).map_err(|_| Step::Capacity)?;
+        }
+        let stamp = self.steps;
+        if !link_cone(&mut self.stage, &mut self.table, stamp, horizon, slots) {
+            return Err(Step::Degenerate);
+        }
+        Ok(())
+    }
+
+    /// Writes the new facets into their slots, points the outside
+    /// neighbours at them and recycles the visible slots not reused
+    /// (capacities were checked by [`Polytope::cone_over`]).
+    fn commit(&mut self, visible: &[u16], horizon: &[Ridge], slots: &[u16]) {
+        let from_free = slots
+            .len()
+            .saturating_sub(visible.len())
+            .min(self.free.len());
+        for _ in 0..from_free {
+            self.free.pop();
+        }
+        for &v in visible {
+            if let Some(l) = self.lowers.get_mut(usize::from(v)) {
+                *l = f64::INFINITY;
+            }
+        }
+        for (ridge, &slot) in horizon.iter().zip(slots.iter()) {
+            if let Some(b) = self
+                .facets
+                .get_mut(usize::from(ridge.outside))
+                .and_then(|o| o.neighbours.get_mut(usize::from(ridge.back)))
+            {
+                *b = slot;
+            }
+        }
+        for (facet, &slot) in self.stage.iter().zip(slots.iter()) {
+            let index = usize::from(slot);
+            match (self.facets.get_mut(index), self.lowers.get_mut(index)) {
+                (Some(f), Some(l)) => {
+                    *f = *facet;
+                    *l = facet.plane.lower;
+                }
+                _ => {
+                    let _ = self.facets.push(*facet);
+                    let _ = self.lowers.push(facet.plane.lower);
+                }
+            }
+        }
+        for &v in visible.iter().skip(slots.len()) {
+            let _ = self.free.push(v);
+        }
+    }
+}
+
+/// Links the new facets among themselves: new facet `a` (the new point in
+/// slot `s_a`) and slot `j ≠ s_a` face the ridge made of the new point and
+/// the four vertices other than slots `j` and `s_a`; each such 4-set must
+/// occur in exactly two new facets (paired through `table`, stamped with
+/// the step). False otherwise.
+fn link_cone(
+    made: &mut [Facet],
+    table: &mut [Pairing; TABLE],
+    stamp: u32,
+    horizon: &[Ridge],
+    slots: &[u16],
+) -> bool {
+    for (a, ridge) in horizon.iter().enumerate() {
+        let Some(vertices) = made.get(a).map(|f| f.vertices) else {
+            return false;
+        };
+        // The ridge's five vertices, sorted once: each key leaves out the
+        // one in slot j.
+        let mut five = [(0u16, 0u8); 5];
+        let mut n = 0;
+        for (k, &v) in vertices.iter().enumerate() {
+            if k as u8 != ridge.slot {
+                if let Some(slot) = five.get_mut(n) {
+                    *slot = (v, k as u8);
+                }
+                n += 1;
+            }
+        }
+        five.sort_unstable();
+        for &(_, j) in &five {
+            let key = five
+                .iter()
+                .filter(|&&(_, k)| k != j)
+                .fold(0u64, |acc, &(v, _)| (acc << 16) | u64::from(v));
+            let Some(partner) = pair(table, key, stamp, a as u16, j) else {
+                continue;
+            };
+            let Some((b, jb)) = partner else {
+                return false;
+            };
+            let (Some(&sa), Some(&sb)) = (slots.get(a), slots.get(usize::from(b))) else {
+                return false;
+            };
+            if let Some(x) = made
+                .get_mut(a)
+                .and_then(|f| f.neighbours.get_mut(usize::from(j)))
+            {
+                *x = sb;
+            }
+            if let Some(x) = made
+                .get_mut(usize::from(b))
+                .and_then(|f| f.neighbours.get_mut(usize::from(jb)))
+            {
+                *x = sa;
+            }
+        }
+    }
+    made.iter().all(|f| f.neighbours.iter().all(|&n| n != NONE))
+}
+
+/// Enters `(key, facet, slot)` in the pairing table: `None` when the key
+/// is new (stored), `Some(Some(partner))` when it pairs with the stored
+/// entry, `Some(None)` when the key was already paired (a third facet: not
+/// a manifold) or the table is full.
+fn pair(
+    table: &mut [Pairing; TABLE],
+    key: u64,
+    stamp: u32,
+    facet: u16,
+    slot: u8,
+) -> Option<Option<(u16, u8)>> {
+    // Multiplicative hash: the top 11 bits index the 2^11 slots.
+    let first = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - TABLE.trailing_zeros())) as usize;
+    for i in first..first + TABLE {
+        let Some(entry) = table.get_mut(i % TABLE) else {
+            return Some(None);
+        };
+        if entry.stamp != stamp {
+            *entry = Pairing {
+                key,
+                stamp,
+                facet,
+                slot,
+            };
+            return None;
+        }
+        if entry.key == key {
+            let partner = (entry.facet != NONE).then_some((entry.facet, entry.slot));
+            entry.facet = NONE;
+            return Some(partner);
+        }
+    }
+    Some(None)
+}
+
+/// The certified plane for the approximately unit `normal` of a facet
+/// with vertices `p` (flipped to point away from the origin), and whether
+/// its vertices lie within 1e-9 of its offset on one plane.
+fn certify(normal: Point, p: &[Point; 6]) -> Option<(FacetPlane, bool)> {
+    let mut values = [0.0f64; 6];
+    let mut sizes = [0.0f64; 6];
+    for ((value, size), v) in values.iter_mut().zip(sizes.iter_mut()).zip(p.iter()) {
+        *value = dot(&normal, v);
+        *size = abs_dot(&normal, v);
+    }
+    // Orientation: the sign that puts the vertices on the positive side.
+    let sign = if values.iter().sum::<f64>() < 0.0 {
+        -1.0
+    } else {
+        1.0
+    };
+    let mut lowest = f64::INFINITY;
+    let mut offset = f64::NEG_INFINITY;
+    let mut least = f64::INFINITY;
+    for (&value, &size) in values.iter().zip(sizes.iter()) {
+        let value = sign * value;
+        offset = offset.max(value);
+        least = least.min(value);
+        lowest = lowest.min(value - MARGIN * size);
+    }
+    let length = sqrt(dot(&normal, &normal));
+    let lower = if lowest > 0.0 {
+        lowest / (length * (1.0 + MARGIN))
+    } else {
+        lowest / (length * (1.0 - MARGIN))
+    };
+    let flat = offset - least <= 1e-9 * offset;
+    (lower.is_finite() && offset.is_finite()).then_some((
+        FacetPlane {
+            normal: normal.map(|x| sign * x),
+            offset,
+            lower,
+        },
+        flat,
+    ))
+}
+
+/// A non-zero vector orthogonal to the five differences `p_k − p_0`, by
+/// Gaussian elimination with complete pivoting, scaled to unit length
+/// (approximately: the certified bounds never rely on it); `None` when the
+/// points are affinely dependent to working precision.
+fn null_vector(p: &[Point; 6]) -> Option<Point> {
+    let origin = p[0];
+    let mut m = [[0.0f64; 6]; 5];
+    let mut scale = 0.0f64;
+    for (row, q) in m.iter_mut().zip(p.iter().skip(1)) {
+        for ((x, a), b) in row.iter_mut().zip(q.iter()).zip(origin.iter()) {
+            *x = a - b;
+            scale = scale.max(x.abs());
+        }
+    }
+    let mut columns = [0usize, 1, 2, 3, 4, 5];
+    for step in 0..5 {
+        let (mut best, mut best_r, mut best_c) = (-1.0f64, step, step);
+        for r in step..5 {
+            for c in step..6 {
+                let v = entry(&m, r, columns_at(&columns, c)).abs();
+                if v > best {
+                    (best, best_r, best_c) = (v, r, c);
+                }
+            }
+        }
+        if !(best > 1e-13 * scale) {
+            return None;
+        }
+        m.swap(step, best_r);
+        columns.swap(step, best_c);
+        let pc = columns_at(&columns, step);
+        let pivot = entry(&m, step, pc);
+        let pivot_row = *m.get(step)?;
+        for row in m.iter_mut().skip(step + 1) {
+            let factor = row.get(pc).copied().unwrap_or(0.0) / pivot;
+            for (x, y) in row.iter_mut().zip(pivot_row.iter()) {
+                *x -= factor * y;
+            }
+        }
+    }
+    let mut x = [0.0f64; 6];
+    if let Some(v) = x.get_mut(columns_at(&columns, 5)) {
+        *v = 1.0;
+    }
+    for step in (0..5).rev() {
+        let row = m.get(step)?;
+        let mut s = 0.0f64;
+        for c in (step + 1)..6 {
+            let col = columns_at(&columns, c);
+            s += row.get(col).copied().unwrap_or(0.0) * x.get(col).copied().unwrap_or(0.0);
+        }
+        let col = columns_at(&columns, step);
+        let pivot = row.get(col).copied().unwrap_or(0.0);
+        if let Some(v) = x.get_mut(col) {
+            *v = -s / pivot;
+        }
+    }
+    let length = sqrt(dot(&x, &x));
+    (length > 0.0 && length.is_finite()).then(|| x.map(|v| v / length))
+}
+
+#[inline]
+fn entry(m: &[[f64; 6]; 5], r: usize, c: usize) -> f64 {
+    m.get(r).and_then(|row| row.get(c)).copied().unwrap_or(0.0)
+}
+
+#[inline]
+fn columns_at(columns: &[usize; 6], k: usize) -> usize {
+    columns.get(k).copied().unwrap_or(0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A closed complex: every neighbour relation is mutual and the two
+    /// facets share exactly the five vertices of the ridge.
+    pub(crate) fn is_closed(poly: &Polytope) -> bool {
+        poly.facets
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| poly.lowers[i] < f64::INFINITY)
+            .all(|(i, f)| {
+                f.neighbours.iter().enumerate().all(|(slot, &n)| {
+                    let Some(g) = poly.facets.get(usize::from(n)) else {
+                        return false;
+                    };
+                    let ridge: std::vec::Vec<u16> = f
+                        .vertices
+                        .iter()
+                        .enumerate()
+                        .filter(|&(k, _)| k != slot)
+                        .map(|(_, &v)| v)
+                        .collect();
+                    poly.lowers[usize::from(n)] < f64::INFINITY
+                        && g.neighbours
+                            .iter()
+                            .filter(|&&b| usize::from(b) == i)
+                            .count()
+                            == 1
+                        && ridge.iter().all(|v| g.vertices.contains(v))
+                        && !g.vertices.contains(&f.vertices[slot])
+                })
+            })
+    }
+
+    /// The cross-polytope `±e_k`: grown from a simplex of 7 of its
+    /// vertices plus the remaining ones, it must end with the 64 facets of
+    /// the cross-polytope at distance 1/√6.
+    #[test]
+    fn cross_polytope_is_rebuilt() {
+        let e = |k: usize, s: f64| {
+            let mut v = [0.0f64; 6];
+            v[k] = s;
+            v
+        };
+        // e_0..e_5 and −0.15·(1,…,1): a simplex containing the origin
+        // (weights 0.15λ and λ = 1/6.9), whose last vertex is inside the
+        // cross-polytope (l1 norm 0.9) and must disappear.
+        let mut simplex = [[0.0f64; 6]; 7];
+        for (k, s) in simplex.iter_mut().enumerate().take(6) {
+            *s = e(k, 1.0);
+        }
+        simplex[6] = [-0.15; 6];
+        let mut poly = Polytope::new();
+        assert!(poly.start(&simplex));
+        assert!(is_closed(&poly));
+        for k in 0..6 {
+            let p = e(k, -1.0);
+            let seed = (0..poly.facets.len())
+                .filter(|&i| poly.lowers[i] < f64::INFINITY && poly.sees(&poly.facets[i], &p))
+                .map(|i| i as u16)
+                .next();
+            if let Some(seed) = seed {
+                assert_eq!(poly.grow(seed, p), Step::Grown);
+                assert!(is_closed(&poly));
+            }
+        }
+        assert_eq!(
+            poly.lowers.iter().filter(|l| **l < f64::INFINITY).count(),
+            64
+        );
+        let (_, nearest) = poly.nearest().expect("facets");
+        let exact = 1.0 / 6f64.sqrt();
+        assert!(
+            nearest.lower > exact - 1e-11 && nearest.lower <= exact,
+            "{}",
+            nearest.lower
+        );
+    }
+
+    #[test]
+    fn null_vector_is_orthogonal() {
+        let p: [Point; 6] = core::array::from_fn(|k| {
+            core::array::from_fn(|j| ((k * 7 + j * 3) % 5) as f64 + if j == k { 2.0 } else { 0.0 })
+        });
+        let n = null_vector(&p).expect("independent");
+        for q in p.iter().skip(1) {
+            let d: Point = core::array::from_fn(|j| q[j] - p[0][j]);
+            assert!(dot(&n, &d).abs() < 1e-12);
+        }
+    }
+}

@@ -1,0 +1,178 @@
+//! The starting simplex of the Ferrari–Canny refinement (Ferrari & Canny,
+//! "Planning optimal grasps", ICRA 1992, measure ε over the wrench disks
+//! `D_i = {(f, (p_i − c) × f / L) : f = n̂_i + t, t ⊥ n̂_i, |t| <= mu_i}`):
+//! seven disk points whose simplex provably contains the origin in its
+//! interior.
+//!
+//! The complete test's engine (Wolfe's method, then its f64 pivot search)
+//! runs on the f32 disks ([`super::disks::StartDisks`]); its points are
+//! projected onto the f64 disks, and the origin's interiority is proved by
+//! a verified linear solve: with `A` the 7×7 matrix of columns `(p_j, 1)`,
+//! `X` a computed inverse and `E = I − XA` (bounded with its rounding,
+//! `‖E‖∞ <= ρ < 1/2`), the barycentric coordinates `λ = A⁻¹e_7` of the
+//! origin satisfy `‖λ − Xe_7‖∞ <= ρ/(1 − ρ)·‖Xe_7‖∞` (since
+//! `A⁻¹ = (I − E)⁻¹X`), so `min_j (Xe_7)_j` above that bound proves every
+//! `λ_j > 0`: `A` is invertible and the origin strictly inside.
+
+use super::disks::Disks;
+use super::round::{Point, MARGIN};
+use crate::closure::gjk::{self, GjkConfig, SupportMap, Vec6};
+use crate::closure::interior::{search_with_simplex, Interior};
+
+/// Seven disk points (f64) with the origin proved strictly inside their
+/// simplex, or `None` when the engine finds none or the proof fails (the
+/// origin on, or within rounding of, the boundary of the hull).
+pub(crate) fn simplex(disks: &Disks) -> Option<[Point; 7]> {
+    let f32_disks = disks.start_disks();
+    let proved = |points: [Vec6; 7]| {
+        let points = points.map(|w| disks.project(&w));
+        contains_origin(&points).then_some(points)
+    };
+    if let Some(found) = gjk::inside_simplex(&f32_disks, &GjkConfig::DEFAULT).and_then(proved) {
+        return Some(found);
+    }
+    // Symmetric grasps put the origin on lower-dimensional faces of the
+    // simplices the engine meets (antipodal disk centres, say), where its
+    // ratio tests tie. Support points in seven fixed directions of no
+    // symmetry, pivoted by the same search, break the ties.
+    let seeds = GENERIC.map(|d| f32_disks.lowest_point(&d));
+    let size = seeds.iter().map(|p| gjk::dot6(p, p)).fold(0.0f32, f32::max);
+    let margin = GjkConfig::DEFAULT.inside_tolerance * crate::math::scalar::sqrt(size);
+    match search_with_simplex(&f32_disks, &seeds, margin, gjk::SEARCH_PIVOTS) {
+        (Interior::Inside, points) => proved(points),
+        _ => None,
+    }
+}
+
+/// Seven directions of R^6 with no symmetry that positively span it (the
+/// last is minus the sum of the others).
+const GENERIC: [Vec6; 7] = [
+    [0.83, -0.21, 0.37, 0.11, -0.53, 0.29],
+    [-0.17, 0.91, 0.23, -0.41, 0.07, 0.61],
+    [0.31, 0.13, -0.87, 0.47, 0.19, -0.23],
+    [-0.59, -0.33, 0.09, 0.79, 0.43, -0.11],
+    [0.07, -0.47, -0.29, -0.19, 0.83, 0.41],
+    [-0.23, 0.39, 0.61, -0.13, -0.31, -0.89],
+    [-0.22, -0.42, -0.14, -0.64, -0.68, -0.08],
+];
+
+/// Entry `(r, c)` of the 7×7 matrix with columns `(p_c, 1)`.
+#[inline]
+fn column_entry(points: &[Point; 7], r: usize, c: usize) -> f64 {
+    points
+        .get(c)
+        .map_or(0.0, |p| p.get(r).copied().unwrap_or(1.0))
+}
+
+/// Is the origin strictly inside the simplex of `points`, by the verified
+/// solve of the module docs?
+pub(crate) fn contains_origin(points: &[Point; 7]) -> bool {
+    let Some(x) = inverse(points) else {
+        return false;
+    };
+    let mut rho = 0.0f64;
+    for (i, row) in x.iter().enumerate() {
+        let mut row_sum = 0.0f64;
+        for j in 0..7 {
+            let mut e = if i == j { 1.0 } else { 0.0 };
+            let mut size = 1.0f64;
+            for (k, &xik) in row.iter().enumerate() {
+                let a = column_entry(points, k, j);
+                e -= xik * a;
+                size += (xik * a).abs();
+            }
+            row_sum += e.abs() + 1e2 * MARGIN * size;
+        }
+        rho = rho.max(row_sum);
+    }
+    if !(rho < 0.5) {
+        return false;
+    }
+    let lambda: [f64; 7] = core::array::from_fn(|i| {
+        x.get(i)
+            .and_then(|row| row.get(6))
+            .copied()
+            .unwrap_or(f64::NAN)
+    });
+    let largest = lambda.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+    let bound = rho / (1.0 - rho) * largest * (1.0 + MARGIN);
+    lambda.iter().all(|&l| l > bound)
+}
+
+/// Gauss–Jordan inverse with partial pivoting of the matrix with columns
+/// `(p_c, 1)`; `None` if a pivot vanishes or anything is not finite.
+fn inverse(points: &[Point; 7]) -> Option<[[f64; 7]; 7]> {
+    let mut m = [[0.0f64; 14]; 7];
+    for (r, row) in m.iter_mut().enumerate() {
+        for (c, slot) in row.iter_mut().take(7).enumerate() {
+            *slot = column_entry(points, r, c);
+        }
+        if let Some(slot) = row.get_mut(7 + r) {
+            *slot = 1.0;
+        }
+    }
+    for c in 0..7 {
+        let p = (c..7).max_by(|&a, &b| {
+            let va = m.get(a).and_then(|r| r.get(c)).map_or(0.0, |v| v.abs());
+            let vb = m.get(b).and_then(|r| r.get(c)).map_or(0.0, |v| v.abs());
+            va.total_cmp(&vb)
+        })?;
+        m.swap(c, p);
+        let pivot_row = *m.get(c)?;
+        let pivot = *pivot_row.get(c)?;
+        if !(pivot.abs() > 0.0) || !pivot.is_finite() {
+            return None;
+        }
+        let unit = pivot_row.map(|v| v / pivot);
+        for (r, row) in m.iter_mut().enumerate() {
+            if r == c {
+                *row = unit;
+                continue;
+            }
+            let factor = row.get(c).copied().unwrap_or(0.0);
+            for (x, u) in row.iter_mut().zip(unit.iter()) {
+                *x -= factor * u;
+            }
+        }
+    }
+    let mut out = [[0.0f64; 7]; 7];
+    for (o, row) in out.iter_mut().zip(m.iter()) {
+        for (x, v) in o.iter_mut().zip(row.iter().skip(7)) {
+            *x = *v;
+        }
+    }
+    out.iter().flatten().all(|v| v.is_finite()).then_some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn regular_simplex(shift: f64) -> [Point; 7] {
+        // e_1..e_6 and −(1,…,1), every point moved by `shift` along e_1:
+        // the origin's weights are λ_6 = λ_j = (1 + shift)/7 (j >= 1) and
+        // λ_0 = (1 + shift)/7 − shift, positive exactly for shift < 1/6.
+        let mut p = [[0.0f64; 6]; 7];
+        for (i, v) in p.iter_mut().enumerate().take(6) {
+            v[i] = 1.0;
+        }
+        p[6] = [-1.0; 6];
+        for v in p.iter_mut() {
+            v[0] += shift;
+        }
+        p
+    }
+
+    #[test]
+    fn origin_inside_and_outside() {
+        assert!(contains_origin(&regular_simplex(0.0)));
+        assert!(contains_origin(&regular_simplex(0.16)));
+        assert!(!contains_origin(&regular_simplex(1.0 / 6.0 + 1e-9)));
+        assert!(!contains_origin(&regular_simplex(0.5)));
+        let mut flat = regular_simplex(0.0);
+        flat[6] = [0.0; 6];
+        flat[6][0] = -1.0;
+        flat[5] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        assert!(!contains_origin(&flat));
+    }
+}
