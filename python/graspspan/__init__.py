@@ -6,8 +6,10 @@ Grasps". A grasp is four frictional point contacts: positions, inward normals
 (any non-zero length) and Coulomb friction coefficients ``mu >= 0``.
 
 Every function takes batches: ``positions`` and ``normals`` of shape
-``(..., 4, 3)`` and ``mu`` of shape ``(..., 4)`` or a scalar, whose leading
-dimensions broadcast by NumPy's rules to the batch shape ``(...)``. float32
+``(..., 4, 3)`` and ``mu`` of shape ``(..., 4)`` or a scalar (``(N, 1)``
+gives one coefficient per grasp), whose leading dimensions broadcast by
+NumPy's rules to the batch shape ``(...)``; a batch shape ``()`` (one grasp)
+gives 0-d arrays. float32
 and float64 arrays are read directly (float64 is rounded to float32, the
 library's precision; integer and smaller float arrays are converted first).
 The work runs in Rust with the GIL released, on ``threads`` threads
@@ -163,7 +165,11 @@ def force_closure_gjk(positions, normals, mu, facets=32, *, threads=None) -> np.
     )
 
 
-# graspspan.quality — the grasp quality measure. Deliberately not defined yet:
-# it will bind the kernel's quality function once that is public, with the
-# same conventions as above (batched, broadcasting, threads, errors naming the
-# grasp).
+# ---------------------------------------------------------------------------
+# graspspan.quality — RESERVED. The grasp quality measure (a certified
+# interval of the Ferrari–Canny measure) is not bound yet: it will wrap the
+# kernel's quality function, with the conventions above (broadcast batches,
+# threads, InvalidGraspError naming the grasp), returning per grasp its lower
+# and upper bounds, force-closure verdict, exit reason, iteration count,
+# witness direction and certificate. Until then the name is left undefined.
+# ---------------------------------------------------------------------------
