@@ -286,3 +286,10 @@ def root_version() -> str:
 def test_version_equals_the_kernel_crate_version():
     assert graspspan.__version__ == root_version()
     assert metadata.version("graspspan") == root_version()
+
+
+def test_the_package_docstring_examples_run():
+    import doctest
+
+    result = doctest.testmod(graspspan)
+    assert result.attempted >= 4 and result.failed == 0
