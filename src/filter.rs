@@ -85,7 +85,7 @@ fn first_candidates(block: &Block<1>) -> Option<Rejection> {
 /// The unit certificate of a one-lane screen answer, if accepted.
 #[inline]
 fn accepted((v, ok): (V3s<1>, Mask<1>)) -> Option<Vec3> {
-    if ok[0] {
+    if ok[0] != 0 {
         v.lane(0).normalized()
     } else {
         None
@@ -201,9 +201,9 @@ impl Prepared {
     }
 }
 
-/// Grasps per block of [`filter_batch`]: eight f32 lanes fill one AVX
-/// register (two SSE or NEON registers).
-pub const BATCH_LANES: usize = 4;
+/// Grasps per block of the screen in [`filter_batch`]: four f32 lanes fill
+/// one SSE or NEON register.
+pub const BATCH_LANES: usize = 8;
 
 /// The filter over many grasps: `passes[i]` answers for `grasps[i]`, exactly
 /// as [`filter`] would. Every grasp is processed; an invalid grasp gets
@@ -211,10 +211,11 @@ pub const BATCH_LANES: usize = 4;
 /// different lengths are refused with [`Error::InvalidCount`] before
 /// anything is written.
 ///
-/// Grasps go through the screen's cheap certificates [`BATCH_LANES`] at a
-/// time, in structure-of-arrays lanes that the compiler vectorises; only the
-/// survivors (typically under a tenth) take the general tests one by one.
-/// The lanes compute bit for bit what the single call computes, so the
+/// Grasps go through the first cheap certificate of each of the five tests
+/// [`BATCH_LANES`] at a time, in structure-of-arrays lanes that the compiler
+/// vectorises, stopping as soon as every lane is rejected; only the
+/// survivors (typically about a tenth) take the rest of the filter one by
+/// one. The lanes compute bit for bit what the single call computes, so the
 /// answers are identical.
 pub fn filter_batch(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     if grasps.len() != passes.len() {
@@ -231,54 +232,56 @@ pub fn filter_batch(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> 
             first_error = first_error.or(Some(e));
         }
     }
-    match first_error {
-        Some(e) => Err(e),
-        None => Ok(()),
-    }
+    first_error.map_or(Ok(()), Err)
 }
 
 /// [`filter_batch`] on at most [`BATCH_LANES`] grasps: validation, the
-/// screen on all lanes at once, then the general tests on the survivors.
+/// screen's first candidates on all lanes at once, then the rest of the
+/// filter on the survivors.
 fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     let mut first_error = None;
-    let mut valid = [false; BATCH_LANES];
-    for (ok, g) in valid.iter_mut().zip(grasps) {
+    // Lanes past the end or holding an invalid grasp count as rejected and
+    // compute on a valid grasp of the block; their results are never read.
+    let mut rejected: Mask<BATCH_LANES> = [u32::MAX; BATCH_LANES];
+    for (r, g) in rejected.iter_mut().zip(grasps) {
         match g.validate() {
-            Ok(()) => *ok = true,
+            Ok(()) => *r = 0,
             Err(e) => first_error = first_error.or(Some(e)),
         }
     }
-    // Lanes past the end or holding an invalid grasp compute on a valid
-    // grasp of the block; their results are never read.
+    passes.iter_mut().for_each(|p| *p = false);
     let Some(filler) = grasps
         .iter()
-        .zip(&valid)
-        .find_map(|(g, &ok)| ok.then_some(g))
+        .zip(&rejected)
+        .find_map(|(g, &r)| (r == 0).then_some(g))
     else {
-        passes.iter_mut().for_each(|p| *p = false);
         return first_error.map_or(Ok(()), Err);
     };
     let mut lanes = [filler; BATCH_LANES];
-    for ((slot, g), &ok) in lanes.iter_mut().zip(grasps).zip(&valid) {
-        if ok {
+    for ((slot, g), &r) in lanes.iter_mut().zip(grasps).zip(&rejected) {
+        if r == 0 {
             *slot = g;
         }
     }
     let block = Block::<BATCH_LANES>::of_grasps(&lanes);
-    let mut rejected = block.force_certificate().1;
+    rejected = or(&rejected, &block.force_certificate().1);
     for about in 0..4 {
+        if rejected.iter().all(|&r| r != 0) {
+            break;
+        }
         rejected = or(&rejected, &block.torque_certificate(about).1);
     }
-    for (((pass, g), &ok), &rejected) in passes.iter_mut().zip(grasps).zip(&valid).zip(&rejected) {
-        *pass = ok
-            && !rejected
-            && match staged_rejection(g, &Block::<1>::of_grasps(&[g])) {
-                Ok(r) => r.is_none(),
-                Err(e) => {
-                    first_error = first_error.or(Some(e));
-                    false
-                }
-            };
+    for ((pass, g), &r) in passes.iter_mut().zip(grasps).zip(&rejected) {
+        if r != 0 {
+            continue;
+        }
+        *pass = match staged_rejection(g, &Block::<1>::of_grasps(&[g])) {
+            Ok(found) => found.is_none(),
+            Err(e) => {
+                first_error = first_error.or(Some(e));
+                false
+            }
+        };
     }
     first_error.map_or(Ok(()), Err)
 }

@@ -41,7 +41,9 @@
 //! answers.
 
 use crate::contact::Grasp;
-use crate::math::lanes::{and, div, map2, map_mask, or, rsqrt_estimate, within, Lanes, Mask, V3s};
+use crate::math::lanes::{
+    and, div, map2, map_mask, mask, or, rsqrt_estimate, within, Lanes, Mask, V3s,
+};
 
 /// Margin of the screen's strict acceptance, in units of `|v|²·|n|²` (force)
 /// or `|v|²·|r|²·|n|²` (torque); more than four times the check's rounding
@@ -59,9 +61,9 @@ const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 
 
 /// `L` validated grasps in structure-of-arrays form, with what every test of
 /// the screen needs formed once: normals with `|n|²` and a weight `≈ 1/|n|`,
-/// `sin²θ`, and the six position differences `p_j − p_i` (`i < j`) with
-/// their squared norms — the levers of all four torque tests (a lever about
-/// `p_j` is the negated difference, exactly).
+/// `sin²θ`, and the levers `p_j − p_k` of all four torque tests with their
+/// squared norms, from six position differences (a lever about the other
+/// end is the negated difference, exactly the f32 value `p_k − p_j`).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Block<const L: usize> {
     normals: [V3s<L>; 4],
@@ -69,13 +71,13 @@ pub(crate) struct Block<const L: usize> {
     sin2: [Lanes<L>; 4],
     in_range: Mask<L>,
     normals_squared: [Lanes<L>; 4],
-    differences: [V3s<L>; 6],
-    differences_squared: [Lanes<L>; 6],
+    levers: [[V3s<L>; 3]; 4],
+    levers_squared: [[Lanes<L>; 3]; 4],
 }
 
 impl<const L: usize> Block<L> {
     /// The block of `grasps` (each already validated).
-    #[inline(always)]
+    #[inline]
     pub fn of_grasps(grasps: &[&Grasp; L]) -> Block<L> {
         let mut positions = [V3s::<L>::ZERO; 4];
         let mut normals = [V3s::<L>::ZERO; 4];
@@ -99,35 +101,43 @@ impl<const L: usize> Block<L> {
         let in_range = differences_squared.iter().fold(
             normals_squared
                 .iter()
-                .fold([true; L], |ok, nn| and(&ok, &within(nn, 1e-6, 1e6))),
+                .fold([u32::MAX; L], |ok, nn| and(&ok, &within(nn, 1e-6, 1e6))),
             |ok, dd| and(&ok, &within(dd, 1e-12, 1e12)),
         );
         let sin2 = mu.map(|m| {
             let m2 = map2(&m, &m, |a, b| a * b);
             div(&m2, &m2.map(|x| 1.0 + x))
         });
+        let lever = |k: usize, j: usize| {
+            let d = pick(&differences, *pick(pick(&PAIR, k), j));
+            if k < j {
+                *d
+            } else {
+                d.neg()
+            }
+        };
+        let lever_squared =
+            |k: usize, j: usize| *pick(&differences_squared, *pick(pick(&PAIR, k), j));
         Block {
             normals,
             weights: normals_squared.map(|nn| rsqrt_estimate(&nn)),
             sin2,
             in_range,
             normals_squared,
-            differences_squared,
-            differences,
+            levers: [0, 1, 2, 3].map(|k| pick(&OTHERS, k).map(|j| lever(k, j))),
+            levers_squared: [0, 1, 2, 3].map(|k| pick(&OTHERS, k).map(|j| lever_squared(k, j))),
         }
     }
 
-    /// The lever `p_j − p_k` and its squared norm.
+    /// The levers about `p_k` (of the contacts `OTHERS[k]`, in order) and
+    /// their squared norms.
     #[inline(always)]
-    fn lever(&self, k: usize, j: usize) -> (V3s<L>, Lanes<L>) {
-        let pair = *pick(pick(&PAIR, k), j);
-        let d = pick(&self.differences, pair);
-        let dd = pick(&self.differences_squared, pair);
-        (if k < j { *d } else { d.neg() }, *dd)
+    fn levers(&self, k: usize) -> (&[V3s<L>; 3], &[Lanes<L>; 3]) {
+        (pick(&self.levers, k), pick(&self.levers_squared, k))
     }
 
     /// Lanes where `v` is accepted as a force certificate (module docs).
-    #[inline(always)]
+    #[inline]
     fn force_admits(&self, v: &V3s<L>) -> Mask<L> {
         let vv = v.norm_squared();
         let mut ok = and(&self.in_range, &within(&vv, 1e-12, 1e12));
@@ -149,21 +159,16 @@ impl<const L: usize> Block<L> {
     }
 
     /// Lanes where `v` is accepted as a torque certificate about `p_k`
-    /// (module docs). Contact `exempt`, if any, is not checked: `v` is then
-    /// its lever `p_exempt − p_k` itself, bit for bit, so `v × r` is exactly
-    /// zero and `v` is orthogonal to that whole torque set.
-    #[inline(always)]
-    fn torque_admits(&self, k: usize, v: &V3s<L>, exempt: Option<usize>) -> Mask<L> {
+    /// (module docs).
+    #[inline]
+    fn torque_admits(&self, k: usize, v: &V3s<L>) -> Mask<L> {
         let vv = v.norm_squared();
-        let mut ok = [true; L];
-        for &j in pick(&OTHERS, k) {
-            if Some(j) == exempt {
-                continue;
-            }
-            let (r, rr) = self.lever(k, j);
-            let u = v.cross(&r);
+        let mut ok = [u32::MAX; L];
+        let (levers, levers_squared) = self.levers(k);
+        for ((&j, r), rr) in pick(&OTHERS, k).iter().zip(levers).zip(levers_squared) {
+            let u = v.cross(r);
             let e = u.dot(pick(&self.normals, j));
-            let fits = self.squared_torque_bound(&e, &u.norm_squared(), j, &vv, &rr);
+            let fits = self.squared_torque_bound(&e, &u.norm_squared(), j, &vv, rr);
             ok = and(&ok, &and(&fits, &positive(&e, false)));
             if none(&ok) {
                 break; // every lane has failed: the rest cannot help
@@ -173,14 +178,14 @@ impl<const L: usize> Block<L> {
     }
 
     /// The unit-weighted normal `n̂_i ≈ n_i/|n_i|` (a candidate ingredient).
-    #[inline(always)]
+    #[inline]
     fn unit_normal(&self, i: usize) -> V3s<L> {
         pick(&self.normals, i).scale(pick(&self.weights, i))
     }
 
     /// The force test's first candidate `Σ n̂_i` and the lanes where it is
     /// accepted.
-    #[inline(always)]
+    #[inline]
     pub fn force_certificate(&self) -> (V3s<L>, Mask<L>) {
         let v = (0..4).fold(V3s::<L>::ZERO, |acc, i| acc.add(&self.unit_normal(i)));
         let ok = self.force_admits(&v);
@@ -193,10 +198,10 @@ impl<const L: usize> Block<L> {
     /// the dual caps when the frictions are equal, Section IV-B/C): `n̂_i +
     /// n̂_j` and `±(n̂_a × n̂_b + n̂_b × n̂_c + n̂_c × n̂_a)`, which makes equal
     /// angles with `n̂_a, n̂_b, n̂_c`. The first accepted one per lane.
-    #[inline(always)]
+    #[inline]
     pub fn force_certificate_extra(&self) -> (V3s<L>, Mask<L>) {
         let units = [0, 1, 2, 3].map(|i| self.unit_normal(i));
-        let mut found = (V3s::<L>::ZERO, [false; L]);
+        let mut found = (V3s::<L>::ZERO, [0; L]);
         for (i, j) in PAIRS {
             let v = pick(&units, i).add(pick(&units, j));
             found = first_of(found, (v, self.force_admits(&v)));
@@ -224,16 +229,19 @@ impl<const L: usize> Block<L> {
     /// m̂_a)`, oriented toward them. Each fan's separating directions form a
     /// wedge about the half-space `v·m_j >= 0`, narrowed by the fan's width;
     /// this is the centre of the three half-spaces' intersection.
-    #[inline(always)]
+    #[inline]
     pub fn torque_certificate(&self, k: usize) -> (V3s<L>, Mask<L>) {
-        let [a, b, c] = pick(&OTHERS, k).map(|j| {
-            let m = self.lever(k, j).0.cross(pick(&self.normals, j));
-            m.scale(&rsqrt_estimate(&m.norm_squared()))
-        });
+        let (levers, _) = self.levers(k);
+        let mut units = [V3s::<L>::ZERO; 3];
+        for ((unit, &j), r) in units.iter_mut().zip(pick(&OTHERS, k)).zip(levers) {
+            let m = r.cross(pick(&self.normals, j));
+            *unit = m.scale(&rsqrt_estimate(&m.norm_squared()));
+        }
+        let [a, b, c] = units;
         let v = a.cross(&b).add(&b.cross(&c)).add(&c.cross(&a));
         let toward = v.dot(&a).map(|d| if d < 0.0 { -1.0 } else { 1.0 });
         let v = v.scale(&toward);
-        let ok = self.torque_admits(k, &v, None);
+        let ok = self.torque_admits(k, &v);
         (v, ok)
     }
 
@@ -246,39 +254,40 @@ impl<const L: usize> Block<L> {
     /// check is the one [`Block::torque_admits`] would make, bit for bit).
     /// Contact `a` needs no check: `r_a × r_a` is exactly zero. The first
     /// accepted one per lane.
-    #[inline(always)]
+    #[inline]
     pub fn torque_certificate_extra(&self, k: usize) -> (V3s<L>, Mask<L>) {
         let [a, b, c] = *pick(&OTHERS, k);
-        let [(ra, rra), (rb, rrb), (rc, rrc)] = [a, b, c].map(|j| self.lever(k, j));
-        let (ab, ac, bc) = (ra.cross(&rb), ra.cross(&rc), rb.cross(&rc));
+        let ([ra, rb, rc], [rra, rrb, rrc]) = self.levers(k);
+        let (ab, ac, bc) = (ra.cross(rb), ra.cross(rc), rb.cross(rc));
         // `e` of contact `j` seen through `u = w` (the sign is applied below).
         let seen = |w: &V3s<L>, j: usize| w.dot(pick(&self.normals, j));
         let (e_a_ab, e_a_ac) = (seen(&ab, a), seen(&ac, a));
         let (e_b_ab, e_b_bc) = (seen(&ab, b), seen(&bc, b));
         let (e_c_ac, e_c_bc) = (seen(&ac, c), seen(&bc, c));
-        let squared = |e: &Lanes<L>, w: &V3s<L>, j: usize, vv: &Lanes<L>| {
-            self.squared_torque_bound(e, &w.norm_squared(), j, vv, &self.lever(k, j).1)
+        let (qab, qac, qbc) = (ab.norm_squared(), ac.norm_squared(), bc.norm_squared());
+        let squared = |e: &Lanes<L>, q: &Lanes<L>, j: usize, vv: &Lanes<L>, rr: &Lanes<L>| {
+            self.squared_torque_bound(e, q, j, vv, rr)
         };
         // v = σ r_a: contacts b (u = σ ab) and c (u = σ ac).
         let fit_a = and(
-            &squared(&e_b_ab, &ab, b, &rra),
-            &squared(&e_c_ac, &ac, c, &rra),
+            &squared(&e_b_ab, &qab, b, rra, rrb),
+            &squared(&e_c_ac, &qac, c, rra, rrc),
         );
         // v = σ r_b: contacts a (u = −σ ab) and c (u = σ bc).
         let fit_b = and(
-            &squared(&e_a_ab, &ab, a, &rrb),
-            &squared(&e_c_bc, &bc, c, &rrb),
+            &squared(&e_a_ab, &qab, a, rrb, rra),
+            &squared(&e_c_bc, &qbc, c, rrb, rrc),
         );
         // v = σ r_c: contacts a (u = −σ ac) and b (u = −σ bc).
         let fit_c = and(
-            &squared(&e_a_ac, &ac, a, &rrc),
-            &squared(&e_b_bc, &bc, b, &rrc),
+            &squared(&e_a_ac, &qac, a, rrc, rra),
+            &squared(&e_b_bc, &qbc, b, rrc, rrb),
         );
-        let mut found = (V3s::<L>::ZERO, [false; L]);
+        let mut found = (V3s::<L>::ZERO, [0; L]);
         for (r, fit, e1, e2, flip1, flip2) in [
-            (&ra, &fit_a, &e_b_ab, &e_c_ac, false, false),
-            (&rb, &fit_b, &e_a_ab, &e_c_bc, true, false),
-            (&rc, &fit_c, &e_a_ac, &e_b_bc, true, true),
+            (ra, &fit_a, &e_b_ab, &e_c_ac, false, false),
+            (rb, &fit_b, &e_a_ab, &e_c_bc, true, false),
+            (rc, &fit_c, &e_a_ac, &e_b_bc, true, true),
         ] {
             let plus = and(fit, &and(&positive(e1, flip1), &positive(e2, flip2)));
             let minus = and(fit, &and(&positive(e1, !flip1), &positive(e2, !flip2)));
@@ -294,7 +303,7 @@ impl<const L: usize> Block<L> {
     /// Lanes where `e² >= sin²θ_j·|u|²·|n_j|² + M·|v|²·|r_j|²·|n_j|²` (the
     /// squared half of the torque acceptance, sign not included) and the
     /// lever is within its guard.
-    #[inline(always)]
+    #[inline]
     fn squared_torque_bound(
         &self,
         e: &Lanes<L>,
@@ -317,7 +326,7 @@ impl<const L: usize> Block<L> {
         let bound = map2(&cone, &margin, |a, b| a + b);
         let mut ok = and(&self.in_range, &within(vv, 1e-12, 1e12));
         for ((o, &e), &b) in ok.iter_mut().zip(e).zip(&bound) {
-            *o &= e * e >= b;
+            *o &= mask(e * e >= b);
         }
         ok
     }
@@ -326,21 +335,21 @@ impl<const L: usize> Block<L> {
 /// No lane is set.
 #[inline(always)]
 fn none<const L: usize>(m: &Mask<L>) -> bool {
-    !m.iter().any(|&b| b)
+    !m.iter().any(|&b| b != 0)
 }
 
 /// Every lane is set.
 #[inline(always)]
 fn all<const L: usize>(m: &Mask<L>) -> bool {
-    m.iter().all(|&b| b)
+    m.iter().all(|&b| b != 0)
 }
 
 /// Lanes where `e > 0` (or `−e > 0` when `flip`); false for NaN.
 #[inline(always)]
 fn positive<const L: usize>(e: &Lanes<L>, flip: bool) -> Mask<L> {
-    let mut out = [false; L];
+    let mut out = [0; L];
     for (o, &e) in out.iter_mut().zip(e) {
-        *o = if flip { e < 0.0 } else { e > 0.0 };
+        *o = mask(if flip { e < 0.0 } else { e > 0.0 });
     }
     out
 }
@@ -361,9 +370,9 @@ fn first_of<const L: usize>(
 /// Lanes where `d > 0` and `d² >= bound` (false for NaN).
 #[inline(always)]
 fn strictly_inside<const L: usize>(d: &Lanes<L>, bound: &Lanes<L>) -> Mask<L> {
-    let mut out = [false; L];
+    let mut out = [0; L];
     for ((o, &d), &b) in out.iter_mut().zip(d).zip(bound) {
-        *o = (d > 0.0) & (d * d >= b);
+        *o = mask((d > 0.0) & (d * d >= b));
     }
     out
 }
@@ -500,7 +509,7 @@ mod tests {
                 for ((v1, ok1), (v8, ok8)) in forces {
                     tried += 1;
                     assert_eq!(ok1[0], ok8[l]);
-                    if ok1[0] {
+                    if ok1[0] != 0 {
                         assert_eq!(v1.lane(0), v8.lane(l));
                         let v = v1.lane(0).normalized().unwrap_or(Vec3::ZERO);
                         accepted += 1;
@@ -524,7 +533,7 @@ mod tests {
                     for ((v1, ok1), (v8, ok8), tolerance) in torques {
                         tried += 1;
                         assert_eq!(ok1[0], ok8[l]);
-                        if ok1[0] {
+                        if ok1[0] != 0 {
                             assert_eq!(v1.lane(0), v8.lane(l));
                             let v = v1.lane(0).normalized().unwrap_or(Vec3::ZERO);
                             accepted += 1;

@@ -13,8 +13,15 @@
 /// `L` lanes of `f32`.
 pub type Lanes<const L: usize> = [f32; L];
 
-/// `L` lanes of a condition.
-pub type Mask<const L: usize> = [bool; L];
+/// `L` lanes of a condition: all bits set for true, none for false (the
+/// shape of a vector comparison's result, so masks stay in vector registers).
+pub type Mask<const L: usize> = [u32; L];
+
+/// The mask lane of a condition.
+#[inline(always)]
+pub const fn mask(b: bool) -> u32 {
+    (b as u32).wrapping_neg()
+}
 
 /// `out[l] = f(a[l], b[l])` for every lane.
 #[inline(always)]
@@ -35,21 +42,17 @@ pub fn div<const L: usize>(a: &Lanes<L>, b: &Lanes<L>) -> Lanes<L> {
 /// `a[l] && b[l]` for every lane.
 #[inline(always)]
 pub fn and<const L: usize>(a: &Mask<L>, b: &Mask<L>) -> Mask<L> {
-    let mut out = [false; L];
+    let mut out = [0; L];
     for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
         *o = a & b;
     }
     out
 }
 
-/// `out[l] = f(a[l], b[l])` for every lane of two masks.
+/// `out[l] = f(a[l], b[l])` for every lane of two masks (bitwise).
 #[inline(always)]
-pub fn map_mask<const L: usize>(
-    a: &Mask<L>,
-    b: &Mask<L>,
-    f: impl Fn(bool, bool) -> bool,
-) -> Mask<L> {
-    let mut out = [false; L];
+pub fn map_mask<const L: usize>(a: &Mask<L>, b: &Mask<L>, f: impl Fn(u32, u32) -> u32) -> Mask<L> {
+    let mut out = [0; L];
     for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
         *o = f(a, b);
     }
@@ -59,7 +62,7 @@ pub fn map_mask<const L: usize>(
 /// `a[l] || b[l]` for every lane.
 #[inline(always)]
 pub fn or<const L: usize>(a: &Mask<L>, b: &Mask<L>) -> Mask<L> {
-    let mut out = [false; L];
+    let mut out = [0; L];
     for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
         *o = a | b;
     }
@@ -69,9 +72,9 @@ pub fn or<const L: usize>(a: &Mask<L>, b: &Mask<L>) -> Mask<L> {
 /// Lanes where `lo <= x[l] <= hi` (false for NaN).
 #[inline(always)]
 pub fn within<const L: usize>(x: &Lanes<L>, lo: f32, hi: f32) -> Mask<L> {
-    let mut out = [false; L];
+    let mut out = [0; L];
     for (o, &x) in out.iter_mut().zip(x) {
-        *o = (x >= lo) & (x <= hi);
+        *o = mask((x >= lo) & (x <= hi));
     }
     out
 }
@@ -194,7 +197,7 @@ impl<const L: usize> V3s<L> {
         let pick = |a: &Lanes<L>, b: &Lanes<L>| {
             let mut out = [0.0; L];
             for (((o, &a), &b), &t) in out.iter_mut().zip(a).zip(b).zip(take) {
-                *o = if t { b } else { a };
+                *o = if t != 0 { b } else { a };
             }
             out
         };
