@@ -11,7 +11,8 @@
 //! - `--mesh N`: N force-closure grasps per shipped model (random grasps of
 //!   the Table I experiment, cones of `--half-angle` degrees, default 10),
 //!   plus every non-force-closure grasp drawn on the way up to N of them;
-//! - `--reference FILE`: every grasp of a reference file (28 numbers a line);
+//! - `--reference FILE [--labels FILE]`: every grasp of a reference file (28
+//!   numbers a line), named by the family in the labels file's first column;
 //! - `--time REPS`: times `quality` at tolerance 1e-2 and 1e-3 on the
 //!   force-closure mesh grasps (each grasp REPS times, mean per grasp) and
 //!   prints the medians on stderr.
@@ -34,6 +35,7 @@ use graspspan::{
 struct Options {
     mesh: usize,
     reference: Vec<String>,
+    labels: Vec<String>,
     half_angle: f64,
     tolerance: f32,
     seed: u64,
@@ -45,6 +47,7 @@ fn parse() -> Result<Options, String> {
     let mut o = Options {
         mesh: 0,
         reference: Vec::new(),
+        labels: Vec::new(),
         half_angle: 10.0,
         tolerance: QualityConfig::DEFAULT_TOLERANCE,
         seed: 1,
@@ -57,6 +60,7 @@ fn parse() -> Result<Options, String> {
         match a.as_str() {
             "--mesh" => o.mesh = value()?.parse().map_err(|e| format!("--mesh: {e}"))?,
             "--reference" => o.reference.push(value()?),
+            "--labels" => o.labels.push(value()?),
             "--half-angle" => {
                 o.half_angle = value()?.parse().map_err(|e| format!("--half-angle: {e}"))?
             }
@@ -178,17 +182,33 @@ fn main() {
             index += 1;
         }
     }
-    for file in &o.reference {
-        let text = std::fs::read_to_string(file).unwrap_or_else(|e| {
-            eprintln!("quality_dump: {file}: {e}");
-            std::process::exit(1)
+    for (k, file) in o.reference.iter().enumerate() {
+        let read = |file: &str| {
+            std::fs::read_to_string(file).unwrap_or_else(|e| {
+                eprintln!("quality_dump: {file}: {e}");
+                std::process::exit(1)
+            })
+        };
+        let text = read(file);
+        // The family of each grasp (first word of the labels file), if given.
+        let families: Vec<String> = o.labels.get(k).map_or_else(Vec::new, |l| {
+            read(l)
+                .lines()
+                .map(|l| {
+                    l.split_whitespace()
+                        .next()
+                        .unwrap_or("reference")
+                        .to_string()
+                })
+                .collect()
         });
         for (index, l) in text.lines().enumerate() {
+            let family = families.get(index).map_or("reference", String::as_str);
             let Some(g) = parse_grasp(l) else { continue };
             let mut config = QualityConfig::for_grasp(&g);
             config.tolerance = o.tolerance;
             if let Ok(q) = quality(&g, &config) {
-                lines.push(line("reference", index, &g, &config, &q));
+                lines.push(line(family, index, &g, &config, &q));
             }
         }
     }

@@ -534,11 +534,11 @@ pub fn run_with_interior_search<S: SupportMap>(
 }
 
 /// The 7-point simplex of support points of `set` that Wolfe's method
-/// (confirmed by the f64 frame), or the interior search after it, ends on
-/// with the origin inside; `None` when neither proves the origin inside.
-/// No separation is certified. The quality measure starts its polytope
-/// from it.
-pub(crate) fn inside_simplex<S: SupportMap>(
+/// ends on when it finds the origin inside (confirmed by the f64 frame),
+/// else the one the interior search after it ends on, whatever its verdict
+/// (`None` when it cannot start). No separation is certified. The quality
+/// measure proves its own starting simplex from it.
+pub(crate) fn last_simplex<S: SupportMap>(
     set: &S,
     config: &GjkConfig,
 ) -> Option<[Vec6; MAX_SIMPLEX]> {
@@ -548,8 +548,8 @@ pub(crate) fn inside_simplex<S: SupportMap>(
     }
     let seeds = simplex.points.get(..simplex.len).unwrap_or(&[]);
     match super::interior::search_with_simplex(set, seeds, margin, SEARCH_PIVOTS) {
-        (Interior::Inside, points) => Some(points),
-        _ => None,
+        (Interior::Undecided, points) if points == [[0.0; 6]; MAX_SIMPLEX] => None,
+        (_, points) => Some(points),
     }
 }
 

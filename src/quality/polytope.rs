@@ -115,6 +115,10 @@ struct Ridge {
     back: u8,
 }
 
+/// Visibility strictness of the successive attempts of a step (fractions
+/// of `Σ|ν_k p_k|` by which `p` must be beyond a facet to see it).
+const STRICTNESS: [f64; 4] = [0.0, 1e-7, 1e-5, 1e-3];
+
 /// Placeholder for absent neighbours.
 const NONE: u16 = u16::MAX;
 
@@ -256,7 +260,25 @@ impl Polytope {
     /// Adds `p` (a disk point beyond the facet `seed`): the facets `p`
     /// sees, connected to `seed`, are replaced by the cone from `p` over
     /// their horizon. On any exit but [`Step::Grown`] nothing changes.
+    ///
+    /// Rounding can make the visible region pinched (its horizon then is
+    /// not a 4-sphere, and the cone over it not a closed complex); the step
+    /// is then retried with facets counted visible only when `p` is beyond
+    /// them by a growing fraction of its magnitude ([`STRICTNESS`]), which
+    /// drops the barely visible facets that cause it.
     pub(crate) fn grow(&mut self, seed: u16, p: Point) -> Step {
+        let mut step = Step::Degenerate;
+        for strictness in STRICTNESS {
+            step = self.grow_with(seed, p, strictness);
+            if step != Step::Degenerate {
+                break;
+            }
+        }
+        step
+    }
+
+    /// One attempt of [`Polytope::grow`] at a given visibility strictness.
+    fn grow_with(&mut self, seed: u16, p: Point, strictness: f64) -> Step {
         if self.points.is_full() {
             return Step::Capacity;
         }
@@ -265,7 +287,7 @@ impl Polytope {
         let mut visible: Vec<u16, MAX_FACETS> = Vec::new();
         let mut horizon: Vec<Ridge, MAX_HORIZON> = Vec::new();
         match self.facets.get(usize::from(seed)) {
-            Some(f) if self.sees(f, &p) => {}
+            Some(f) if self.sees(f, &p, strictness) => {}
             _ => return Step::Degenerate,
         }
         if let Some(f) = self.facets.get_mut(usize::from(seed)) {
@@ -287,7 +309,7 @@ impl Polytope {
                 if neighbour.mark == visible_mark {
                     continue;
                 }
-                let seen = neighbour.mark != hidden_mark && self.sees(neighbour, &p);
+                let seen = neighbour.mark != hidden_mark && self.sees(neighbour, &p, strictness);
                 let back = neighbour.neighbours.iter().position(|&b| b == current);
                 if let Some(f) = self.facets.get_mut(usize::from(n)) {
                     f.mark = if seen { visible_mark } else { hidden_mark };
@@ -318,9 +340,9 @@ impl Polytope {
     /// Does `p` see facet `f` (strictly beyond its computed plane by more
     /// than the rounding margin, and with `p·ν > 0` and `f`'s bound
     /// certified positive, so that `conv(p, F)` misses the origin)?
-    fn sees(&self, f: &Facet, p: &Point) -> bool {
+    fn sees(&self, f: &Facet, p: &Point, strictness: f64) -> bool {
         let value = dot(&f.plane.normal, p);
-        let slack = MARGIN * abs_dot(&f.plane.normal, p);
+        let slack = (MARGIN + strictness) * abs_dot(&f.plane.normal, p);
         f.plane.lower > 0.0 && value - slack > 0.0 && value - slack > f.plane.offset
     }
 
@@ -718,7 +740,7 @@ mod tests {
         for k in 0..6 {
             let p = e(k, -1.0);
             let seed = (0..poly.facets.len())
-                .filter(|&i| poly.lowers[i] < f64::INFINITY && poly.sees(&poly.facets[i], &p))
+                .filter(|&i| poly.lowers[i] < f64::INFINITY && poly.sees(&poly.facets[i], &p, 0.0))
                 .map(|i| i as u16)
                 .next();
             if let Some(seed) = seed {

@@ -5,7 +5,9 @@
 //! interior.
 //!
 //! The complete test's engine (Wolfe's method, then its f64 pivot search)
-//! runs on the f32 disks ([`super::disks::StartDisks`]); its points are
+//! runs on the f32 disks ([`super::disks::StartDisks`]), and again from
+//! seven fixed generic directions when that fails; the points of the
+//! simplex it ends on are
 //! projected onto the f64 disks, and the origin's interiority is proved by
 //! a verified linear solve: with `A` the 7×7 matrix of columns `(p_j, 1)`,
 //! `X` a computed inverse and `E = I − XA` (bounded with its rounding,
@@ -17,7 +19,7 @@
 use super::disks::Disks;
 use super::round::{Point, MARGIN};
 use crate::closure::gjk::{self, GjkConfig, SupportMap, Vec6};
-use crate::closure::interior::{search_with_simplex, Interior};
+use crate::closure::interior::search_with_simplex;
 
 /// Seven disk points (f64) with the origin proved strictly inside their
 /// simplex, or `None` when the engine finds none or the proof fails (the
@@ -28,7 +30,7 @@ pub(crate) fn simplex(disks: &Disks) -> Option<[Point; 7]> {
         let points = points.map(|w| disks.project(&w));
         contains_origin(&points).then_some(points)
     };
-    if let Some(found) = gjk::inside_simplex(&f32_disks, &GjkConfig::DEFAULT).and_then(proved) {
+    if let Some(found) = gjk::last_simplex(&f32_disks, &GjkConfig::DEFAULT).and_then(proved) {
         return Some(found);
     }
     // Symmetric grasps put the origin on lower-dimensional faces of the
@@ -38,10 +40,10 @@ pub(crate) fn simplex(disks: &Disks) -> Option<[Point; 7]> {
     let seeds = GENERIC.map(|d| f32_disks.lowest_point(&d));
     let size = seeds.iter().map(|p| gjk::dot6(p, p)).fold(0.0f32, f32::max);
     let margin = GjkConfig::DEFAULT.inside_tolerance * crate::math::scalar::sqrt(size);
-    match search_with_simplex(&f32_disks, &seeds, margin, gjk::SEARCH_PIVOTS) {
-        (Interior::Inside, points) => proved(points),
-        _ => None,
-    }
+    // Whatever the search concludes (its f32 verdicts can be too
+    // cautious), the verified solve judges the simplex it ends on.
+    let (_, points) = search_with_simplex(&f32_disks, &seeds, margin, gjk::SEARCH_PIVOTS);
+    proved(points)
 }
 
 /// Seven directions of R^6 with no symmetry that positively span it (the

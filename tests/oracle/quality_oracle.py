@@ -26,8 +26,11 @@ A violation is any of
 Rounding allowance of the comparisons: 1e-9 relative plus 1e-12 absolute
 (qhull's own facet distances are accurate to about 1e-13 here).
 
-Usage: quality_oracle.py DUMP [--limit N] [--sides 16,32,64] [--time-qhull 8,32]
-       [--reference-quality FILE]
+Usage: quality_oracle.py DUMP [--limit N] [--sides 16,32] [--sparse-sides 64]
+       [--sparse-every 8] [--jobs 2] [--time-qhull 8,32] [--reference-quality FILE]
+The sparse sides (qhull on 4 x 64 = 256 points in 6D takes about 3 s per hull
+here, 32 sides 0.3 s, 16 sides 0.03 s) are computed for every Nth
+force-closure grasp only; "inside the 64-gon bracket" is checked there.
 """
 import argparse
 import math
@@ -43,6 +46,7 @@ ABS = 1e-12
 # The complete test's rejections hold within the kernel's magnitude band
 # (CERTIFICATE_SLACK = 1e-5 of the wrench set's size).
 SLACK = 1e-5
+MESHES = ("stanford-bunny", "teapot", "spot", "rocker-arm")
 
 
 def parse_dump(path):
@@ -125,16 +129,19 @@ def size_of(row):
 def check(row, sides):
     """List of violation strings for one grasp, and its brackets."""
     bad = []
-    brackets = {m: bracket(row, m) for m in sides}
     lower, upper = row["lower"], row["upper"]
     name = f'{row["source"]} {row["index"]}'
     if not row["fc"]:
+        # Only the inscribed hull matters: it must not hold the origin
+        # deeper than the certificate slack.
+        m = max(sides)
+        lo = hull_epsilon(pyramid_wrenches(row, m, 1.0))
         if lower != 0.0 or upper != 0.0:
             bad.append(f"{name}: not force closure but interval [{lower}, {upper}]")
-        lo64 = brackets[max(sides)][0]
-        if lo64 > SLACK * size_of(row):
-            bad.append(f"{name}: not force closure but inscribed {max(sides)}-gon epsilon {lo64}")
-        return bad, brackets
+        if lo > SLACK * size_of(row):
+            bad.append(f"{name}: not force closure but inscribed {m}-gon epsilon {lo}")
+        return bad, {m: (lo, float("nan"))}
+    brackets = {m: bracket(row, m) for m in sides}
     if not (lower <= upper):
         bad.append(f"{name}: empty interval [{lower}, {upper}]")
     for m, (lo, hi) in brackets.items():
@@ -142,12 +149,18 @@ def check(row, sides):
         if lower > hi + allow or upper < lo - allow:
             bad.append(f"{name}: [{lower:.9g}, {upper:.9g}] misses the {m}-gon bracket [{lo:.9g}, {hi:.9g}]")
     m = max(sides)
-    lo, hi = brackets[m]
-    w = hi - lo
-    allow = REL * hi + ABS
-    if lower < lo - w - allow or upper > hi + w + allow:
-        bad.append(f"{name}: [{lower:.9g}, {upper:.9g}] not within the {m}-gon bracket [{lo:.9g}, {hi:.9g}] widened by {w:.3g}")
+    if m >= 64:
+        lo, hi = brackets[m]
+        w = hi - lo
+        allow = REL * hi + ABS
+        if lower < lo - w - allow or upper > hi + w + allow:
+            bad.append(f"{name}: [{lower:.9g}, {upper:.9g}] not within the {m}-gon bracket [{lo:.9g}, {hi:.9g}] widened by {w:.3g}")
     return bad, brackets
+
+
+def check_task(task):
+    row, sides = task
+    return check(row, sides)
 
 
 def time_qhull(rows, sides, repeats=1):
@@ -165,34 +178,60 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("dump")
     ap.add_argument("--limit", type=int, default=0, help="check at most N grasps (0: all)")
-    ap.add_argument("--sides", default="16,32,64")
+    ap.add_argument("--sides", default="16,32", help="bracket sides for every grasp")
+    ap.add_argument("--sparse-sides", default="64", help="bracket sides for every Nth force-closure grasp")
+    ap.add_argument("--sparse-every", type=int, default=8)
+    ap.add_argument("--jobs", type=int, default=1, help="worker processes")
+    ap.add_argument("--select", default="", help="qhull-check only rows whose source matches this regex")
     ap.add_argument("--time-qhull", default="", help="pyramid sides to time qhull at, e.g. 8,32")
     ap.add_argument("--time-limit", type=int, default=200, help="grasps timed per side count")
     ap.add_argument("--reference-quality", default="",
                     help="the reference set's quality.txt (index lo32 hi32 lo64 hi64) to check too")
     a = ap.parse_args()
     sides = [int(s) for s in a.sides.split(",") if s]
+    sparse = [int(s) for s in a.sparse_sides.split(",") if s]
     rows = parse_dump(a.dump)
     if a.limit:
         rows = rows[: a.limit]
+    tasks = []
+    k = 0
+    import re
+    checked = [r for r in rows if re.search(a.select, r["source"])] if a.select else rows
+    for row in checked:
+        use = list(sides)
+        if row["fc"]:
+            if sparse and a.sparse_every > 0 and k % a.sparse_every == 0:
+                use += sparse
+            k += 1
+        tasks.append((row, sorted(set(use))))
     violations = []
-    inside64 = 0
+    inside = 0
     narrower = 0
+    sparse_checked = 0
     fc = 0
     t0 = time.process_time()
-    for row in rows:
-        bad, brackets = check(row, sides)
+    wall0 = time.time()
+    if a.jobs > 1:
+        import multiprocessing
+        with multiprocessing.Pool(a.jobs) as pool:
+            results = pool.map(check_task, tasks, chunksize=4)
+    else:
+        results = [check_task(t) for t in tasks]
+    for (row, use), (bad, brackets) in zip(tasks, results):
         violations += bad
         if row["fc"]:
             fc += 1
-            lo, hi = brackets[max(sides)]
-            if row["lower"] >= lo * (1 - REL) - ABS and row["upper"] <= hi * (1 + REL) + ABS:
-                inside64 += 1
-            if row["upper"] - row["lower"] <= hi - lo:
-                narrower += 1
+            m = max(use)
+            if m >= 64:
+                sparse_checked += 1
+                lo, hi = brackets[m]
+                if row["lower"] >= lo * (1 - REL) - ABS and row["upper"] <= hi * (1 + REL) + ABS:
+                    inside += 1
+                if row["upper"] - row["lower"] <= hi - lo:
+                    narrower += 1
     elapsed = time.process_time() - t0
     if a.reference_quality:
-        by_index = {r["index"]: r for r in rows if r["source"] == "reference"}
+        by_index = {r["index"]: r for r in rows if not r["source"] in MESHES}
         with open(a.reference_quality) as f:
             for line in f:
                 t = line.split()
@@ -205,16 +244,17 @@ def main():
                     allow = REL * max(hi, r["upper"]) + 1e-9
                     if r["lower"] > hi + allow or r["upper"] < lo - allow:
                         violations.append(f'reference {t[0]}: [{r["lower"]}, {r["upper"]}] misses the stored bracket [{lo}, {hi}]')
-    print(f"grasps checked: {len(rows)} ({fc} force closure), qhull brackets at {sides} sides, {elapsed:.1f} s CPU")
-    print(f"force-closure intervals inside the {max(sides)}-gon bracket: {inside64}/{fc}; "
-          f"no wider than it: {narrower}/{fc}")
+    print(f"grasps checked: {len(checked)} ({fc} force closure), qhull brackets at {sides} sides "
+          f"(+{sparse} on every {a.sparse_every}th force-closure grasp), {time.time() - wall0:.0f} s wall")
+    print(f"force-closure intervals inside the {sparse}-gon bracket: {inside}/{sparse_checked}; "
+          f"no wider than it: {narrower}/{sparse_checked}")
     exits = {}
-    for r in rows:
+    for r in checked:
         if r["fc"]:
             exits[r["exit"]] = exits.get(r["exit"], 0) + 1
     print("exits of force-closure grasps (0 converged, 1 capacity, 2 iteration cap, 3 degenerate):", dict(sorted(exits.items())))
     if a.time_qhull:
-        timed = [r for r in rows if r["fc"] and r["source"] != "reference"][: a.time_limit]
+        timed = [r for r in rows if r["fc"] and r["source"] in MESHES][: a.time_limit]
         for m in [int(s) for s in a.time_qhull.split(",") if s]:
             med = time_qhull(timed, m)
             print(f"qhull on {m}-sided inscribed pyramids: median {med * 1e3:.2f} ms CPU per force-closure grasp ({len(timed)} grasps)")
