@@ -24,8 +24,8 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use graspspan::{
-    filter, filter_report, force_closure, force_closure_gjk, verify_force_certificate,
-    verify_torque_certificate, verify_wrench_certificate, Grasp,
+    filter, filter_batch, filter_report, force_closure, force_closure_gjk,
+    verify_force_certificate, verify_torque_certificate, verify_wrench_certificate, Grasp,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -159,6 +159,9 @@ struct Tally {
     time_pipeline: Timing,
     time_exact: Timing,
     time_floor: Timing,
+    time_batch: Timing,
+    /// `filter_batch` answer differs from `filter`'s (must stay 0).
+    batch_mismatch: u64,
     positives: u64,
     baseline_closure: u64,
     exact_closure: u64,
@@ -269,6 +272,34 @@ fn timed_fill<T: Send>(
     }
 }
 
+/// `filter_batch` over the grasps into `out`, on `threads` threads (one
+/// contiguous slice each).
+fn timed_batch(grasps: &[Grasp], out: &mut [bool], threads: usize) -> Timing {
+    let work = |os: &mut [bool], gs: &[Grasp]| {
+        let cpu = thread_cpu_time();
+        let _ = filter_batch(black_box(gs), os);
+        thread_cpu_time().saturating_sub(cpu)
+    };
+    let start = Instant::now();
+    let cpu = if threads <= 1 || grasps.len() < 2 * threads {
+        work(out, grasps)
+    } else {
+        let per = grasps.len().div_ceil(threads);
+        std::thread::scope(|s| {
+            let handles: Vec<_> = grasps
+                .chunks(per)
+                .zip(out.chunks_mut(per))
+                .map(|(gs, os)| s.spawn(|| work(os, gs)))
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).sum()
+        })
+    };
+    Timing {
+        wall: start.elapsed(),
+        cpu,
+    }
+}
+
 fn run_model(mesh: &mesh::Mesh, o: &Options, seed: u64, bar: &ProgressBar) -> Tally {
     let mu = mesh::mu_of_half_angle_deg(o.half_angle_deg);
     let facets = o.facets;
@@ -280,6 +311,7 @@ fn run_model(mesh: &mesh::Mesh, o: &Options, seed: u64, bar: &ProgressBar) -> Ta
     let mut pipe = vec![false; CHUNK];
     let mut exact = vec![false; CHUNK];
     let mut masks = vec![0u8; CHUNK];
+    let mut batch = vec![false; CHUNK];
     let mut remaining = o.grasps;
     while remaining > 0 {
         let n = remaining.min(CHUNK as u64) as usize;
@@ -290,6 +322,12 @@ fn run_model(mesh: &mesh::Mesh, o: &Options, seed: u64, bar: &ProgressBar) -> Ta
         t.time_filter += timed_fill(&grasps, &mut pass[..n], th, |g| {
             matches!(filter(g), Ok(true))
         });
+        t.time_batch += timed_batch(&grasps, &mut batch[..n], th);
+        t.batch_mismatch += batch[..n]
+            .iter()
+            .zip(&pass[..n])
+            .filter(|(a, b)| a != b)
+            .count() as u64;
         t.time_report += timed_fill(&grasps, &mut masks[..n], th, rejecting_tests);
         t.time_baseline += timed_fill(
             &grasps,
@@ -431,18 +469,20 @@ fn print_tables(names: &[String], tallies: &[Tally], o: &Options) {
         );
     }
     println!("\nGJK = baseline on every grasp; NEW = filter, then baseline on the grasps that pass; Ratio = NEW/GJK; Floor = baseline time on the force-closure grasps alone / GJK (an ideal filter); Positive = grasps passing the filter; False = of those, the ones the baseline rejects (the seed's count); FC (exact) / False (exact) = the same against the exact `force_closure`. The seed's rows (a)–(d) are its Fig. 8 models, which the text does not name: they are placed beside ours in order, not matched.\n");
-    println!("| model | filter | filter_report | baseline (GJK) | filter + baseline | floor | exact force_closure | filter / baseline | NEW / floor | median exact on passing | median baseline on passing |");
-    println!("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|");
+    println!("| model | filter | filter_batch | filter_report | baseline (GJK) | filter + baseline | floor | exact force_closure | filter / baseline | filter_batch / baseline | NEW / floor | median exact on passing | median baseline on passing |");
+    println!("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|");
     for (name, t) in names.iter().zip(tallies) {
         println!(
-            "| {name} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {:.2}× | {:.0} | {:.0} |",
+            "| {name} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} | {:.2}× | {:.0} | {:.0} |",
             t.ns(t.time_filter),
+            t.ns(t.time_batch),
             t.ns(t.time_report),
             t.ns(t.time_baseline),
             t.ns(t.time_pipeline),
             t.ns(t.time_floor),
             t.ns(t.time_exact),
             pct(secs(t.time_filter), secs(t.time_baseline)),
+            pct(secs(t.time_batch), secs(t.time_baseline)),
             secs(t.time_pipeline) / secs(t.time_floor),
             median(&t.exact_on_passing_ns),
             median(&t.baseline_on_passing_ns),
@@ -469,10 +509,12 @@ fn print_tables(names: &[String], tallies: &[Tally], o: &Options) {
             + t.baseline_not_exact.saturating_sub(
                 t.baseline_fc_against_certificate + t.baseline_fc_against_wrench_certificate,
             )
-            + t.pipeline_mismatch;
+            + t.pipeline_mismatch
+            + t.batch_mismatch;
         all_ok &= hard == 0;
         println!(
-            "Checks on {name}: invalid grasps {}; filter rejected, exact FC {}; filter rejected without verified certificate, baseline FC {}; pipeline != filter && baseline {}; baseline FC but exact not {} (filter's certificates verify: {}; filter passed, exact test's wrench certificate verifies: {}; both are wrong 'force closure' answers of the baseline)",
+            "Checks on {name}: filter_batch != filter {}; invalid grasps {}; filter rejected, exact FC {}; filter rejected without verified certificate, baseline FC {}; pipeline != filter && baseline {}; baseline FC but exact not {} (filter's certificates verify: {}; filter passed, exact test's wrench certificate verifies: {}; both are wrong 'force closure' answers of the baseline)",
+            t.batch_mismatch,
             t.invalid,
             t.filter_rejects_exact_fc,
             t.filter_rejects_baseline_fc_unverified,

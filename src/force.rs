@@ -59,10 +59,35 @@ pub fn cones_span(cones: &[FrictionCone]) -> Span {
 }
 
 /// The cheap sufficient conditions for spanning: Lemma 4.2 on every pair,
-/// Lemma 3.1 on the four axes.
+/// Lemma 3.1 on the four axes, then on four boundary rays turned away from
+/// the axes' mean.
 #[inline]
 pub(crate) fn spans_quickly(cones: &[FrictionCone]) -> bool {
-    some_pair_spans(cones) || axes_span(cones)
+    some_pair_spans(cones) || axes_span(cones) || outer_rays_span(cones)
+}
+
+/// Lemma 3.1 on one boundary ray of each cone: the ray of cone `i` farthest
+/// from the mean axis direction `c`, `cos θ_i·n̂_i − sin θ_i·ŵ_i` with `ŵ_i`
+/// the unit component of `c` orthogonal to `n̂_i`. When the axes fall short
+/// of spanning only because they lean toward one side, these rays (which
+/// lie in the cones) often span; the margin of [`axes_span`] keeps rounding
+/// (a few ulp on unit rays) from deciding.
+#[inline]
+fn outer_rays_span(cones: &[FrictionCone]) -> bool {
+    let [a, b, c, d] = match cones {
+        [a, b, c, d] => [a, b, c, d],
+        _ => return false,
+    };
+    let mean = a.axis + b.axis + c.axis + d.axis;
+    let ray = |cone: &FrictionCone| {
+        let side = mean - cone.axis * mean.dot(cone.axis);
+        let side = side.normalized()?;
+        Some(cone.axis * cone.cos_half_angle - side * cone.sin_half_angle)
+    };
+    match (ray(a), ray(b), ray(c), ray(d)) {
+        (Some(a), Some(b), Some(c), Some(d)) => four_span([a, b, c, d]),
+        _ => false,
+    }
 }
 
 /// The exhaustive search of the candidate deepest points (module docs):
@@ -95,10 +120,17 @@ fn some_pair_spans(cones: &[FrictionCone]) -> bool {
 /// rounding (below 1e-6 for unit axes) from deciding.
 #[inline]
 fn axes_span(cones: &[FrictionCone]) -> bool {
-    let [a, b, c, d] = match cones {
-        [a, b, c, d] => [a.axis, b.axis, c.axis, d.axis],
-        _ => return false,
-    };
+    match cones {
+        [a, b, c, d] => four_span([a.axis, b.axis, c.axis, d.axis]),
+        _ => false,
+    }
+}
+
+/// Lemma 3.1 on four unit vectors: the four signed volumes of the Cramer
+/// identity share a strict sign, beyond a threshold that rounding (below
+/// 1e-6 for unit vectors) cannot reach.
+#[inline]
+fn four_span([a, b, c, d]: [Vec3; 4]) -> bool {
     const MARGIN: f32 = 1e-5;
     let bc = b.cross(c);
     let d1 = d.dot(bc); // det(b, c, d)
