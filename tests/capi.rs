@@ -1507,7 +1507,34 @@ mod parallel {
         g
     }
 
+    /// Small enough for Miri: the threads, the chunks and their locks, the
+    /// earliest error across chunks.
     #[test]
+    fn parallel_filter_on_a_dozen_grasps() {
+        let mut g: Vec<graspspan_grasp> = (0..12)
+            .map(|i| {
+                if i % 3 == 0 {
+                    same_direction_grasp()
+                } else {
+                    closure_grasp()
+                }
+            })
+            .collect();
+        assert_eq!(par_filter(&g, 3), array_filter(&g));
+        g[9].contacts[0].mu = -1.0;
+        g[5].contacts[1].normal = ORIGIN;
+        let single = array_filter(&g);
+        assert_eq!(single.2, 5);
+        for threads in [2, 3, 6] {
+            assert_eq!(par_filter(&g, threads), single, "{threads} threads");
+        }
+    }
+
+    #[test]
+    #[cfg_attr(
+        miri,
+        ignore = "hundreds of complete tests on threads: too slow under Miri"
+    )]
     fn parallel_batches_answer_as_the_single_threaded_ones() {
         for first_bad in [None, Some(0), Some(3), Some(17), Some(38)] {
             let g = long_batch(first_bad);
