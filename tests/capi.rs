@@ -1103,7 +1103,7 @@ fn indexed_batches_report_the_first_bad_grasp() {
             assert_eq!(*r, c, "grasp {i}");
         } else {
             assert_eq!(*r, graspspan_closure::default(), "grasp {i}");
-            assert_eq!(verify_wrench(g, r).1, false);
+            assert!(!verify_wrench(g, r).1);
         }
     }
     assert!(results[0].force_closure && !results[2].force_closure);
