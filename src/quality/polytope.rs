@@ -39,10 +39,10 @@ pub(crate) const MAX_VERTICES: usize = 256;
 /// Most facets of the polytope (live and recycled slots together).
 pub(crate) const MAX_FACETS: usize = 4096;
 /// Most facets one step may create (the horizon's ridges).
-pub(crate) const MAX_HORIZON: usize = 384;
+pub(crate) const MAX_HORIZON: usize = 1024;
 /// Slots of the table that pairs the new facets' ridges (a power of two
 /// above `5·MAX_HORIZON`, the most ridges one step names).
-const TABLE: usize = 2048;
+const TABLE: usize = 8192;
 
 /// A facet: vertex indices, the neighbour across the ridge opposite each
 /// vertex, and its certified plane.
@@ -544,7 +544,7 @@ fn pair(
     facet: u16,
     slot: u8,
 ) -> Option<Option<(u16, u8)>> {
-    // Multiplicative hash: the top 11 bits index the 2^11 slots.
+    // Multiplicative hash: the top bits index the slots.
     let first = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - TABLE.trailing_zeros())) as usize;
     for i in first..first + TABLE {
         let Some(entry) = table.get_mut(i % TABLE) else {
