@@ -165,10 +165,11 @@ pub(crate) fn search(levers: &[LeverCone]) -> Span {
 ///   Generic spanning sets always contain such a four (Carathéodory), so
 ///   this settles the common case; the twelve choices are tried in turn.
 ///
-/// Only sets well clear of the half-plane case take part (fans with `h² >=
-/// |m|²/100`, planes with `h² <= −sin²θ·|r|²/100`), whose unit edges are
-/// within `1e-5` of the exact ones; thresholds of `1e-4` on products of unit
-/// vectors keep that rounding from deciding. Anything else (half-planes,
+/// Only sets well clear of every boundary between the shapes take part
+/// (fans with `|m| >= |r|/10` and `h >= |m|/2`, planes with `h² <=
+/// −sin²θ·|r|²/25` and `sin θ >= 1e-3`), whose unit edges are within `1e-5`
+/// of the exact ones; thresholds of `1e-4` on products of unit vectors keep
+/// that rounding from deciding. Anything else (half-planes,
 /// `{0}`, near-boundary sets, four sets) answers false: the search decides.
 pub(crate) fn spans_quickly(levers: &[LeverCone]) -> bool {
     // A contact at the origin has the set {0}, which adds nothing.
@@ -241,10 +242,17 @@ impl Shape {
         if !(r2 > 1e-30) || !(r2 < 1e30) {
             return Shape::Unclear;
         }
-        if h2 <= -0.01 * s * s * r2 {
+        // Plane: the line of r is clearly inside the cone (rounding of m²
+        // and sin²θ·|r|², a few ulp of sin²θ·|r|² here, cannot flip the
+        // sign of h²), for a cone clearly not frictionless.
+        if s * s >= 1e-6 && h2 <= -0.04 * s * s * r2 {
             return Shape::Plane(r * (1.0 / scalar::sqrt(r2)));
         }
-        if !(h2 >= 0.01 * m2) {
+        // Fan: the axis line clearly off the origin (|m| >= |r|/10, so m's
+        // direction is within 2e-6 of the exact one) and clearly off the
+        // half-plane case (h >= |m|/2), so the unit edges are within 1e-5 of
+        // the exact ones. Anything nearer a boundary is left to the search.
+        if !(m2 >= 0.01 * r2) || !(h2 >= 0.25 * m2) {
             return Shape::Unclear;
         }
         // Unit edges t±/|m|² (both edges have norm |m|², module docs).
