@@ -145,7 +145,7 @@ fn run_family(
         let g = grasp(&mut rng);
         // The filter rejects most grasps, and then the baseline must say
         // "not" (closure_random checks that chain): decide a sample.
-        if !filter(&g).unwrap() && drawn % 8 != 0 {
+        if !filter(&g).unwrap() && !drawn.is_multiple_of(8) {
             continue;
         }
         let answer = force_closure_gjk(&g, sides).unwrap().is_force_closure();
