@@ -440,15 +440,22 @@ unsafe fn filter_batch_into(
     let grasps = unsafe { input_array(grasps, count) }?;
     // SAFETY: forwarded contract.
     let passes = unsafe { output_array(passes, count) }?;
+    // Converted a block at a time into the kernel's type, so the batch
+    // filter's lanes run as they do in Rust (a small buffer: firmware
+    // stacks are small too).
     let mut first_error = Ok(());
-    for (g, p) in grasps.iter().zip(passes.iter_mut()) {
-        *p = match crate::filter(&Grasp::from(g)) {
-            Ok(verdict) => verdict,
-            Err(e) => {
-                first_error = first_error.and(Err(status_of(e)));
-                false
-            }
-        };
+    let mut block = [Grasp::default(); crate::filter::BATCH_LANES];
+    for (gs, ps) in grasps
+        .chunks(crate::filter::BATCH_LANES)
+        .zip(passes.chunks_mut(crate::filter::BATCH_LANES))
+    {
+        for (slot, g) in block.iter_mut().zip(gs) {
+            *slot = Grasp::from(g);
+        }
+        let n = gs.len();
+        if let Err(e) = crate::filter_batch(block.get(..n).unwrap_or(&[]), ps) {
+            first_error = first_error.and(Err(status_of(e)));
+        }
     }
     first_error
 }
