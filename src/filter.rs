@@ -76,7 +76,7 @@ fn first_candidates(block: &Block<1>) -> Option<Rejection> {
         .map(Rejection::Forces)
         .or_else(|| {
             (0..4).find_map(|about| {
-                accepted(block.torque_certificate(about))
+                accepted(block.torque_certificate(&block.levers(about)))
                     .map(|certificate| Rejection::Torques { about, certificate })
             })
         })
@@ -134,7 +134,7 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
     };
     let mut torques = [Span::Spans; 4];
     for (k, t) in torques.iter_mut().enumerate() {
-        *t = match accepted(block.torque_certificate(k)) {
+        *t = match accepted(block.torque_certificate(&block.levers(k))) {
             Some(certificate) => Span::DoesNotSpan { certificate },
             None => prepared.torques(&block, k)?,
         };
@@ -194,10 +194,12 @@ impl Prepared {
         if torque::spans_quickly(levers) {
             return Ok(Span::Spans);
         }
-        Ok(match accepted(block.torque_certificate_extra(k)) {
-            Some(certificate) => Span::DoesNotSpan { certificate },
-            None => torque::search(levers),
-        })
+        Ok(
+            match accepted(block.torque_certificate_extra(&block.levers(k))) {
+                Some(certificate) => Span::DoesNotSpan { certificate },
+                None => torque::search(levers),
+            },
+        )
     }
 }
 
@@ -269,7 +271,7 @@ fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
         if rejected.iter().all(|&r| r != 0) {
             break;
         }
-        rejected = or(&rejected, &block.torque_certificate(about).1);
+        rejected = or(&rejected, &block.torque_certificate(&block.levers(about)).1);
     }
     for ((pass, g), &r) in passes.iter_mut().zip(grasps).zip(&rejected) {
         if r != 0 {

@@ -31,9 +31,9 @@
 //! "does not span" is as sound. A candidate that fails costs only its check;
 //! the general test then decides as before.
 //!
-//! Guards (outside them no candidate of the grasp is accepted): every `|n|²`
-//! in `[1e-6, 1e6]`, every `|r|²` and the candidate's `|v|²` in `[1e-12,
-//! 1e12]`, so every product of the checks lies in `[1e-30, 1e30]`, far from
+//! Guards (outside them no candidate is accepted): every `|n|²` in
+//! `[1e-6, 1e6]`, the torque test's three `|r|²` and the candidate's `|v|²`
+//! in `[1e-12, 1e12]`, so every product of the checks lies in `[1e-30, 1e30]`, far from
 //! f32 underflow and overflow.
 //!
 //! The screen is written on [`V3s`] lanes: `L = 1` for one grasp, `L = 8` for
@@ -53,26 +53,28 @@ pub const SCREEN_MARGIN: f32 = 8e-6;
 /// The contacts other than `k`, for the torque test about `p_k`.
 pub(crate) const OTHERS: [[usize; 3]; 4] = [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]];
 
-/// Index of the pair `{i, j}` among the six position differences.
-const PAIR: [[usize; 4]; 4] = [[0, 0, 1, 2], [0, 0, 3, 4], [1, 3, 0, 5], [2, 4, 5, 0]];
-
-/// The pairs `(i, j)`, `i < j`, in [`PAIR`]'s order.
-const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
-
 /// `L` validated grasps in structure-of-arrays form, with what every test of
-/// the screen needs formed once: normals with `|n|²` and a weight `≈ 1/|n|`,
-/// `sin²θ`, and the levers `p_j − p_k` of all four torque tests with their
-/// squared norms, from six position differences (a lever about the other
-/// end is the negated difference, exactly the f32 value `p_k − p_j`).
+/// the screen needs formed once: positions, normals with `|n|²` and a
+/// weight `≈ 1/|n|`, and `sin²θ`. The levers of a torque test are formed
+/// when it is reached ([`Block::levers`]).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Block<const L: usize> {
+    positions: [V3s<L>; 4],
     normals: [V3s<L>; 4],
     weights: [Lanes<L>; 4],
     sin2: [Lanes<L>; 4],
-    in_range: Mask<L>,
+    normals_in_range: Mask<L>,
     normals_squared: [Lanes<L>; 4],
-    levers: [[V3s<L>; 3]; 4],
-    levers_squared: [[Lanes<L>; 3]; 4],
+}
+
+/// The levers `p_j − p_k` of the torque test about `p_k` (contacts
+/// `OTHERS[k]`, in order), their squared norms, and the lanes where all
+/// three are within the guard.
+pub(crate) struct Levers<const L: usize> {
+    about: usize,
+    levers: [V3s<L>; 3],
+    squared: [Lanes<L>; 3],
+    in_range: Mask<L>,
 }
 
 impl<const L: usize> Block<L> {
@@ -96,51 +98,46 @@ impl<const L: usize> Block<L> {
             }
         }
         let normals_squared = normals.map(|n| n.norm_squared());
-        let differences = PAIRS.map(|(i, j)| pick(&positions, j).sub(pick(&positions, i)));
-        let differences_squared = differences.map(|d| d.norm_squared());
-        let in_range = differences_squared.iter().fold(
-            normals_squared
-                .iter()
-                .fold([u32::MAX; L], |ok, nn| and(&ok, &within(nn, 1e-6, 1e6))),
-            |ok, dd| and(&ok, &within(dd, 1e-12, 1e12)),
-        );
+        let normals_in_range = normals_squared
+            .iter()
+            .fold([u32::MAX; L], |ok, nn| and(&ok, &within(nn, 1e-6, 1e6)));
         let sin2 = mu.map(|m| {
             let m2 = map2(&m, &m, |a, b| a * b);
             div(&m2, &m2.map(|x| 1.0 + x))
         });
-        let lever = |k: usize, j: usize| {
-            let d = pick(&differences, *pick(pick(&PAIR, k), j));
-            if k < j {
-                *d
-            } else {
-                d.neg()
-            }
-        };
-        let lever_squared =
-            |k: usize, j: usize| *pick(&differences_squared, *pick(pick(&PAIR, k), j));
         Block {
+            positions,
             normals,
             weights: normals_squared.map(|nn| rsqrt_estimate(&nn)),
             sin2,
-            in_range,
+            normals_in_range,
             normals_squared,
-            levers: [0, 1, 2, 3].map(|k| pick(&OTHERS, k).map(|j| lever(k, j))),
-            levers_squared: [0, 1, 2, 3].map(|k| pick(&OTHERS, k).map(|j| lever_squared(k, j))),
         }
     }
 
-    /// The levers about `p_k` (of the contacts `OTHERS[k]`, in order) and
-    /// their squared norms.
-    #[inline(always)]
-    fn levers(&self, k: usize) -> (&[V3s<L>; 3], &[Lanes<L>; 3]) {
-        (pick(&self.levers, k), pick(&self.levers_squared, k))
+    /// The levers of the torque test about `p_k`: `p_j − p_k`, the same f32
+    /// values the general test forms.
+    #[inline]
+    pub fn levers(&self, k: usize) -> Levers<L> {
+        let origin = pick(&self.positions, k);
+        let levers = pick(&OTHERS, k).map(|j| pick(&self.positions, j).sub(origin));
+        let squared = levers.map(|r| r.norm_squared());
+        let in_range = squared.iter().fold(self.normals_in_range, |ok, rr| {
+            and(&ok, &within(rr, 1e-12, 1e12))
+        });
+        Levers {
+            about: k,
+            levers,
+            squared,
+            in_range,
+        }
     }
 
     /// Lanes where `v` is accepted as a force certificate (module docs).
     #[inline]
     fn force_admits(&self, v: &V3s<L>) -> Mask<L> {
         let vv = v.norm_squared();
-        let mut ok = and(&self.in_range, &within(&vv, 1e-12, 1e12));
+        let mut ok = and(&self.normals_in_range, &within(&vv, 1e-12, 1e12));
         for i in 0..4 {
             let nn = pick(&self.normals_squared, i);
             let s2 = pick(&self.sin2, i);
@@ -161,11 +158,11 @@ impl<const L: usize> Block<L> {
     /// Lanes where `v` is accepted as a torque certificate about `p_k`
     /// (module docs).
     #[inline]
-    fn torque_admits(&self, k: usize, v: &V3s<L>) -> Mask<L> {
+    fn torque_admits(&self, levers: &Levers<L>, v: &V3s<L>) -> Mask<L> {
         let vv = v.norm_squared();
-        let mut ok = [u32::MAX; L];
-        let (levers, levers_squared) = self.levers(k);
-        for ((&j, r), rr) in pick(&OTHERS, k).iter().zip(levers).zip(levers_squared) {
+        let mut ok = and(&levers.in_range, &within(&vv, 1e-12, 1e12));
+        let others = pick(&OTHERS, levers.about);
+        for ((&j, r), rr) in others.iter().zip(&levers.levers).zip(&levers.squared) {
             let u = v.cross(r);
             let e = u.dot(pick(&self.normals, j));
             let fits = self.squared_torque_bound(&e, &u.norm_squared(), j, &vv, rr);
@@ -230,10 +227,10 @@ impl<const L: usize> Block<L> {
     /// wedge about the half-space `v·m_j >= 0`, narrowed by the fan's width;
     /// this is the centre of the three half-spaces' intersection.
     #[inline]
-    pub fn torque_certificate(&self, k: usize) -> (V3s<L>, Mask<L>) {
-        let (levers, _) = self.levers(k);
+    pub fn torque_certificate(&self, levers: &Levers<L>) -> (V3s<L>, Mask<L>) {
         let mut units = [V3s::<L>::ZERO; 3];
-        for ((unit, &j), r) in units.iter_mut().zip(pick(&OTHERS, k)).zip(levers) {
+        let others = pick(&OTHERS, levers.about);
+        for ((unit, &j), r) in units.iter_mut().zip(others).zip(&levers.levers) {
             let m = r.cross(pick(&self.normals, j));
             *unit = m.scale(&rsqrt_estimate(&m.norm_squared()));
         }
@@ -241,7 +238,7 @@ impl<const L: usize> Block<L> {
         let v = a.cross(&b).add(&b.cross(&c)).add(&c.cross(&a));
         let toward = v.dot(&a).map(|d| if d < 0.0 { -1.0 } else { 1.0 });
         let v = v.scale(&toward);
-        let ok = self.torque_admits(k, &v);
+        let ok = self.torque_admits(levers, &v);
         (v, ok)
     }
 
@@ -255,9 +252,9 @@ impl<const L: usize> Block<L> {
     /// Contact `a` needs no check: `r_a × r_a` is exactly zero. The first
     /// accepted one per lane.
     #[inline]
-    pub fn torque_certificate_extra(&self, k: usize) -> (V3s<L>, Mask<L>) {
-        let [a, b, c] = *pick(&OTHERS, k);
-        let ([ra, rb, rc], [rra, rrb, rrc]) = self.levers(k);
+    pub fn torque_certificate_extra(&self, levers: &Levers<L>) -> (V3s<L>, Mask<L>) {
+        let [a, b, c] = *pick(&OTHERS, levers.about);
+        let ([ra, rb, rc], [rra, rrb, rrc]) = (&levers.levers, &levers.squared);
         let (ab, ac, bc) = (ra.cross(rb), ra.cross(rc), rb.cross(rc));
         // `e` of contact `j` seen through `u = w` (the sign is applied below).
         let seen = |w: &V3s<L>, j: usize| w.dot(pick(&self.normals, j));
@@ -266,7 +263,10 @@ impl<const L: usize> Block<L> {
         let (e_c_ac, e_c_bc) = (seen(&ac, c), seen(&bc, c));
         let (qab, qac, qbc) = (ab.norm_squared(), ac.norm_squared(), bc.norm_squared());
         let squared = |e: &Lanes<L>, q: &Lanes<L>, j: usize, vv: &Lanes<L>, rr: &Lanes<L>| {
-            self.squared_torque_bound(e, q, j, vv, rr)
+            and(
+                &levers.in_range,
+                &self.squared_torque_bound(e, q, j, vv, rr),
+            )
         };
         // v = σ r_a: contacts b (u = σ ab) and c (u = σ ac).
         let fit_a = and(
@@ -301,8 +301,8 @@ impl<const L: usize> Block<L> {
     }
 
     /// Lanes where `e² >= sin²θ_j·|u|²·|n_j|² + M·|v|²·|r_j|²·|n_j|²` (the
-    /// squared half of the torque acceptance, sign not included) and the
-    /// lever is within its guard.
+    /// squared half of the torque acceptance, sign not included); the
+    /// levers' guard is the caller's.
     #[inline]
     fn squared_torque_bound(
         &self,
@@ -324,7 +324,7 @@ impl<const L: usize> Block<L> {
             |a, nn| a * nn,
         );
         let bound = map2(&cone, &margin, |a, b| a + b);
-        let mut ok = and(&self.in_range, &within(vv, 1e-12, 1e12));
+        let mut ok = within(vv, 1e-12, 1e12);
         for ((o, &e), &b) in ok.iter_mut().zip(e).zip(&bound) {
             *o &= mask(e * e >= b);
         }
@@ -353,6 +353,9 @@ fn positive<const L: usize>(e: &Lanes<L>, flip: bool) -> Mask<L> {
     }
     out
 }
+
+/// The index pairs of four contacts.
+const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
 
 /// The index triples of four contacts.
 const TRIPLES: [[usize; 3]; 4] = [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]];
@@ -522,11 +525,16 @@ mod tests {
                         (0..4).filter(|&j| j != k).map(|j| g.contacts[j]).collect();
                     let mut levers = [placeholder_lever(); 4];
                     let n = lever_cones(&others, g.contacts[k].position, &mut levers).unwrap_or(0);
+                    let (one_levers, wide_levers) = (one.levers(k), wide.levers(k));
                     let torques = [
-                        (one.torque_certificate(k), wide.torque_certificate(k), 0.0),
                         (
-                            one.torque_certificate_extra(k),
-                            wide.torque_certificate_extra(k),
+                            one.torque_certificate(&one_levers),
+                            wide.torque_certificate(&wide_levers),
+                            0.0,
+                        ),
+                        (
+                            one.torque_certificate_extra(&one_levers),
+                            wide.torque_certificate_extra(&wide_levers),
                             1e-6,
                         ),
                     ];
