@@ -245,51 +245,44 @@ fn timed_fill<T: Send>(
     threads: usize,
     f: impl Fn(&Grasp) -> T + Sync,
 ) -> Timing {
-    let work = |os: &mut [T], gs: &[Grasp]| {
-        let cpu = thread_cpu_time();
+    timed_split(grasps, out, threads, |gs, os| {
         for (o, g) in os.iter_mut().zip(gs) {
             *o = f(black_box(g));
         }
-        thread_cpu_time().saturating_sub(cpu)
-    };
-    let start = Instant::now();
-    let cpu = if threads <= 1 || grasps.len() < 2 * threads {
-        work(out, grasps)
-    } else {
-        let per = grasps.len().div_ceil(threads);
-        std::thread::scope(|s| {
-            let handles: Vec<_> = grasps
-                .chunks(per)
-                .zip(out.chunks_mut(per))
-                .map(|(gs, os)| s.spawn(|| work(os, gs)))
-                .collect();
-            handles.into_iter().map(|h| h.join().unwrap()).sum()
-        })
-    };
-    Timing {
-        wall: start.elapsed(),
-        cpu,
-    }
+    })
 }
 
-/// `filter_batch` over the grasps into `out`, on `threads` threads (one
-/// contiguous slice each).
+/// `filter_batch` over the grasps into `out`, on `threads` threads.
 fn timed_batch(grasps: &[Grasp], out: &mut [bool], threads: usize) -> Timing {
-    let work = |os: &mut [bool], gs: &[Grasp]| {
-        let cpu = thread_cpu_time();
+    timed_split(grasps, out, threads, |gs, os| {
         let _ = filter_batch(black_box(gs), os);
+    })
+}
+
+/// Runs `work` on `threads` contiguous slices of the grasps and `out` (on
+/// the calling thread when one), timing wall clock and the CPU time of the
+/// working threads.
+fn timed_split<T: Send>(
+    grasps: &[Grasp],
+    out: &mut [T],
+    threads: usize,
+    work: impl Fn(&[Grasp], &mut [T]) + Sync,
+) -> Timing {
+    let timed = |gs: &[Grasp], os: &mut [T]| {
+        let cpu = thread_cpu_time();
+        work(gs, os);
         thread_cpu_time().saturating_sub(cpu)
     };
     let start = Instant::now();
     let cpu = if threads <= 1 || grasps.len() < 2 * threads {
-        work(out, grasps)
+        timed(grasps, out)
     } else {
         let per = grasps.len().div_ceil(threads);
         std::thread::scope(|s| {
             let handles: Vec<_> = grasps
                 .chunks(per)
                 .zip(out.chunks_mut(per))
-                .map(|(gs, os)| s.spawn(|| work(os, gs)))
+                .map(|(gs, os)| s.spawn(|| timed(gs, os)))
                 .collect();
             handles.into_iter().map(|h| h.join().unwrap()).sum()
         })

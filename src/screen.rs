@@ -483,6 +483,20 @@ mod tests {
         ]
     }
 
+    /// Lane `l` of the eight-lane answer equals the one-lane answer bit for
+    /// bit; the accepted unit certificate, if any.
+    fn accepted_alike(
+        (v1, ok1): (V3s<1>, Mask<1>),
+        (v8, ok8): (V3s<8>, Mask<8>),
+        l: usize,
+    ) -> Option<Vec3> {
+        assert_eq!(ok1[0], ok8[l]);
+        (ok1[0] != 0).then(|| {
+            assert_eq!(v1.lane(0), v8.lane(l));
+            v1.lane(0).normalized().unwrap_or(Vec3::ZERO)
+        })
+    }
+
     /// Every certificate the screen accepts is accepted by the kernel's own
     /// check and lies inside the exact dual cones (the lever candidates: on
     /// their own set's boundary, within normalisation rounding); and each
@@ -509,12 +523,9 @@ mod tests {
                         wide.force_certificate_extra(),
                     ),
                 ];
-                for ((v1, ok1), (v8, ok8)) in forces {
+                for (one, wide) in forces {
                     tried += 1;
-                    assert_eq!(ok1[0], ok8[l]);
-                    if ok1[0] != 0 {
-                        assert_eq!(v1.lane(0), v8.lane(l));
-                        let v = v1.lane(0).normalized().unwrap_or(Vec3::ZERO);
+                    if let Some(v) = accepted_alike(one, wide, l) {
                         accepted += 1;
                         assert!(kernel_force_admits(&cones, v), "{g:?} {v:?}");
                         assert!(inside_force_duals(g, v), "{g:?} {v:?}");
@@ -538,12 +549,9 @@ mod tests {
                             1e-6,
                         ),
                     ];
-                    for ((v1, ok1), (v8, ok8), tolerance) in torques {
+                    for (one, wide, tolerance) in torques {
                         tried += 1;
-                        assert_eq!(ok1[0], ok8[l]);
-                        if ok1[0] != 0 {
-                            assert_eq!(v1.lane(0), v8.lane(l));
-                            let v = v1.lane(0).normalized().unwrap_or(Vec3::ZERO);
+                        if let Some(v) = accepted_alike(one, wide, l) {
                             accepted += 1;
                             assert!(kernel_torque_admits(&levers[..n], v), "{g:?} {k} {v:?}");
                             assert!(inside_torque_duals(g, k, v, tolerance), "{g:?} {k} {v:?}");

@@ -42,11 +42,7 @@ pub fn div<const L: usize>(a: &Lanes<L>, b: &Lanes<L>) -> Lanes<L> {
 /// `a[l] && b[l]` for every lane.
 #[inline(always)]
 pub fn and<const L: usize>(a: &Mask<L>, b: &Mask<L>) -> Mask<L> {
-    let mut out = [0; L];
-    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
-        *o = a & b;
-    }
-    out
+    map_mask(a, b, |a, b| a & b)
 }
 
 /// `out[l] = f(a[l], b[l])` for every lane of two masks (bitwise).
@@ -62,11 +58,7 @@ pub fn map_mask<const L: usize>(a: &Mask<L>, b: &Mask<L>, f: impl Fn(u32, u32) -
 /// `a[l] || b[l]` for every lane.
 #[inline(always)]
 pub fn or<const L: usize>(a: &Mask<L>, b: &Mask<L>) -> Mask<L> {
-    let mut out = [0; L];
-    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
-        *o = a | b;
-    }
-    out
+    map_mask(a, b, |a, b| a | b)
 }
 
 /// Lanes where `lo <= x[l] <= hi` (false for NaN).
