@@ -12,19 +12,19 @@
 //! when the origin is not interior (not force closure). Equivalently
 //! `ε = min over unit u of h_W(u)` with the support function
 //! `h_W(u) = max_i g_i·n̂_i + mu_i·|g_i − (g_i·n̂_i) n̂_i|`,
-//! `g_i = a + b × (p_i − c)/L` for `u = (a, b)` ([`disks`]).
+//! `g_i = a + b × (p_i − c)/L` for `u = (a, b)` (`disks`).
 //!
 //! [`quality`] returns `lower <= ε <= upper`:
 //! - `upper` is `h_W(u)/|u|` at the reported witness `direction`, rounded
-//!   upward ([`disks`]): ε is at most that for every `u`.
+//!   upward (`disks`): ε is at most that for every `u`.
 //! - `lower` is the smallest certified facet distance of a polytope whose
 //!   vertices lie on the disks, less the distance by which its f64
-//!   vertices may miss the exact disks ([`polytope`] proves that the ball
+//!   vertices may miss the exact disks (`polytope` proves that the ball
 //!   of that radius lies inside W, without assuming that rounding kept the
 //!   polytope convex).
 //!
 //! The polytope starts from a simplex that provably contains the origin
-//! ([`start`]: the complete test's engine finds it, a verified linear
+//! (`start`: the complete test's engine finds it, a verified linear
 //! solve proves it) and grows by expanding-polytope steps towards the
 //! nearest facet, until `upper − lower <= tolerance·upper`.
 //!
@@ -33,17 +33,17 @@
 //! rejects within the kernel's magnitude band ([`crate::CERTIFICATE_SLACK`]),
 //! a grasp whose true ε is below about that slack times the wrench
 //! set's size may get 0: the interval is guaranteed up to that published
-//! relative slack, and exactly (up to the f64 margins of [`round`]) for
+//! relative slack, and exactly (up to the f64 margins of `round`) for
 //! every grasp the complete test calls force closure.
 //!
 //! Fixed capacity, no heap, no panic: every loop is bounded and every exit
 //! is a [`QualityExit`]; at a cap the interval reached so far is returned,
 //! never a guess.
 
-pub mod disks;
-pub mod polytope;
-pub mod round;
-pub mod start;
+mod disks;
+mod polytope;
+mod round;
+mod start;
 
 use core::fmt;
 
@@ -233,7 +233,7 @@ pub fn quality(grasp: &Grasp, config: &QualityConfig) -> Result<Quality, Quality
 }
 
 /// The polytope storage of [`quality`] (about 0.6 MB: up to
-/// [`polytope::MAX_FACETS`] facets), for callers that keep one (in a
+/// 4,096 facets), for callers that keep one (in a
 /// `static`, a long-lived frame or a box) and so spare each call its
 /// initialisation; [`quality`] makes a fresh one on the stack.
 pub struct QualityWorkspace {
