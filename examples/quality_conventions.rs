@@ -9,6 +9,7 @@
 //! - Dex-Net's (ferrari_canny_L1): the object's centre of mass, torques
 //!   multiplied by `torque_scaling`, by default `1/median(bounding-box max
 //!   corner)`, i.e. `L = median(max corner)`.
+//!
 //! All three use unit normal force (`f = n̂ + mu·t`), as the disks do.
 //!
 //! `cargo run --release --example quality_conventions`
