@@ -3,7 +3,9 @@
 //! power-of-two rescaling.
 //!
 //! Error bounds:
-//! - [`sqrt`] with the `libm` backend is correctly rounded (error <= 0.5 ulp).
+//! - [`sqrt`] with the `libm` backend is correctly rounded (error <= 0.5 ulp);
+//!   on AVX builds of x86_64 it is the same IEEE instruction, emitted by the
+//!   compiler.
 //!   With the `micromath` backend, micromath's approximation (a few percent)
 //!   is refined by three Newton steps, which brings it to within 2 ulp; the
 //!   kernel's certificate margin (half of [`crate::CERTIFICATE_SLACK`], about
@@ -22,10 +24,28 @@ pub fn sqrt(x: f32) -> f32 {
     backend_sqrt(x)
 }
 
-#[cfg(feature = "libm")]
+#[cfg(all(
+    feature = "libm",
+    not(all(target_arch = "x86_64", target_feature = "avx"))
+))]
 #[inline]
 fn backend_sqrt(x: f32) -> f32 {
     libm::sqrtf(x)
+}
+
+/// In builds for AVX machines (`-C target-cpu=x86-64-v3` and up) the square
+/// root is the compiler's own `vsqrtss`, the same correctly rounded IEEE
+/// operation as `libm`'s: `libm` issues the legacy-encoded `sqrtss` from
+/// inline assembly, and legacy SSE instructions in AVX code stall on the
+/// upper halves of the vector registers.
+#[cfg(all(feature = "libm", target_arch = "x86_64", target_feature = "avx"))]
+#[inline]
+#[allow(unsafe_code)]
+fn backend_sqrt(x: f32) -> f32 {
+    use core::arch::x86_64::{_mm_cvtss_f32, _mm_set_ss, _mm_sqrt_ss};
+    // SAFETY: the intrinsics need SSE, which this build has (AVX implies
+    // it); they touch no memory.
+    unsafe { _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(x))) }
 }
 
 #[cfg(all(feature = "micromath", not(feature = "libm")))]
