@@ -3,7 +3,8 @@
 //! Section V, the complete test, the certificate checks, and batches of all
 //! of these, with `#[repr(C)]` mirrors of the kernel's types.
 //!
-//! One thin layer, the only `unsafe` code of the crate. Every function
+//! One thin layer, the only `unsafe` code of the crate besides the square
+//! root of AVX builds (one SSE intrinsic, `math::scalar`). Every function
 //! checks every pointer (NULL or misaligned → an error status, nothing read
 //! or written), copies the C structs into the kernel's own types, calls the
 //! safe kernel, and writes its outputs only when it returns
