@@ -107,6 +107,54 @@ static void test_version_and_layout(void) {
   CHECK(offsetof(graspspan_closure, certificate_origin) == 28, 0);
 }
 
+/* The grasp quality: a force-closure tetrahedron grasp gets a certified,
+ * converged interval (lower > 0, within the 1e-3 tolerance); one whose
+ * fingers all push along +z gets [0, 0]; every bad parameter gets its
+ * status and leaves the output untouched; NULL for each pointer. */
+static void test_quality(void) {
+  static const float p[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  graspspan_grasp g, up;
+  graspspan_quality_config c, bad;
+  graspspan_quality q, untouched;
+  int i;
+  for (i = 0; i < 4; i++) {
+    graspspan_contact k;
+    k.position.x = p[i][0]; k.position.y = p[i][1]; k.position.z = p[i][2];
+    k.normal.x = -p[i][0]; k.normal.y = -p[i][1]; k.normal.z = -p[i][2];
+    k.mu = 0.5f;
+    g.contacts[i] = k;
+    k.normal.x = 0; k.normal.y = 0; k.normal.z = 1;
+    up.contacts[i] = k;
+  }
+  CHECK(sizeof(graspspan_quality_config) == 24 && sizeof(graspspan_quality) == 44, 0);
+  CHECK(graspspan_quality_config_default(&g, &c) == GRASPSPAN_STATUS_OK, 0);
+  CHECK(c.tolerance == 1e-3f && c.torque_scale > 1.7f && c.torque_scale < 1.8f, 0);
+  CHECK(graspspan_grasp_quality(&g, &c, &q) == GRASPSPAN_STATUS_OK, 0);
+  CHECK(q.force_closure && q.exit == 0 && q.lower > 0 && q.lower <= q.upper, 0);
+  CHECK(q.upper - q.lower <= 1e-3f * q.upper, 0);
+  CHECK(graspspan_grasp_quality(&up, &c, &q) == GRASPSPAN_STATUS_OK, 1);
+  CHECK(!q.force_closure && q.lower == 0 && q.upper == 0, 1);
+  memset(&untouched, 0x5a, sizeof untouched);
+  for (i = 0; i < 4; i++) {
+    bad = c;
+    if (i == 0) bad.torque_scale = 0;
+    if (i == 1) bad.torque_scale = -1;
+    if (i == 2) bad.tolerance = 0;
+    if (i == 3) bad.tolerance = (float)INFINITY;
+    q = untouched;
+    CHECK(graspspan_grasp_quality(&g, &bad, &q) == GRASPSPAN_STATUS_INVALID_ARGUMENT, i);
+    CHECK(memcmp(&q, &untouched, sizeof q) == 0, i);
+  }
+  bad = c;
+  bad.center.y = (float)NAN;
+  CHECK(graspspan_grasp_quality(&g, &bad, &q) == GRASPSPAN_STATUS_NON_FINITE, 0);
+  CHECK(graspspan_quality_config_default(NULL, &c) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(graspspan_quality_config_default(&g, NULL) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(graspspan_grasp_quality(NULL, &c, &q) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(graspspan_grasp_quality(&g, NULL, &q) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+  CHECK(graspspan_grasp_quality(&g, &c, NULL) == GRASPSPAN_STATUS_NULL_POINTER, 0);
+}
+
 static void test_status_strings(void) {
   static const uint32_t unknown[] = {6, 7, 99, 0x80000000u, UINT32_MAX};
   const char *known[6];
@@ -903,6 +951,7 @@ int main(int argc, char **argv) {
 
   test_version_and_layout();
   test_status_strings();
+  test_quality();
   test_null_and_counts();
   if (bad != NULL) {
     test_bad(bad, nbad);

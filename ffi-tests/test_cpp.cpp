@@ -85,6 +85,22 @@ void test_basics() {
   CHECK(graspspan::torques_span(contacts, nan_origin).status == GRASPSPAN_STATUS_NON_FINITE, 0);
   const auto one_line = graspspan::torques_span(contacts, kOrigin);
   CHECK(one_line.ok() && !one_line.value, 0);  // two contacts never span R^3 of torques
+
+  // The grasp quality: fingers on a tetrahedron pressing toward its centre.
+  graspspan::Grasp tetra{};
+  const float corner[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  for (int i = 0; i < 4; ++i) {
+    tetra.contacts[i] = {{corner[i][0], corner[i][1], corner[i][2]},
+                         {-corner[i][0], -corner[i][1], -corner[i][2]},
+                         0.5f};
+  }
+  const auto q = graspspan::quality(tetra);
+  CHECK(q.ok() && q.value.force_closure && q.value.lower > 0.0f && q.value.lower <= q.value.upper, 0);
+  auto config = graspspan::quality_config_default(tetra);
+  CHECK(config.ok(), 0);
+  config.value.tolerance = 0.0f;
+  CHECK(graspspan::quality(tetra, config.value).status == GRASPSPAN_STATUS_INVALID_ARGUMENT, 0);
+  CHECK(graspspan::quality(grasps[0]).status == GRASPSPAN_STATUS_ZERO_NORMAL, 0);
 }
 
 void test_reference(const std::vector<graspspan::Grasp>& grasps, const std::vector<labels>& l) {

@@ -198,6 +198,70 @@ typedef struct graspspan_closure {
 } graspspan_closure;
 
 /**
+ * Parameters of the grasp quality (the Ferrari–Canny ε on the exact wrench
+ * disks): torques are taken about `center` and divided by `torque_scale`
+ * (finite, `> 0`); the interval is refined until `upper − lower <=
+ * tolerance·upper` (finite, `> 0`; default 1e-3) or `max_iterations`
+ * steps. `graspspan_quality_config_default` gives the defaults.
+ */
+typedef struct graspspan_quality_config {
+  /**
+   * Reference point torques are taken about (default: the contacts'
+   * centroid).
+   */
+  struct graspspan_vec3 center;
+  /**
+   * Torque scale (default: the largest contact distance from `center`).
+   */
+  float torque_scale;
+  /**
+   * Relative gap at which the refinement stops.
+   */
+  float tolerance;
+  /**
+   * Most refinement steps.
+   */
+  uint32_t max_iterations;
+} graspspan_quality_config;
+
+/**
+ * The grasp quality ε as a certified interval: `lower <= ε <= upper`, both
+ * guaranteed (up to the kernel's published relative slack). `exit`: 0
+ * converged, 1 capacity, 2 iteration cap, 3 degenerate (the interval
+ * reached so far, never a guess). A grasp that is not force closure has
+ * `lower = upper = 0` and `force_closure = false` (its certificate is the
+ * one `graspspan_force_closure` returns). `direction` is the upper bound's
+ * unit witness `(a, b)`: force part, then the part paired with torques
+ * divided by the torque scale.
+ */
+typedef struct graspspan_quality {
+  /**
+   * Certified lower bound of ε.
+   */
+  float lower;
+  /**
+   * Certified upper bound of ε.
+   */
+  float upper;
+  /**
+   * The complete test's answer.
+   */
+  bool force_closure;
+  /**
+   * Why the refinement stopped (see above).
+   */
+  uint32_t exit;
+  /**
+   * Refinement steps taken.
+   */
+  uint32_t iterations;
+  /**
+   * Unit witness of `upper`.
+   */
+  float direction[6];
+} graspspan_quality;
+
+/**
  * One coordinate array of a strided batch: component `c` (0 = x, 1 = y,
  * 2 = z) of contact `k` of grasp `i` is the `float` at byte address
  * `base + i·grasp_stride + k·contact_stride + c·component_stride`. Strides
@@ -375,6 +439,36 @@ graspspan_status graspspan_force_closure(const struct graspspan_grasp *grasp,
 graspspan_status graspspan_force_closure_gjk(const struct graspspan_grasp *grasp,
                                              uint32_t facets,
                                              struct graspspan_closure *result);
+
+/**
+ * The default quality parameters for `grasp`: its contacts' centroid, the
+ * largest contact distance from it as torque scale (1 when all contacts
+ * coincide), tolerance 1e-3 and the largest iteration count the fixed
+ * capacity allows. The grasp is checked as everywhere else; `*config` is
+ * written only on `GRASPSPAN_STATUS_OK`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for one grasp (read) / one config
+ * (write).
+ */
+graspspan_status graspspan_quality_config_default(const struct graspspan_grasp *grasp,
+                                                  struct graspspan_quality_config *config);
+
+/**
+ * The grasp quality ε of `grasp` with `config` (see `graspspan_quality`).
+ * A non-finite `center` is `GRASPSPAN_STATUS_NON_FINITE`; a non-positive
+ * or non-finite `torque_scale` or `tolerance` is
+ * `GRASPSPAN_STATUS_INVALID_ARGUMENT`. `*quality` is written only on
+ * `GRASPSPAN_STATUS_OK`. The call needs about 0.6 MB of stack (the
+ * refinement's fixed-capacity polytope).
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for one grasp and one config (read) /
+ * one quality (write).
+ */
+graspspan_status graspspan_grasp_quality(const struct graspspan_grasp *grasp,
+                                         const struct graspspan_quality_config *config,
+                                         struct graspspan_quality *quality);
 
 /**
  * Checks a certificate of the force test (Section IV) the way a user

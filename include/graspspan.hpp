@@ -64,6 +64,12 @@ static_assert(offsetof(Closure, certificate_force) == 4 &&
                   offsetof(Closure, certificate_torque) == 16 &&
                   offsetof(Closure, certificate_origin) == 28,
               "graspspan_closure field offsets");
+static_assert(sizeof(graspspan_quality_config) == 24 &&
+                  offsetof(graspspan_quality_config, max_iterations) == 20,
+              "graspspan_quality_config layout");
+static_assert(sizeof(graspspan_quality) == 44 && offsetof(graspspan_quality, exit) == 12 &&
+                  offsetof(graspspan_quality, direction) == 20,
+              "graspspan_quality layout");
 static_assert(sizeof(Status) == 4, "graspspan_status is 32 bits");
 static_assert(std::is_trivially_copyable_v<Grasp> && std::is_standard_layout_v<Report>,
               "shared structs are plain C structs");
@@ -201,6 +207,35 @@ struct [[nodiscard]] BatchStatus {
   Result<Closure> r{GRASPSPAN_STATUS_OK, Closure{}};
   r.status = graspspan_force_closure_gjk(&grasp, facets, &r.value);
   return r;
+}
+
+/** Parameters of the grasp quality (the Ferrari-Canny epsilon). */
+using QualityConfig = graspspan_quality_config;
+/** The grasp quality as a certified interval lower <= epsilon <= upper. */
+using Quality = graspspan_quality;
+
+/** The default quality parameters for a grasp (centroid, largest contact distance, 1e-3). */
+[[nodiscard]] inline Result<QualityConfig> quality_config_default(const Grasp& grasp) noexcept {
+  Result<QualityConfig> r{GRASPSPAN_STATUS_OK, QualityConfig{}};
+  r.status = graspspan_quality_config_default(&grasp, &r.value);
+  return r;
+}
+
+/** The grasp quality epsilon with the given parameters (about 0.6 MB of stack). */
+[[nodiscard]] inline Result<Quality> quality(const Grasp& grasp,
+                                             const QualityConfig& config) noexcept {
+  Result<Quality> r{GRASPSPAN_STATUS_OK, Quality{}};
+  r.status = graspspan_grasp_quality(&grasp, &config, &r.value);
+  return r;
+}
+
+/** The grasp quality epsilon with the default parameters. */
+[[nodiscard]] inline Result<Quality> quality(const Grasp& grasp) noexcept {
+  const Result<QualityConfig> config = quality_config_default(grasp);
+  if (config.status != GRASPSPAN_STATUS_OK) {
+    return Result<Quality>{config.status, Quality{}};
+  }
+  return quality(grasp, config.value);
 }
 
 /** The status of a call refused for mismatched sizes (nothing written). */

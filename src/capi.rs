@@ -38,7 +38,10 @@ extern crate std;
 use core::ffi::c_char;
 use core::ffi::CStr;
 
-use crate::{Closure, Contact, Error, FilterReport, Grasp, Span, Vec3, WrenchCertificate};
+use crate::{
+    Closure, Contact, Error, FilterReport, Grasp, Quality, QualityConfig, QualityError, Span, Vec3,
+    WrenchCertificate,
+};
 
 /// Result of every entry point. `GRASPSPAN_STATUS_OK` (0) means the outputs
 /// were written; any other value means the input was refused and (except for
@@ -591,6 +594,144 @@ unsafe fn closure_into(
     // SAFETY: checked by `output`, valid by the contract.
     unsafe { write(result, graspspan_closure::from(&answer)) };
     Ok(())
+}
+
+/// Parameters of the grasp quality (the Ferrari–Canny ε on the exact wrench
+/// disks): torques are taken about `center` and divided by `torque_scale`
+/// (finite, `> 0`); the interval is refined until `upper − lower <=
+/// tolerance·upper` (finite, `> 0`; default 1e-3) or `max_iterations`
+/// steps. `graspspan_quality_config_default` gives the defaults.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct graspspan_quality_config {
+    /// Reference point torques are taken about (default: the contacts'
+    /// centroid).
+    pub center: graspspan_vec3,
+    /// Torque scale (default: the largest contact distance from `center`).
+    pub torque_scale: f32,
+    /// Relative gap at which the refinement stops.
+    pub tolerance: f32,
+    /// Most refinement steps.
+    pub max_iterations: u32,
+}
+
+/// The grasp quality ε as a certified interval: `lower <= ε <= upper`, both
+/// guaranteed (up to the kernel's published relative slack). `exit`: 0
+/// converged, 1 capacity, 2 iteration cap, 3 degenerate (the interval
+/// reached so far, never a guess). A grasp that is not force closure has
+/// `lower = upper = 0` and `force_closure = false` (its certificate is the
+/// one `graspspan_force_closure` returns). `direction` is the upper bound's
+/// unit witness `(a, b)`: force part, then the part paired with torques
+/// divided by the torque scale.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct graspspan_quality {
+    /// Certified lower bound of ε.
+    pub lower: f32,
+    /// Certified upper bound of ε.
+    pub upper: f32,
+    /// The complete test's answer.
+    pub force_closure: bool,
+    /// Why the refinement stopped (see above).
+    pub exit: u32,
+    /// Refinement steps taken.
+    pub iterations: u32,
+    /// Unit witness of `upper`.
+    pub direction: [f32; 6],
+}
+
+impl From<&graspspan_quality_config> for QualityConfig {
+    fn from(c: &graspspan_quality_config) -> QualityConfig {
+        QualityConfig {
+            center: c.center.into(),
+            torque_scale: c.torque_scale,
+            tolerance: c.tolerance,
+            max_iterations: c.max_iterations,
+        }
+    }
+}
+
+impl From<&Quality> for graspspan_quality {
+    fn from(q: &Quality) -> graspspan_quality {
+        graspspan_quality {
+            lower: q.lower,
+            upper: q.upper,
+            force_closure: q.force_closure,
+            exit: q.exit as u32,
+            iterations: q.iterations,
+            direction: q.direction,
+        }
+    }
+}
+
+/// The status a quality error is reported as.
+fn quality_status(error: QualityError) -> graspspan_status {
+    match error {
+        QualityError::Grasp(e) => status_of(e),
+        QualityError::NonFiniteCenter => NON_FINITE,
+        QualityError::InvalidTorqueScale | QualityError::InvalidTolerance => INVALID_ARGUMENT,
+    }
+}
+
+/// The default quality parameters for `grasp`: its contacts' centroid, the
+/// largest contact distance from it as torque scale (1 when all contacts
+/// coincide), tolerance 1e-3 and the largest iteration count the fixed
+/// capacity allows. The grasp is checked as everywhere else; `*config` is
+/// written only on `GRASPSPAN_STATUS_OK`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for one grasp (read) / one config
+/// (write).
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_quality_config_default(
+    grasp: *const graspspan_grasp,
+    config: *mut graspspan_quality_config,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status((|| {
+        let grasp = Grasp::from(unsafe { input(grasp) }?);
+        let config = output(config)?;
+        grasp.validate().map_err(status_of)?;
+        let c = QualityConfig::for_grasp(&grasp);
+        let value = graspspan_quality_config {
+            center: c.center.into(),
+            torque_scale: c.torque_scale,
+            tolerance: c.tolerance,
+            max_iterations: c.max_iterations,
+        };
+        // SAFETY: checked by `output`, valid by the contract.
+        unsafe { write(config, value) };
+        Ok(())
+    })())
+}
+
+/// The grasp quality ε of `grasp` with `config` (see `graspspan_quality`).
+/// A non-finite `center` is `GRASPSPAN_STATUS_NON_FINITE`; a non-positive
+/// or non-finite `torque_scale` or `tolerance` is
+/// `GRASPSPAN_STATUS_INVALID_ARGUMENT`. `*quality` is written only on
+/// `GRASPSPAN_STATUS_OK`. The call needs about 0.6 MB of stack (the
+/// refinement's fixed-capacity polytope).
+///
+/// # Safety
+/// Non-NULL pointers must be valid for one grasp and one config (read) /
+/// one quality (write).
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_grasp_quality(
+    grasp: *const graspspan_grasp,
+    config: *const graspspan_quality_config,
+    quality: *mut graspspan_quality,
+) -> graspspan_status {
+    status((|| {
+        // SAFETY: forwarded contract.
+        let grasp = Grasp::from(unsafe { input(grasp) }?);
+        // SAFETY: forwarded contract.
+        let config = QualityConfig::from(unsafe { input(config) }?);
+        let quality = output(quality)?;
+        let answer = crate::quality(&grasp, &config).map_err(quality_status)?;
+        // SAFETY: checked by `output`, valid by the contract.
+        unsafe { write(quality, graspspan_quality::from(&answer)) };
+        Ok(())
+    })())
 }
 
 /// Checks a certificate of the force test (Section IV) the way a user
