@@ -234,10 +234,15 @@ fn main() {
                 })
                 .collect();
             eprintln!(
-                "quality tolerance {tolerance:e}: median {:.1} us per force-closure grasp ({} grasps, {} reps)",
+                "quality tolerance {tolerance:e}: median {:.1} us per force-closure grasp ({} grasps, {} reps{})",
                 median(&mut times) * 1e6,
                 timed.len(),
-                o.time
+                o.time,
+                if tolerance >= 0.5 {
+                    "; floor: complete test, starting simplex, first steps"
+                } else {
+                    ""
+                }
             );
         }
     }

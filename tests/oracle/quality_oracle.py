@@ -246,8 +246,9 @@ def main():
                         violations.append(f'reference {t[0]}: [{r["lower"]}, {r["upper"]}] misses the stored bracket [{lo}, {hi}]')
     print(f"grasps checked: {len(checked)} ({fc} force closure), qhull brackets at {sides} sides "
           f"(+{sparse} on every {a.sparse_every}th force-closure grasp), {time.time() - wall0:.0f} s wall")
-    print(f"force-closure intervals inside the {sparse}-gon bracket: {inside}/{sparse_checked}; "
-          f"no wider than it: {narrower}/{sparse_checked}")
+    if sparse:
+        print(f"force-closure intervals inside the {sparse}-gon bracket: {inside}/{sparse_checked}; "
+              f"no wider than it: {narrower}/{sparse_checked}")
     exits = {}
     for r in checked:
         if r["fc"]:
