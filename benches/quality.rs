@@ -64,13 +64,17 @@ fn bench_quality(c: &mut Criterion) {
                 })
             },
         );
-        group.bench_with_input(BenchmarkId::new("fresh", tolerance), &configs, |b, configs| {
-            b.iter(|| {
-                for (g, c) in grasps.iter().zip(configs) {
-                    black_box(quality(black_box(g), c).ok());
-                }
-            })
-        });
+        group.bench_with_input(
+            BenchmarkId::new("fresh", tolerance),
+            &configs,
+            |b, configs| {
+                b.iter(|| {
+                    for (g, c) in grasps.iter().zip(configs) {
+                        black_box(quality(black_box(g), c).ok());
+                    }
+                })
+            },
+        );
     }
     group.finish();
 }
