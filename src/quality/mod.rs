@@ -349,7 +349,9 @@ fn refine(
     let tolerance = f64::from(config.tolerance);
     let mut iterations = 0u32;
     loop {
-        let Some((seed, plane)) = polytope.nearest() else {
+        // Every facet's bound is finite by construction; a facet without
+        // one would leave the polytope's lower bound unproved.
+        let Some((seed, plane)) = polytope.nearest().filter(|(_, p)| p.lower.is_finite()) else {
             return interval.finish(QualityExit::Degenerate, iterations);
         };
         interval.lower = interval.lower.max(plane.lower - disks.vertex_error);
