@@ -364,18 +364,7 @@ fn bad_parameters_and_grasps_are_refused() {
     };
     assert_eq!(quality(&g, &c), Err(QualityError::NonFiniteCenter));
     for line in include_str!("data/bad.txt").lines() {
-        let v: Vec<f32> = line
-            .split_whitespace()
-            .map(|t| t.parse().expect("number"))
-            .collect();
-        let contact = |k: usize| {
-            Contact::new(
-                Vec3::new(v[7 * k], v[7 * k + 1], v[7 * k + 2]),
-                Vec3::new(v[7 * k + 3], v[7 * k + 4], v[7 * k + 5]),
-                v[7 * k + 6],
-            )
-        };
-        let bad = Grasp::new([contact(0), contact(1), contact(2), contact(3)]);
+        let bad = parse(line);
         assert!(
             matches!(quality(&bad, &base), Err(QualityError::Grasp(_))),
             "{line}"

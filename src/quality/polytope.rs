@@ -752,12 +752,11 @@ mod tests {
             poly.lowers.iter().filter(|l| **l < f64::INFINITY).count(),
             64
         );
-        let (_, nearest) = poly.nearest().expect("facets");
         let exact = 1.0 / 6f64.sqrt();
+        let nearest = poly.nearest().map(|(_, p)| p.lower);
         assert!(
-            nearest.lower > exact - 1e-11 && nearest.lower <= exact,
-            "{}",
-            nearest.lower
+            nearest.is_some_and(|l| l > exact - 1e-11 && l <= exact),
+            "{nearest:?}"
         );
     }
 
@@ -766,10 +765,11 @@ mod tests {
         let p: [Point; 6] = core::array::from_fn(|k| {
             core::array::from_fn(|j| ((k * 7 + j * 3) % 5) as f64 + if j == k { 2.0 } else { 0.0 })
         });
-        let n = null_vector(&p).expect("independent");
-        for q in p.iter().skip(1) {
+        let n = null_vector(&p);
+        assert!(n.is_some(), "independent points");
+        for (n, q) in n.iter().flat_map(|n| p.iter().skip(1).map(move |q| (n, q))) {
             let d: Point = core::array::from_fn(|j| q[j] - p[0][j]);
-            assert!(dot(&n, &d).abs() < 1e-12);
+            assert!(dot(n, &d).abs() < 1e-12);
         }
     }
 }
