@@ -91,8 +91,8 @@ struct Pairing {
     slot: u8,
 }
 
-/// The polytope.
-pub(crate) struct Polytope {
+/// The complex itself: vertices, facets and the pairing table.
+struct Complex {
     points: Vec<Point, MAX_VERTICES>,
     facets: Vec<Facet, MAX_FACETS>,
     /// Certified bound of each facet slot (`+∞` for a recycled slot): the
@@ -122,10 +122,73 @@ const STRICTNESS: [f64; 4] = [0.0, 1e-7, 1e-5, 1e-3];
 /// Placeholder for absent neighbours.
 const NONE: u16 = u16::MAX;
 
+/// The polytope: the complex and the scratch buffers of a step (kept here,
+/// not on the stack of each step, so that a step initialises nothing).
+pub(crate) struct Polytope {
+    complex: Complex,
+    scratch: Scratch,
+}
+
+/// Scratch buffers of one step.
+struct Scratch {
+    visible: Vec<u16, MAX_FACETS>,
+    horizon: Vec<Ridge, MAX_HORIZON>,
+    slots: Vec<u16, MAX_HORIZON>,
+}
+
 impl Polytope {
     /// An empty polytope (start it with [`Polytope::start`]).
     pub(crate) fn new() -> Polytope {
         Polytope {
+            complex: Complex::new(),
+            scratch: Scratch {
+                visible: Vec::new(),
+                horizon: Vec::new(),
+                slots: Vec::new(),
+            },
+        }
+    }
+
+    /// Makes the polytope the boundary of the simplex of `simplex` (which
+    /// must contain the origin in its interior, see [`super::start`]);
+    /// false if a facet cannot be certified.
+    pub(crate) fn start(&mut self, simplex: &[Point; 7]) -> bool {
+        self.complex.start(simplex)
+    }
+
+    /// The live facet with the smallest certified bound: its index and
+    /// plane (a NaN bound counts as smallest).
+    pub(crate) fn nearest(&self) -> Option<(u16, FacetPlane)> {
+        self.complex.nearest()
+    }
+
+    /// Adds `p` (a disk point beyond the facet `seed`): the facets `p`
+    /// sees, connected to `seed`, are replaced by the cone from `p` over
+    /// their horizon. On any exit but [`Step::Grown`] nothing changes.
+    ///
+    /// Rounding can make the visible region pinched (its horizon then is
+    /// not a 4-sphere, and the cone over it not a closed complex); the step
+    /// is then retried with facets counted visible only when `p` is beyond
+    /// them by a growing fraction of its magnitude ([`STRICTNESS`]), which
+    /// drops the barely visible facets that cause it.
+    pub(crate) fn grow(&mut self, seed: u16, p: Point) -> Step {
+        let mut step = Step::Degenerate;
+        for strictness in STRICTNESS {
+            step = self
+                .complex
+                .grow_with(&mut self.scratch, seed, p, strictness);
+            if step != Step::Degenerate {
+                break;
+            }
+        }
+        step
+    }
+}
+
+impl Complex {
+    /// An empty complex.
+    fn new() -> Complex {
+        Complex {
             points: Vec::new(),
             facets: Vec::new(),
             lowers: Vec::new(),
@@ -141,10 +204,8 @@ impl Polytope {
         }
     }
 
-    /// Makes the polytope the boundary of the simplex of `simplex` (which
-    /// must contain the origin in its interior, see [`super::start`]);
-    /// false if a facet cannot be certified.
-    pub(crate) fn start(&mut self, simplex: &[Point; 7]) -> bool {
+    /// See [`Polytope::start`].
+    fn start(&mut self, simplex: &[Point; 7]) -> bool {
         self.points.clear();
         self.facets.clear();
         self.lowers.clear();
@@ -193,9 +254,8 @@ impl Polytope {
         self.steps += 1;
     }
 
-    /// The live facet with the smallest certified bound: its index and
-    /// plane (a NaN bound counts as smallest).
-    pub(crate) fn nearest(&self) -> Option<(u16, FacetPlane)> {
+    /// See [`Polytope::nearest`].
+    fn nearest(&self) -> Option<(u16, FacetPlane)> {
         let mut best: Option<(usize, f64)> = None;
         for (i, &l) in self.lowers.iter().enumerate() {
             if best.is_none_or(|(_, b)| !(l >= b)) {
@@ -257,35 +317,20 @@ impl Polytope {
         certify(null_vector(&corners)?, &corners).map(|(plane, _)| plane)
     }
 
-    /// Adds `p` (a disk point beyond the facet `seed`): the facets `p`
-    /// sees, connected to `seed`, are replaced by the cone from `p` over
-    /// their horizon. On any exit but [`Step::Grown`] nothing changes.
-    ///
-    /// Rounding can make the visible region pinched (its horizon then is
-    /// not a 4-sphere, and the cone over it not a closed complex); the step
-    /// is then retried with facets counted visible only when `p` is beyond
-    /// them by a growing fraction of its magnitude ([`STRICTNESS`]), which
-    /// drops the barely visible facets that cause it.
-    pub(crate) fn grow(&mut self, seed: u16, p: Point) -> Step {
-        let mut step = Step::Degenerate;
-        for strictness in STRICTNESS {
-            step = self.grow_with(seed, p, strictness);
-            if step != Step::Degenerate {
-                break;
-            }
-        }
-        step
-    }
-
     /// One attempt of [`Polytope::grow`] at a given visibility strictness.
-    fn grow_with(&mut self, seed: u16, p: Point, strictness: f64) -> Step {
+    fn grow_with(&mut self, scratch: &mut Scratch, seed: u16, p: Point, strictness: f64) -> Step {
+        let Scratch {
+            visible,
+            horizon,
+            slots,
+        } = scratch;
+        visible.clear();
+        horizon.clear();
         if self.points.is_full() {
             return Step::Capacity;
         }
         self.next_step();
         let (visible_mark, hidden_mark) = (2 * self.steps + 1, 2 * self.steps);
-        let mut visible: Vec<u16, MAX_FACETS> = Vec::new();
-        let mut horizon: Vec<Ridge, MAX_HORIZON> = Vec::new();
         match self.facets.get(usize::from(seed)) {
             Some(f) if self.sees(f, &p, strictness) => {}
             _ => return Step::Degenerate,
@@ -334,7 +379,7 @@ impl Polytope {
                 }
             }
         }
-        self.cone_over(&visible, &horizon, p)
+        self.cone_over(visible, horizon, slots, p)
     }
 
     /// Does `p` see facet `f` (strictly beyond its computed plane by more
@@ -349,7 +394,13 @@ impl Polytope {
     /// Replaces the `visible` facets by the cone from `p` over the
     /// `horizon`, after checking that every new ridge is shared by exactly
     /// two new facets and every new facet is certified.
-    fn cone_over(&mut self, visible: &[u16], horizon: &[Ridge], p: Point) -> Step {
+    fn cone_over(
+        &mut self,
+        visible: &[u16],
+        horizon: &[Ridge],
+        slots: &mut Vec<u16, MAX_HORIZON>,
+        p: Point,
+    ) -> Step {
         let new_index = self.points.len() as u16;
         // New facets reuse the visible slots, then recycled ones, then
         // fresh ones; checked up front so that the commit cannot fail.
@@ -359,7 +410,7 @@ impl Polytope {
         if self.facets.len() + fresh_needed > MAX_FACETS || self.points.push(p).is_err() {
             return Step::Capacity;
         }
-        let mut slots: Vec<u16, MAX_HORIZON> = Vec::new();
+        slots.clear();
         let mut fresh = self.facets.len() as u16;
         let mut recycled = self.free.iter().rev();
         for k in 0..horizon.len() {
@@ -376,11 +427,11 @@ impl Polytope {
                 return Step::Capacity;
             }
         }
-        if let Err(step) = self.build_cone(horizon, &slots, new_index, &p) {
+        if let Err(step) = self.build_cone(horizon, slots, new_index, &p) {
             self.points.pop();
             return step;
         }
-        self.commit(visible, horizon, &slots);
+        self.commit(visible, horizon, slots);
         Step::Grown
     }
 
@@ -431,7 +482,7 @@ impl Polytope {
 
     /// Writes the new facets into their slots, points the outside
     /// neighbours at them and recycles the visible slots not reused
-    /// (capacities were checked by [`Polytope::cone_over`]).
+    /// (capacities were checked by [`Complex::cone_over`]).
     fn commit(&mut self, visible: &[u16], horizon: &[Ridge], slots: &[u16]) {
         let from_free = slots
             .len()
@@ -688,13 +739,14 @@ mod tests {
     /// A closed complex: every neighbour relation is mutual and the two
     /// facets share exactly the five vertices of the ridge.
     pub(crate) fn is_closed(poly: &Polytope) -> bool {
-        poly.facets
+        poly.complex
+            .facets
             .iter()
             .enumerate()
-            .filter(|&(i, _)| poly.lowers[i] < f64::INFINITY)
+            .filter(|&(i, _)| poly.complex.lowers[i] < f64::INFINITY)
             .all(|(i, f)| {
                 f.neighbours.iter().enumerate().all(|(slot, &n)| {
-                    let Some(g) = poly.facets.get(usize::from(n)) else {
+                    let Some(g) = poly.complex.facets.get(usize::from(n)) else {
                         return false;
                     };
                     let ridge: std::vec::Vec<u16> = f
@@ -704,7 +756,7 @@ mod tests {
                         .filter(|&(k, _)| k != slot)
                         .map(|(_, &v)| v)
                         .collect();
-                    poly.lowers[usize::from(n)] < f64::INFINITY
+                    poly.complex.lowers[usize::from(n)] < f64::INFINITY
                         && g.neighbours
                             .iter()
                             .filter(|&&b| usize::from(b) == i)
@@ -739,8 +791,11 @@ mod tests {
         assert!(is_closed(&poly));
         for k in 0..6 {
             let p = e(k, -1.0);
-            let seed = (0..poly.facets.len())
-                .filter(|&i| poly.lowers[i] < f64::INFINITY && poly.sees(&poly.facets[i], &p, 0.0))
+            let seed = (0..poly.complex.facets.len())
+                .filter(|&i| {
+                    poly.complex.lowers[i] < f64::INFINITY
+                        && poly.complex.sees(&poly.complex.facets[i], &p, 0.0)
+                })
                 .map(|i| i as u16)
                 .next();
             if let Some(seed) = seed {
@@ -749,7 +804,11 @@ mod tests {
             }
         }
         assert_eq!(
-            poly.lowers.iter().filter(|l| **l < f64::INFINITY).count(),
+            poly.complex
+                .lowers
+                .iter()
+                .filter(|l| **l < f64::INFINITY)
+                .count(),
             64
         );
         let exact = 1.0 / 6f64.sqrt();
