@@ -343,6 +343,41 @@ fn c_api() {
             closure.as_mut_ptr(),
         ));
     }
+    let mut holds = false;
+    let mut index = 0usize;
+    let mut closures = [graspspan_closure::default(); 4];
+    // SAFETY: as above.
+    unsafe {
+        let (a, b) = (c_vec(vec_a()), c_vec(vec_b()));
+        black_box(graspspan_verify_force_certificate(
+            contacts_ptr,
+            n,
+            a,
+            &mut holds,
+        ));
+        black_box(graspspan_verify_torque_certificate(
+            contacts_ptr,
+            n,
+            a,
+            b,
+            &mut holds,
+        ));
+        black_box(graspspan_verify_wrench_certificate(
+            grasp_ptr, a, b, a, &mut holds,
+        ));
+        black_box(graspspan_filter_batch_indexed(
+            grasp_ptr,
+            n,
+            passes.as_mut_ptr(),
+            &mut index,
+        ));
+        black_box(graspspan_force_closure_batch(
+            grasp_ptr,
+            n,
+            closures.as_mut_ptr(),
+            &mut index,
+        ));
+    }
     black_box(graspspan_status_str(opaque(&(n as u32))));
     black_box(graspspan_version());
 }
