@@ -30,6 +30,7 @@ False
 
 from __future__ import annotations
 
+import enum
 import operator
 from dataclasses import dataclass
 
@@ -44,11 +45,14 @@ __all__ = [
     "FilterReport",
     "ForceClosure",
     "InvalidGraspError",
+    "Quality",
+    "QualityExit",
     "__version__",
     "filter",
     "filter_report",
     "force_closure",
     "force_closure_gjk",
+    "quality",
 ]
 
 
@@ -165,11 +169,82 @@ def force_closure_gjk(positions, normals, mu, facets=32, *, threads=None) -> np.
     )
 
 
-# ---------------------------------------------------------------------------
-# graspspan.quality — RESERVED. The grasp quality measure (a certified
-# interval of the Ferrari–Canny measure) is not bound yet: it will wrap the
-# kernel's quality function, with the conventions above (broadcast batches,
-# threads, InvalidGraspError naming the grasp), returning per grasp its lower
-# and upper bounds, force-closure verdict, exit reason, iteration count,
-# witness direction and certificate. Until then the name is left undefined.
-# ---------------------------------------------------------------------------
+class QualityExit(enum.IntEnum):
+    """Why the refinement of a quality interval stopped (the values of
+    :attr:`Quality.exit`)."""
+
+    #: ``upper - lower <= tolerance * upper`` (also the exact ``[0, 0]`` of a
+    #: grasp proved not force closure).
+    CONVERGED = 0
+    #: A fixed capacity of the polytope would be exceeded.
+    CAPACITY = 1
+    #: ``max_iterations`` steps were taken.
+    ITERATION_CAP = 2
+    #: No certified progress is possible (the origin is within rounding of
+    #: the boundary of the wrench space).
+    DEGENERATE = 3
+
+
+@dataclass(frozen=True)
+class Quality:
+    """The Ferrari–Canny L1 measure ε as a certified interval, per grasp.
+
+    ``lower`` and ``upper`` (batch shape, float32): ``lower <= ε <= upper``,
+    both certified (``[0, 0]`` for a grasp that is not force closure).
+    ``force_closure`` (bool): the complete test's verdict. ``exit`` (uint32):
+    a :class:`QualityExit`; at a cap the interval reached so far.
+    ``iterations`` (uint32): refinement steps taken. ``direction``
+    (``(..., 6)``, float32): the witness of ``upper``, a unit ``(a, b)``
+    (force part, then the part paired with torques divided by the torque
+    scale).
+    """
+
+    lower: np.ndarray
+    upper: np.ndarray
+    force_closure: np.ndarray
+    exit: np.ndarray
+    iterations: np.ndarray
+    direction: np.ndarray
+
+    @property
+    def converged(self) -> np.ndarray:
+        """True where the interval met the tolerance."""
+        return self.exit == QualityExit.CONVERGED
+
+
+def quality(
+    positions,
+    normals,
+    mu,
+    *,
+    center=None,
+    torque_scale=None,
+    tolerance=1e-3,
+    max_iterations=None,
+    threads=None,
+) -> Quality:
+    """The grasp quality measure: a certified interval of the Ferrari–Canny
+    L1 measure ε (the radius of the largest origin-centred ball in the convex
+    hull of the contacts' unit wrenches, torques about ``center`` divided by
+    ``torque_scale``), refined until ``upper - lower <= tolerance * upper``.
+
+    Per grasp, ``center`` (``(..., 3)``, broadcast to the batch) defaults to
+    the contact centroid and ``torque_scale`` (a scalar or broadcast to the
+    batch shape) to the largest contact distance from it; ``max_iterations``
+    (``None``: what the polytope's capacity allows) caps the refinement
+    steps. A non-finite ``center`` or a ``torque_scale`` or ``tolerance``
+    that is not finite and positive (in float32) raises :class:`ValueError`
+    naming the grasp. See :class:`Quality`.
+    """
+    if isinstance(max_iterations, bool):
+        raise TypeError("max_iterations must be None or a non-negative integer")
+    return Quality(
+        *_graspspan.quality(
+            *_inputs(positions, normals, mu),
+            None if center is None else _floats("center", center),
+            None if torque_scale is None else _floats("torque_scale", torque_scale),
+            float(tolerance),
+            None if max_iterations is None else operator.index(max_iterations),
+            _threads(threads),
+        )
+    )

@@ -27,7 +27,7 @@ fn main() {
         .chunks_exact(4)
         .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
         .collect();
-    if floats.len() % 28 != 0 || bytes.len() % 4 != 0 {
+    if !floats.len().is_multiple_of(28) || !bytes.len().is_multiple_of(4) {
         eprintln!("{path}: size is not a multiple of 28 float32");
         std::process::exit(2);
     }

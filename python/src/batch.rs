@@ -11,13 +11,14 @@ use crate::input::Grasps;
 /// 512 grasps (56 KiB) stay in the L2 cache between conversion and filter.
 const BLOCK: usize = 512;
 
-/// A kernel error with the flat index of the grasp it refused.
+/// A kernel error (by default the grasp's [`Error`], which names the
+/// contact) with the flat index of the grasp it refused.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Located {
+pub struct Located<E = Error> {
     /// Flat (C-order) index of the grasp in the batch.
     pub grasp: usize,
-    /// The kernel's error (it names the contact).
-    pub error: Error,
+    /// The kernel's error.
+    pub error: E,
 }
 
 /// Fewest grasps per thread when the thread count is left to the library:
@@ -39,9 +40,9 @@ pub fn thread_count(requested: usize, grasps: usize) -> usize {
 
 /// Why a batch was not answered.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Failure {
+pub enum Failure<E = Error> {
     /// The kernel refused a grasp (the first in batch order).
-    Grasp(Located),
+    Grasp(Located<E>),
     /// The operating system could not start a worker thread.
     NoThread,
 }
@@ -56,10 +57,11 @@ fn thread_cap() -> usize {
 /// flat index of the chunk's first grasp) on `threads` threads, the first
 /// chunk on the calling thread; returns the error of the earliest chunk that
 /// failed (each chunk stops at its own first error).
-fn run_chunks<R, W>(out: &mut [R], threads: usize, work: W) -> Result<(), Failure>
+fn run_chunks<R, E, W>(out: &mut [R], threads: usize, work: W) -> Result<(), Failure<E>>
 where
     R: Send,
-    W: Fn(usize, &mut [R]) -> Result<(), Located> + Sync,
+    E: Send,
+    W: Fn(usize, &mut [R]) -> Result<(), Located<E>> + Sync,
 {
     let threads = threads.min(thread_cap());
     let chunk = out.len().div_ceil(threads.max(1)).max(1);
@@ -142,10 +144,32 @@ where
     R: Send,
     F: Fn(&Grasp) -> Result<R, Error> + Sync,
 {
+    map_all_with(grasps, out, threads, || (), |_, _, g| answer(g))
+}
+
+/// `answer(state, i, grasp_i)` of every grasp `i` into `out`, with one
+/// `state` per thread made by `init` (a workspace reused by the thread's
+/// grasps); the answer must depend on the grasp and `i` alone, not on what
+/// the state held before.
+pub fn map_all_with<R, E, S, I, F>(
+    grasps: &Grasps<'_>,
+    out: &mut [R],
+    threads: usize,
+    init: I,
+    answer: F,
+) -> Result<(), Failure<E>>
+where
+    R: Send,
+    E: Send,
+    I: Fn() -> S + Sync,
+    F: Fn(&mut S, usize, &Grasp) -> Result<R, E> + Sync,
+{
     run_chunks(out, threads, |first, chunk| {
+        let mut state = init();
         for (j, slot) in chunk.iter_mut().enumerate() {
             let i = first + j;
-            *slot = answer(&grasps.grasp(i)).map_err(|error| Located { grasp: i, error })?;
+            *slot = answer(&mut state, i, &grasps.grasp(i))
+                .map_err(|error| Located { grasp: i, error })?;
         }
         Ok(())
     })

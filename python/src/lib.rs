@@ -11,6 +11,7 @@
 
 pub mod batch;
 pub mod input;
+mod quality;
 
 use graspspan::{Closure, Error, FilterReport, Span, Vec3};
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
@@ -177,14 +178,21 @@ impl<'py> Batch<'py> {
         }
     }
 
+    /// Grasp `flat`'s index in the batch shape, as printed in errors: `7`
+    /// for a 1-d batch, `(2, 1)` otherwise.
+    fn grasp_text(&self, flat: usize) -> String {
+        let index = unravel(flat, &self.shape);
+        match index.as_slice() {
+            [i] => i.to_string(),
+            _ => shape_text(&index),
+        }
+    }
+
     /// The error naming the grasp (its index in the batch shape), the
     /// contact and the reason.
     fn grasp_error(&self, py: Python<'_>, located: Located) -> PyErr {
         let index = unravel(located.grasp, &self.shape);
-        let grasp = match index.as_slice() {
-            [i] => i.to_string(),
-            _ => shape_text(&index),
-        };
+        let grasp = self.grasp_text(located.grasp);
         let (contact, reason) = match located.error {
             Error::NonFinite { contact } => (Some(contact), "non-finite"),
             Error::ZeroNormal { contact } => (Some(contact), "zero normal"),
@@ -370,7 +378,6 @@ fn _graspspan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(filter_report, m)?)?;
     m.add_function(wrap_pyfunction!(force_closure, m)?)?;
     m.add_function(wrap_pyfunction!(force_closure_gjk, m)?)?;
-    // graspspan.quality: to be bound here once the kernel's quality measure
-    // is public (see python/graspspan/__init__.py).
+    m.add_function(wrap_pyfunction!(quality::quality, m)?)?;
     Ok(())
 }
