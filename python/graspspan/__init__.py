@@ -26,6 +26,9 @@ the batch, the contact and the reason; shapes that do not broadcast raise
 True
 >>> bool(graspspan.force_closure(p, -p, 0.0).force_closure)   # frictionless
 False
+>>> q = graspspan.quality(p, -p, 0.5)       # ε = mu/√2 for this grasp
+>>> bool(q.lower <= 0.5 / 2 ** 0.5 <= q.upper)
+True
 """
 
 from __future__ import annotations
