@@ -32,7 +32,7 @@
 
 use heapless::Vec;
 
-use super::round::{abs_dot, dot, sqrt, Point, MARGIN};
+use super::round::{abs_dot, dot, sqrt, swap_rows, Point, MARGIN};
 
 /// Most vertices of the polytope (seven for the simplex, one per step).
 pub(crate) const MAX_VERTICES: usize = 256;
@@ -689,8 +689,8 @@ fn null_vector(p: &[Point; 6]) -> Option<Point> {
         if !(best > 1e-13 * scale) {
             return None;
         }
-        m.swap(step, best_r);
-        columns.swap(step, best_c);
+        swap_rows(&mut m, step, best_r);
+        swap_rows(&mut columns, step, best_c);
         let pc = columns_at(&columns, step);
         let pivot = entry(&m, step, pc);
         let pivot_row = *m.get(step)?;

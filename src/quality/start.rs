@@ -17,7 +17,7 @@
 //! `λ_j > 0`: `A` is invertible and the origin strictly inside.
 
 use super::disks::Disks;
-use super::round::{Point, MARGIN};
+use super::round::{swap_rows, Point, MARGIN};
 use crate::closure::gjk::{self, GjkConfig, SupportMap, Vec6};
 use crate::closure::interior::search_with_simplex;
 
@@ -119,7 +119,7 @@ fn inverse(points: &[Point; 7]) -> Option<[[f64; 7]; 7]> {
             let vb = m.get(b).and_then(|r| r.get(c)).map_or(0.0, |v| v.abs());
             va.total_cmp(&vb)
         })?;
-        m.swap(c, p);
+        swap_rows(&mut m, c, p);
         let pivot_row = *m.get(c)?;
         let pivot = *pivot_row.get(c)?;
         if !(pivot.abs() > 0.0) || !pivot.is_finite() {

@@ -92,6 +92,7 @@ fn main() -> ! {
             closure_gjk,
             verify_wrench_certificate,
             wrench_disks,
+            quality,
             #[cfg(feature = "capi")]
             c_api,
         );
@@ -256,6 +257,17 @@ fn force_closure() {
 }
 
 #[inline(never)]
+fn quality() {
+    let g = opaque_grasp();
+    let mut config = graspspan::QualityConfig::for_grasp(&g);
+    config.tolerance = opaque(&NUMBERS[0]);
+    config.max_iterations = count() as u32;
+    if let Ok(q) = black_box(graspspan::quality(&g, &config)) {
+        black_box(q.converged(config.tolerance));
+    }
+}
+
+#[inline(never)]
 fn closure_gjk() {
     use graspspan::closure::{baseline_gjk, exact_gjk, force_closure_gjk};
     let g = opaque_grasp();
@@ -376,6 +388,14 @@ fn c_api() {
             n,
             closures.as_mut_ptr(),
             &mut index,
+        ));
+        let mut config = graspspan_quality_config::default();
+        let mut q = core::mem::MaybeUninit::<graspspan_quality>::uninit();
+        black_box(graspspan_quality_config_default(grasp_ptr, &mut config));
+        black_box(graspspan_grasp_quality(
+            grasp_ptr,
+            &config,
+            opaque(&q.as_mut_ptr()),
         ));
     }
     black_box(graspspan_status_str(opaque(&(n as u32))));
