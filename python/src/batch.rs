@@ -29,9 +29,16 @@ const MIN_GRASPS_PER_THREAD: usize = 256;
 /// than the number of grasps, at least 1), or for `0` every core the process
 /// may use, with at least [`MIN_GRASPS_PER_THREAD`] grasps each.
 pub fn thread_count(requested: usize, grasps: usize) -> usize {
+    thread_count_for(requested, grasps, MIN_GRASPS_PER_THREAD)
+}
+
+/// [`thread_count`] for work of another cost per grasp: at least
+/// `min_per_thread` grasps (1 or more) per thread when the count is left
+/// to the library.
+pub fn thread_count_for(requested: usize, grasps: usize, min_per_thread: usize) -> usize {
     let wanted = if requested == 0 {
         let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-        cores.min(grasps.div_ceil(MIN_GRASPS_PER_THREAD))
+        cores.min(grasps.div_ceil(min_per_thread.max(1)))
     } else {
         requested
     };

@@ -13,6 +13,11 @@ use crate::batch::{self, Failure, Located};
 use crate::input::Source;
 use crate::{shape_text, Batch, Borrowed};
 
+/// Fewest grasps per thread when the thread count is left to the library:
+/// a grasp's interval (tens of microseconds) costs more than starting a
+/// thread and making its workspace.
+const MIN_GRASPS_PER_THREAD: usize = 4;
+
 /// The optional per-grasp parameters, borrowed from their arrays.
 struct Parameters<'py> {
     center: Option<Borrowed<'py>>,
@@ -121,7 +126,7 @@ pub fn quality<'py>(
     // overflows is refused by the kernel.
     let tolerance = tolerance as f32;
     let mut answers: Vec<Option<Quality>> = vec![None; grasps.len];
-    let threads = batch::thread_count(threads, grasps.len);
+    let threads = batch::thread_count_for(threads, grasps.len, MIN_GRASPS_PER_THREAD);
     let answer = |workspace: &mut Box<QualityWorkspace>, i: usize, g: &Grasp| {
         let config = config(
             g,
