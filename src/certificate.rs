@@ -22,7 +22,7 @@
 //! What a rejection means: a certificate with relative slack `s` separates
 //! the sets only up to moving each contact by about `s·|r|` (torque) or
 //! turning each normal by about `s` (force). So the kernel answers "does not
-//! span" exactly (outside the 1e-3 rad angle band of issue 2) *or* within the
+//! span" exactly (outside the 1e-3 rad angle band of the exactness contract) *or* within the
 //! magnitude band `KERNEL_SLACK + KERNEL_ROUNDING`: where an exact
 //! certificate with that slack exists although the exact sets span.
 //! VERIFICATION.md (finding 1) measures this contract.
@@ -46,7 +46,7 @@ pub const CERTIFICATE_SLACK: f32 = 1e-5;
 /// - smaller values were tried: at 1e-6, 5e-7 and 2.5e-7 every 0/1 label of
 ///   the reference set still agrees, and slack-only torque rejections of
 ///   the differential slice fall only from 2,025 to 1,512 / 1,268 / 1,023;
-/// - but issue 8 also requires the reference labels to survive random rigid
+/// - but the reference labels must also survive random rigid
 ///   motions, and a rotated, translated and f32-rounded exactly collinear
 ///   grasp is off its line by up to a few ulp of `|p|`, i.e. several 1e-7 of
 ///   `|r|` when the positions are far from the origin: at 5e-7, 3 of the

@@ -1,4 +1,4 @@
-//! The seed's complete test (Section VI: GJK on the primitive wrenches of
+//! The paper's complete test (Section VI: GJK on the primitive wrenches of
 //! 32-sided pyramids), reproduced as a baseline: the same GJK engine as the
 //! exact test, with the support map taken over the `facets` edges of a
 //! pyramid inscribed in each friction cone.

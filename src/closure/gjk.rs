@@ -1,4 +1,4 @@
-//! GJK in wrench space R^6 (issue 3; the seed's complete test, Section VI,
+//! GJK in wrench space R^6 (the paper's complete test, Section VI,
 //! runs GJK on primitive wrenches): the minimum-norm point of the convex hull
 //! of a set given only by its support map, by Wolfe's method (a GJK whose
 //! sub-algorithm is an affine least-norm solve on the current simplex with

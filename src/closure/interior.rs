@@ -1,5 +1,5 @@
 //! Interior proofs for the complete tests (Section VI: GJK on primitive
-//! wrenches; issue 7's agreement with a qhull peer).
+//! wrenches; agreement with a qhull peer).
 //!
 //! Wolfe's method ([`super::gjk`]) can end undecided although the origin is
 //! deep inside the hull: on a 7-point simplex that contains the origin but

@@ -1,6 +1,6 @@
-//! The complete force-closure test (issue 3; the seed's Sections I and VI:
+//! The complete force-closure test (the paper's Sections I and VI:
 //! a grasp is force closure when its contact wrenches positively span R^6,
-//! which the seed decides by GJK on linearized cones).
+//! which the paper decides by GJK on linearized cones).
 //!
 //! [`force_closure`] is exact on the circular cones: it runs the filter
 //! (Section III) first — a certified rejection is final — and otherwise asks
@@ -8,7 +8,7 @@
 //! hull of the four wrench disks, using their analytic support map
 //! ([`wrench`]); where GJK's f32 Wolfe iteration ends undecided, an f64
 //! simplex-pivot search ([`interior`]) goes on from its last simplex.
-//! [`force_closure_gjk`] is the seed's baseline: the same GJK on the
+//! [`force_closure_gjk`] is the paper's baseline: the same GJK on the
 //! primitive wrenches of pyramids inscribed in the cones ([`baseline`]).
 //!
 //! # What the answers mean
@@ -217,9 +217,9 @@ pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun, Error> {
     })
 }
 
-/// The seed's linearized complete test: GJK on the `4 × facets` primitive
+/// The paper's linearized complete test: GJK on the `4 × facets` primitive
 /// wrenches of pyramids inscribed in the friction cones (`facets` in
-/// `3..=64`; the seed uses 32), no filter. "Force closure" from it implies
+/// `3..=64`; the paper uses 32), no filter. "Force closure" from it implies
 /// force closure; see the [module docs](self) for its "not" answers.
 pub fn force_closure_gjk(grasp: &Grasp, facets: u32) -> Result<Closure, Error> {
     Ok(baseline_gjk(grasp, facets, &GjkConfig::DEFAULT)?.closure)

@@ -1,4 +1,4 @@
-//! Wrench space (Section II of the seed: a grasp is force closure when its
+//! Wrench space (Section II of the paper: a grasp is force closure when its
 //! contact wrenches positively span R^6). The wrench of force `f` at contact
 //! `i` about the centroid `c` is `(f, r_i × f)` with `r_i = (p_i − c)·σ`,
 //! `σ` an exact power of two that brings the largest lever component into
