@@ -6,8 +6,11 @@
 //! monotonicity in friction, agreement with the complete test on the
 //! reference set, refusals. The qhull brackets are checked by
 //! `tests/oracle/quality_oracle.py` (scripts/quality-oracle.sh).
+mod common;
 #[path = "../examples/support/mesh.rs"]
 mod mesh;
+
+use common::{data::parse_grasp, motion};
 
 use graspspan::{
     force_closure, quality, quality_in, verify_wrench_certificate, Contact, Error, Grasp, Quality,
@@ -165,48 +168,6 @@ fn mesh_grasps_converge_and_the_witness_bounds_the_support_function() {
     }
 }
 
-fn rotation(rng: &mut impl Rng) -> [[f32; 3]; 3] {
-    // A random unit quaternion.
-    let mut q = [0.0f32; 4];
-    loop {
-        for x in q.iter_mut() {
-            *x = rng.gen_range(-1.0..1.0);
-        }
-        let n2: f32 = q.iter().map(|x| x * x).sum();
-        if n2 > 0.01 && n2 <= 1.0 {
-            let n = n2.sqrt();
-            q.iter_mut().for_each(|x| *x /= n);
-            break;
-        }
-    }
-    let [w, x, y, z] = q;
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
-
-fn apply(m: &[[f32; 3]; 3], v: Vec3) -> Vec3 {
-    Vec3::new(
-        m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
-        m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
-        m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z,
-    )
-}
-
 #[test]
 fn rigid_motions_with_the_reference_point_keep_the_measure() {
     let mut rng = mesh::seeded_rng(5);
@@ -214,18 +175,17 @@ fn rigid_motions_with_the_reference_point_keep_the_measure() {
         let config = QualityConfig::for_grasp(&g);
         let base = quality(&g, &config).expect("valid");
         for _ in 0..3 {
-            let m = rotation(&mut rng);
-            let t = Vec3::new(
-                rng.gen_range(-2.0..2.0),
-                rng.gen_range(-2.0..2.0),
-                rng.gen_range(-2.0..2.0),
-            );
-            let moved = Grasp::new(
-                g.contacts
-                    .map(|c| Contact::new(apply(&m, c.position) + t, apply(&m, c.normal), c.mu)),
-            );
+            let m = motion::random_rotation(&mut rng);
+            let t = [0, 1, 2].map(|_| rng.gen_range(-2.0..2.0));
+            let moved = Grasp::new(g.contacts.map(|c| {
+                Contact::new(
+                    motion::apply(&m, c.position, t, 1.0),
+                    motion::apply(&m, c.normal, [0.0; 3], 1.0),
+                    c.mu,
+                )
+            }));
             let moved_config = QualityConfig {
-                center: apply(&m, config.center) + t,
+                center: motion::apply(&m, config.center, t, 1.0),
                 ..config
             };
             let r = quality(&moved, &moved_config).expect("valid");
@@ -284,21 +244,6 @@ fn more_friction_never_lowers_the_measure() {
     }
 }
 
-fn parse(line: &str) -> Grasp {
-    let v: Vec<f32> = line
-        .split_whitespace()
-        .map(|t| t.parse().expect("number"))
-        .collect();
-    let c = |k: usize| {
-        Contact::new(
-            Vec3::new(v[7 * k], v[7 * k + 1], v[7 * k + 2]),
-            Vec3::new(v[7 * k + 3], v[7 * k + 4], v[7 * k + 5]),
-            v[7 * k + 6],
-        )
-    };
-    Grasp::new([c(0), c(1), c(2), c(3)])
-}
-
 /// The reference set: the measure's force-closure flag is the complete
 /// test's, agrees with every 0/1 closure label, a "no" is exactly `[0, 0]`
 /// with a certificate that verifies, and every force-closure grasp outside
@@ -310,7 +255,7 @@ fn reference_set_agrees_and_converges() {
     let mut ws = Box::new(QualityWorkspace::new());
     let mut unconverged = std::collections::BTreeMap::<String, usize>::new();
     for (line, label) in grasps.lines().zip(labels.lines()) {
-        let g = parse(line);
+        let g = parse_grasp(line);
         let fields: Vec<&str> = label.split_whitespace().collect();
         let (family, closure) = (fields[0], fields[6]);
         let r = quality_in(&mut ws, &g, &QualityConfig::for_grasp(&g)).expect("valid");
@@ -364,7 +309,7 @@ fn bad_parameters_and_grasps_are_refused() {
     };
     assert_eq!(quality(&g, &c), Err(QualityError::NonFiniteCenter));
     for line in include_str!("data/bad.txt").lines() {
-        let bad = parse(line);
+        let bad = parse_grasp(line);
         assert!(
             matches!(quality(&bad, &base), Err(QualityError::Grasp(_))),
             "{line}"
