@@ -2,7 +2,8 @@
 # Consumer tests of the C ABI, the way a user builds against it:
 #  1. the Rust tests of the extern "C" functions (tests/capi.rs, with the
 #     parallel batches: --features capi,std);
-#  2. the committed header equals cbindgen's output (if cbindgen is on PATH);
+#  2. the committed header equals cbindgen's output (skipped with a note when
+#     cbindgen is not on PATH, a failure when CI is set);
 #  3. the crate package holds what users need and nothing else;
 #  4. the libraries installed into a temporary prefix (scripts/install.sh);
 #  5. ffi-tests/ configured with find_package(graspspan) against that prefix,
@@ -85,8 +86,13 @@ if command -v cbindgen >/dev/null 2>&1; then
   else
     fail "include/graspspan.h differs from cbindgen's output"
   fi
+elif [ -n "${CI:-}" ] && [ "${CI}" != "false" ] && [ "${CI}" != "0" ]; then
+  # CI installs cbindgen (.ci/run): its absence there is a broken setup,
+  # not a reason to leave the header unchecked.
+  fail "cbindgen not on PATH with CI=${CI}: the header cannot be checked"
 else
-  echo "(cbindgen not on PATH: skipped; .ci/run checks it)"
+  echo "(cbindgen not on PATH: header check skipped outside CI; install it with"
+  echo " cargo install cbindgen --version 0.29.4 --locked, as .ci/run does)"
 fi
 
 echo "=== crate package contents (cargo package --list)"
@@ -215,7 +221,7 @@ else
   fail "install $nightly with rust-src (for -Zsanitizer=thread)"
 fi
 
-echo "=== harnesses: Bullet and FCL contacts against a qhull peer (ffi-tests/harness, issue 7)"
+echo "=== harnesses: Bullet and FCL contacts against a qhull peer (ffi-tests/harness)"
 # Built on request (EXCLUDE_FROM_ALL): they need libbullet-dev, libfcl-dev and
 # libqhull-dev. 10^4 grasps each, every check on every grasp (qhull8 on all;
 # qhull32 on a uniform sample of 100 and wherever neither qhull8 force closure
