@@ -1,14 +1,23 @@
-//! Issue 2 property tests: on questions outside the tolerance band (the LP
-//! oracle says Yes or No), the kernel's answers do not change under
-//! rotation, translation, uniform scaling of positions, scaling of normals
-//! or permutation of the contacts; and growing a friction coefficient never
-//! turns "spans" into "does not span".
+//! Invariances of the five positive-span tests of the filter: on questions
+//! outside the tolerance band (the LP oracle says Yes or No), the kernel's
+//! answers do not change under rotation, translation, uniform scaling of
+//! positions, scaling of normals or permutation of the contacts; and growing
+//! a friction coefficient never turns "spans" into "does not span".
+//!
+//! The cases are repeatable: a fixed ChaCha seed, and every failure proptest
+//! finds is saved to (and replayed first from) the committed
+//! `proptest-regressions/kernel_properties.txt`.
 mod common;
 
 use common::gen::{box_grasp, mixed_mu_grasp, sphere_grasp, wild_grasp};
 use common::*;
 use graspspan::{filter_report, Contact, Grasp, Vec3};
 use proptest::prelude::*;
+use proptest::test_runner::{FileFailurePersistence, RngAlgorithm, RngSeed};
+
+/// The proptest seed of every property below (any fixed value: it makes a
+/// run repeatable, not a different test).
+const SEED: u64 = 0x6b65_726e_656c;
 
 /// A grasp from one of the random families, by seed.
 fn grasp_of(family: usize, seed: u64) -> Grasp {
@@ -89,7 +98,16 @@ fn quaternion() -> impl Strategy<Value = [f64; 4]> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 1000,
+        rng_algorithm: RngAlgorithm::ChaCha,
+        rng_seed: RngSeed::Fixed(SEED),
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/proptest-regressions/kernel_properties.txt"
+        )))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn rotation_changes_no_answer(family in 0usize..4, seed in any::<u64>(), q in quaternion()) {
