@@ -5,7 +5,8 @@
 //! and every batch length around the block width (partial blocks). The
 //! first error in slice order is returned, and the reference labels hold
 //! for the batch as for the single call (labels are the independent
-//! ground truth).
+//! ground truth). Each comparison requires both answers from every source
+//! of grasps in volume (minimum counts below: half of what they give).
 mod common;
 
 #[path = "../examples/support/mesh.rs"]
@@ -16,6 +17,25 @@ use common::*;
 use graspspan::filter::BATCH_LANES;
 use graspspan::{filter, filter_batch, Error, Grasp};
 use rand::SeedableRng;
+
+/// Sources of [`grasps`], in order, with their sizes.
+fn sources() -> Vec<(&'static str, usize)> {
+    let meshes = mesh::MODELS.len() * 3000;
+    vec![
+        ("meshes", meshes),
+        ("random families", 4 * 3000),
+        ("reference set", load_grasps().len()),
+    ]
+}
+
+/// Minimum `[passing, rejected]` answers per source of [`grasps`]
+/// (observed: meshes 548 / 11,452, random families 3,201 / 8,799,
+/// reference set 796 / 2,004).
+const ANSWERS_MIN: [[usize; 2]; 3] = [[274, 5726], [1600, 4399], [398, 1002]];
+
+/// Minimum reference grasps whose label the batch must honour: `[label 0
+/// with a rejecting test, force closure]` (observed 1,992 / 713).
+const LABELS_MIN: [usize; 2] = [996, 356];
 
 /// The grasps of the comparison, in a fixed order.
 fn grasps() -> Vec<Grasp> {
@@ -61,13 +81,20 @@ fn batch_equals_single_calls_grasp_for_grasp() {
     assert_eq!(filter_batch(&all, &mut passes), Ok(()));
     let differ = expected.iter().zip(&passes).filter(|(a, b)| a != b).count();
     assert_eq!(differ, 0, "{differ} of {} answers differ", all.len());
-    // The comparison covers both answers in volume.
-    let passing = expected.iter().filter(|&&p| p).count();
-    assert!(
-        passing > 1000 && all.len() - passing > 10_000,
-        "{passing} of {}",
-        all.len()
-    );
+    // The comparison covers both answers of every source in volume.
+    let mut start = 0;
+    for ((name, len), [min_pass, min_reject]) in sources().into_iter().zip(ANSWERS_MIN) {
+        let part = &expected[start..start + len];
+        start += len;
+        let passing = part.iter().filter(|&&p| p).count();
+        println!("{name}: {passing} passing, {} rejected", len - passing);
+        assert!(
+            passing >= min_pass && len - passing >= min_reject,
+            "{name}: {passing} passing (< {min_pass}) or {} rejected (< {min_reject})",
+            len - passing
+        );
+    }
+    assert_eq!(start, all.len());
 }
 
 #[test]
@@ -99,14 +126,19 @@ fn reference_labels_hold_for_the_batch() {
             checked[0] += 1;
         }
     }
-    assert!(checked[0] > 100 && checked[1] > 100, "{checked:?}");
+    println!("labels honoured: {checked:?}");
+    assert!(
+        checked[0] >= LABELS_MIN[0] && checked[1] >= LABELS_MIN[1],
+        "{checked:?}, minimum {LABELS_MIN:?}"
+    );
 }
 
 #[test]
 fn bad_grasps_at_every_block_position_and_partial_blocks() {
     let good = grasps();
     let bad = load_bad();
-    assert!(!bad.is_empty());
+    assert!(bad.len() >= 24, "{} bad grasps", bad.len());
+    let mut batches = 0;
     for (b, bad_grasp) in bad.iter().enumerate().take(24) {
         for len in 1..=3 * BATCH_LANES + 1 {
             let at = (b * 7 + len) % len;
@@ -119,8 +151,11 @@ fn bad_grasps_at_every_block_position_and_partial_blocks() {
                 Err(error.unwrap_or(Error::NonFiniteOrigin))
             );
             assert_eq!(passes, expected, "bad grasp {b} at {at} of {len}");
+            batches += 1;
         }
     }
+    // 24 bad grasps in every length from 1 to 3 blocks + 1.
+    assert_eq!(batches, 24 * (3 * BATCH_LANES + 1));
     let mut passes = vec![true; 3];
     assert_eq!(
         filter_batch(&good[..2], &mut passes),

@@ -1,7 +1,12 @@
-//! Issue 2's degenerate catalogue. Every expected answer is derived by hand
-//! (the reason is in the comment next to it); each case also checks the
-//! certificate of every rejection exactly and that the LP oracle does not
-//! contradict the hand-derived answer.
+//! The degenerate catalogue of the force and torque positive-span tests.
+//! Every expected answer is derived by hand (the reason is in the comment
+//! next to it); each case also checks the certificate of every rejection
+//! exactly and that the LP oracle does not contradict the hand-derived
+//! answer. Each test ends by asserting how many questions it checked with
+//! each expected answer, and on how many of them the oracle decided (was
+//! outside its tolerance band) and so confirmed the hand-derived answer
+//! independently: a case that silently stops being checked, or a catalogue
+//! the oracle no longer decides, fails.
 mod common;
 
 use common::*;
@@ -9,6 +14,45 @@ use graspspan::{filter, filter_report, forces_span, torques_span, Contact, Grasp
 
 const SPANS: bool = true;
 const FAILS: bool = false;
+
+/// Questions checked by the current test: `[expected spans, expected
+/// fails, decided by the oracle]` (each test runs on its own thread).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Cases {
+    spans: usize,
+    fails: usize,
+    decided: usize,
+}
+
+thread_local! {
+    static CASES: std::cell::Cell<Cases> = std::cell::Cell::new(Cases::default());
+}
+
+/// Records one checked question.
+fn record(expected: bool, truth: Truth) {
+    CASES.with(|c| {
+        let mut n = c.get();
+        if expected {
+            n.spans += 1;
+        } else {
+            n.fails += 1;
+        }
+        n.decided += usize::from(truth != Truth::Band);
+        c.set(n);
+    });
+}
+
+/// Asserts the questions the current test checked: exactly `spans` and
+/// `fails` by expected answer (the catalogue is fixed), at least `decided`
+/// of them decided by the oracle.
+fn covered(test: &str, spans: usize, fails: usize, decided: usize) {
+    let n = CASES.with(|c| c.take());
+    eprintln!("{test}: {n:?}");
+    assert!(
+        n.spans == spans && n.fails == fails && n.decided >= decided,
+        "{test}: checked {n:?}, expected {spans} spanning, {fails} failing, >= {decided} decided"
+    );
+}
 
 fn v(x: f32, y: f32, z: f32) -> Vec3 {
     Vec3::new(x, y, z)
@@ -30,6 +74,7 @@ fn force_case(name: &str, contacts: &[Contact], expected: bool) {
     }
     let truth = Oracle::default().force_truth(contacts);
     assert!(truth.accepts(expected), "{name}: oracle says {truth:?}");
+    record(expected, truth);
 }
 
 /// The torque question on `contacts` about `origin` must answer `expected`.
@@ -44,6 +89,7 @@ fn torque_case(name: &str, contacts: &[Contact], origin: Vec3, expected: bool) {
     }
     let truth = Oracle::default().torque_truth(contacts, origin);
     assert!(truth.accepts(expected), "{name}: oracle says {truth:?}");
+    record(expected, truth);
 }
 
 /// All five filter questions of `g` must answer `expected` (force, t0..t3),
@@ -72,10 +118,11 @@ fn grasp_case(name: &str, g: &Grasp, expected: [bool; 5]) {
     let truths = Oracle::default().filter_truths(g);
     for (k, (t, e)) in truths.iter().zip(expected).enumerate() {
         assert!(t.accepts(e), "{name}: question {k}: oracle says {t:?}");
+        record(e, *t);
     }
 }
 
-/// The brief's case. Rays e_x, e_y and a 10° cone about (−1,−1,0): the cone
+/// Two rays and a cone that span only together. Rays e_x, e_y and a 10° cone about (−1,−1,0): the cone
 /// holds c± = (−1,−1,±t) (t = √2·tan 10° > 0), and e_x + e_y + c+/2 + c−/2 = 0
 /// with all coefficients positive while {e_x, e_y, c+, c−} has rank 3: they
 /// positively span R^3. (Incremental constructions that only test the two
@@ -96,6 +143,7 @@ fn two_rays_and_a_ten_degree_cone_span() {
     // z = 0, so ±e_z separates them.
     let flat = [set[0], set[1], c(Vec3::ZERO, v(-1.0, -1.0, 0.0), 0.0)];
     force_case("three rays in a plane", &flat, FAILS);
+    covered("two_rays_and_a_ten_degree_cone_span", 3, 1, 3);
 }
 
 /// Normals in one plane. Rays only: all forces lie in that plane, ±normal of
@@ -117,6 +165,7 @@ fn normals_in_one_plane() {
     force_case("four planar rays", &four, FAILS);
     let cones = ns.map(|n| c(Vec3::ZERO, n, 0.2));
     force_case("three planar normals, mu 0.2", &cones, SPANS);
+    covered("normals_in_one_plane", 1, 2, 1);
 }
 
 /// Antiparallel normals. With friction θ > 0 the axes' angle π exceeds
@@ -147,6 +196,7 @@ fn antiparallel_normals() {
     // separates. Likewise two cones about the same axis.
     force_case("one cone", &[up], FAILS);
     force_case("two equal cones", &[up, up], FAILS);
+    covered("antiparallel_normals", 1, 3, 4);
 }
 
 /// mu = 0 everywhere. The four tetrahedron directions sum to zero and have
@@ -184,6 +234,7 @@ fn frictionless_rays() {
         &g,
         [SPANS, FAILS, FAILS, FAILS, FAILS],
     );
+    covered("frictionless_rays", 2, 5, 7);
 }
 
 /// mu = 1e3: half-angle 90° − ~1e-3 rad, the dual cap has radius ~1e-3 rad.
@@ -197,6 +248,7 @@ fn huge_friction() {
     let tilt = 1f32.to_radians();
     let b = c(Vec3::ZERO, v(tilt.sin(), 0.0, tilt.cos()), 1e3);
     force_case("two mu=1e3 cones, 1° apart", &[a, b], SPANS);
+    covered("huge_friction", 1, 1, 1);
 }
 
 /// A planar grasp: contacts at (±1,0,0) with normals ∓x and (0,±1,0) with
@@ -227,6 +279,7 @@ fn coplanar_contacts() {
     // separates: u = e_x × r is along e_z, orthogonal to every normal).
     let g = Grasp::new(planar_grasp().contacts.map(|k| Contact { mu: 0.0, ..k }));
     grasp_case("planar frictionless", &g, [FAILS; 5]);
+    covered("coplanar_contacts", 5, 5, 5);
 }
 
 /// Translation by 1000: differences of the f32 positions are exact (1001,
@@ -269,6 +322,7 @@ fn offsets_and_scales() {
         ..k
     }));
     grasp_case("planar frictionless offset", &flat_moved, [FAILS; 5]);
+    covered("offsets_and_scales", 30, 5, 30);
 }
 
 /// Coincident contacts. All four at one point: every lever about that point
@@ -314,6 +368,7 @@ fn coincident_contacts() {
         all, rest,
         "a contact at the origin must not change the answer"
     );
+    covered("coincident_contacts", 1, 5, 6);
 }
 
 /// A contact at the torque origin has torque set {0}: alone it spans nothing
@@ -351,6 +406,7 @@ fn contact_at_torque_origin() {
         g.contacts[0].position,
         SPANS,
     );
+    covered("contact_at_torque_origin", 2, 2, 4);
 }
 
 /// Signed zeros: −0.0 equals 0.0, so −0.0 components and mu = −0.0 (not a
@@ -375,12 +431,13 @@ fn signed_zeros() {
         FAILS,
     );
     assert!(torques_span(&g.contacts, v(-0.0, -0.0, -0.0)).is_ok());
+    covered("signed_zeros", 5, 6, 6);
 }
 
 /// Subnormals (1): a subnormal normal is not zero and points the same way
-/// as its normal-sized multiple, so the brief's case still spans.
-/// (Kernel bug found: `pow2_scale_for` overflows to infinity below ~2^-127
-/// and the normal is refused as zero; this test fails until it is fixed.)
+/// as its normal-sized multiple, so the two-rays-and-a-cone case still
+/// spans. (Regression: `pow2_scale_for` overflowed to infinity below
+/// ~2^-127 and such a normal was refused as zero.)
 #[test]
 fn subnormal_normals() {
     let tiny = 1e-40f32;
@@ -397,6 +454,7 @@ fn subnormal_normals() {
         ..k
     }));
     grasp_case("planar grasp with subnormal normals", &g, ALL_SPAN);
+    covered("subnormal_normals", 6, 0, 6);
 }
 
 /// Subnormals (2): a subnormal friction is a cone of half-angle ~1e-40,
@@ -421,6 +479,7 @@ fn subnormal_friction() {
         &axes.map(|n| c(Vec3::ZERO, n, tiny)),
         FAILS,
     );
+    covered("subnormal_friction", 1, 1, 2);
 }
 
 /// Subnormals (3): positions scaled to subnormal sizes scale every lever
@@ -448,6 +507,7 @@ fn subnormal_positions() {
             [FAILS; 5],
         );
     }
+    covered("subnormal_positions", 15, 15, 15);
 }
 
 /// Collinear contacts: every lever about a contact is parallel to the line,
@@ -482,6 +542,13 @@ fn collinear_contacts() {
             g.contacts[k].position,
             cert
         ));
+        torque_case(
+            &format!("collinear, about contact {k}"),
+            &g.contacts,
+            g.contacts[k].position,
+            FAILS,
+        );
     }
     assert_eq!(filter(&g), Ok(false));
+    covered("collinear_contacts", 0, 4, 4);
 }

@@ -1,19 +1,40 @@
-//! Issue 2 on the reference set: every 0/1 label, every certificate, every
-//! bad grasp refused.
+//! The force and torque positive-span tests on the reference set: every
+//! 0/1 label, every certificate, every bad grasp refused. Each check counts
+//! the labels it met and requires both robust labels (0 and 1) of the force
+//! and of the torque questions in volume (minimum counts below: half of the
+//! reference set's, so a shrunken or one-sided reference set fails).
 mod common;
 
 use common::*;
+
+// Minimum counts: half of what the 2,800 grasps of tests/data/ give,
+// rounded down (observed in the comments).
+
+/// Minimum oracle answers `[yes, no]` on the force and the torque questions
+/// (observed: force 1,822 / 975, torque 5,659 / 5,499).
+const ORACLE_MIN: [[usize; 2]; 2] = [[911, 487], [2829, 2749]];
+/// Minimum oracle answers `[yes, no]` on force closure (observed 713 / 2,082).
+const CLOSURE_ORACLE_MIN: [usize; 2] = [356, 1041];
+/// Minimum labels `[0, 1]` met on the force and the torque questions
+/// (observed: force 975 / 1,822, torque 5,501 / 5,658).
+const LABEL_MIN: [[usize; 2]; 2] = [[487, 911], [2750, 2829]];
+/// Minimum rejections by `filter_report` over all five questions (observed
+/// 6,500).
+const REJECTIONS_MIN: usize = 3250;
 
 #[test]
 fn oracle_agrees_with_reference_labels() {
     let oracle = Oracle::default();
     let mut bad = 0;
     let mut n = 0;
+    // Oracle answers Yes / No / Band, per force and torque question.
+    let mut truths = [[0usize; 3]; 2];
     for g in load_reference() {
         let t = oracle.filter_truths(&g.grasp);
         let labels = g.filter_labels();
         for q in 0..5 {
             let ok = !matches!((labels[q], t[q]), (1, Truth::No) | (0, Truth::Yes));
+            truths[usize::from(q > 0)][truth_index(t[q])] += 1;
             n += 1;
             if !ok {
                 bad += 1;
@@ -24,16 +45,39 @@ fn oracle_agrees_with_reference_labels() {
             }
         }
     }
-    eprintln!("{n} questions, {bad} contradictions");
+    eprintln!(
+        "{n} questions, {bad} contradictions; oracle yes/no/band: force {:?}, torque {:?}",
+        truths[0], truths[1]
+    );
     assert_eq!(bad, 0);
+    // The oracle must decide most questions both ways (not Band).
+    for (kind, t, min) in [
+        ("force", truths[0], ORACLE_MIN[0]),
+        ("torque", truths[1], ORACLE_MIN[1]),
+    ] {
+        assert!(
+            t[0] >= min[0] && t[1] >= min[1],
+            "{kind}: oracle yes/no/band {t:?}, minimum {min:?}"
+        );
+    }
+}
+
+fn truth_index(t: Truth) -> usize {
+    match t {
+        Truth::Yes => 0,
+        Truth::No => 1,
+        Truth::Band => 2,
+    }
 }
 
 #[test]
 fn oracle_agrees_with_reference_closure_labels() {
     let oracle = Oracle::default();
     let mut bad = 0;
+    let mut truths = [0usize; 3];
     for g in load_reference() {
         let t = oracle.closure_truth(&g.grasp);
+        truths[truth_index(t)] += 1;
         if matches!((g.closure, t), (1, Truth::No) | (0, Truth::Yes)) {
             bad += 1;
             eprintln!(
@@ -42,7 +86,12 @@ fn oracle_agrees_with_reference_closure_labels() {
             );
         }
     }
+    eprintln!("closure oracle yes/no/band {truths:?}");
     assert_eq!(bad, 0);
+    assert!(
+        truths[0] >= CLOSURE_ORACLE_MIN[0] && truths[1] >= CLOSURE_ORACLE_MIN[1],
+        "closure oracle yes/no/band {truths:?}, minimum {CLOSURE_ORACLE_MIN:?}"
+    );
 }
 
 use graspspan::{filter, filter_report, forces_span, torques_span, Contact, Error, Span, Vec3};
@@ -81,6 +130,23 @@ fn judge(
     }
 }
 
+/// Labels met, `[label 0, label 1, label 2]`, per force and torque question.
+type LabelCounts = [[usize; 3]; 2];
+
+/// Asserts both robust labels of each kind of question in volume.
+fn assert_labels(what: &str, counts: &LabelCounts, min: [[usize; 2]; 2]) {
+    eprintln!(
+        "{what}: labels 0/1/2 met: force {:?}, torque {:?}",
+        counts[0], counts[1]
+    );
+    for ((kind, c), m) in ["force", "torque"].iter().zip(counts).zip(min) {
+        assert!(
+            c[0] >= m[0] && c[1] >= m[1],
+            "{what}: {kind} labels 0/1/2 {c:?}, minimum of 0 and 1 {m:?}"
+        );
+    }
+}
+
 fn report(failures: &[String], checked: usize) {
     for f in failures.iter().take(20) {
         eprintln!("{f}");
@@ -94,6 +160,7 @@ fn filter_report_matches_every_label_with_verified_certificates() {
     let mut failures = Vec::new();
     let mut checked = 0;
     let mut rejections = 0;
+    let mut labels_met: LabelCounts = [[0; 3]; 2];
     for g in load_reference() {
         let c = &g.grasp.contacts;
         let r = filter_report(&g.grasp).unwrap();
@@ -108,6 +175,7 @@ fn filter_report_matches_every_label_with_verified_certificates() {
         for (q, (&label, &span)) in labels.iter().zip(&answers).enumerate() {
             checked += 1;
             rejections += usize::from(!span.spans());
+            labels_met[usize::from(q > 0)][usize::from(label)] += 1;
             let f = if q == 0 {
                 judge("force", &g, label, span, |v| force_certificate_ok(c, v))
             } else {
@@ -125,16 +193,20 @@ fn filter_report_matches_every_label_with_verified_certificates() {
     }
     eprintln!("{rejections} rejections");
     report(&failures, checked);
+    assert_labels("filter_report", &labels_met, LABEL_MIN);
+    assert!(rejections >= REJECTIONS_MIN, "{rejections} rejections");
 }
 
 #[test]
 fn direct_entry_points_match_every_label_with_verified_certificates() {
     let mut failures = Vec::new();
     let mut checked = 0;
+    let mut labels_met: LabelCounts = [[0; 3]; 2];
     for g in load_reference() {
         let c = &g.grasp.contacts;
         let span = forces_span(c).unwrap();
         checked += 1;
+        labels_met[0][usize::from(g.force)] += 1;
         failures.extend(judge("force", &g, g.force, span, |v| {
             force_certificate_ok(c, v)
         }));
@@ -146,6 +218,7 @@ fn direct_entry_points_match_every_label_with_verified_certificates() {
             for (set, name) in [(&c[..], "all four"), (&others[..], "other three")] {
                 let span = torques_span(set, o).unwrap();
                 checked += 1;
+                labels_met[1][usize::from(g.torques[k])] += 1;
                 failures.extend(judge(
                     &format!("t{k} ({name})"),
                     &g,
@@ -157,6 +230,13 @@ fn direct_entry_points_match_every_label_with_verified_certificates() {
         }
     }
     report(&failures, checked);
+    // Each torque question is asked twice (all four, other three).
+    let torque_min = LABEL_MIN[1].map(|m| 2 * m);
+    assert_labels(
+        "direct entry points",
+        &labels_met,
+        [LABEL_MIN[0], torque_min],
+    );
 }
 
 #[test]

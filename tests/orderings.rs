@@ -1,4 +1,4 @@
-//! Issue 8: the answers do not depend on how a grasp is written down.
+//! The answers do not depend on how a grasp is written down.
 //!
 //! - All 24 orderings of the four contacts of every reference grasp give
 //!   identical verdicts (the force test, the torque test about each contact
@@ -9,6 +9,10 @@
 //!   give the reference label for every 0/1 label, hence the unmoved
 //!   answer; certificates verify. Rounding moves a grasp by ~1e-7, so answers
 //!   labelled "band" may change; those changes are counted, not failed.
+//!
+//! Both tests count the answers they compared, per kind of question, and
+//! require both answers of each in volume (minimum counts below: half of
+//! what the reference set gives).
 mod common;
 
 use common::oracle::{dot3, v64};
@@ -79,6 +83,45 @@ fn verdicts(g: &Grasp) -> Result<Verdicts, String> {
     })
 }
 
+/// Verdicts compared, `[yes, no]` per kind: force, torque (about each
+/// contact), filter, complete test.
+type Counts = [[usize; 2]; 4];
+
+const KINDS: [&str; 4] = ["force", "torque", "filter", "closure"];
+
+fn count(counts: &mut Counts, v: &Verdicts) {
+    let mut add = |k: usize, yes: bool| counts[k][usize::from(!yes)] += 1;
+    add(0, v.force);
+    for t in v.torques {
+        add(1, t);
+    }
+    add(2, v.passes);
+    add(3, v.closure);
+}
+
+/// Asserts at least `min` of each answer of each kind.
+fn assert_counts(what: &str, counts: &Counts, min: Counts) {
+    println!("{what}: yes/no per kind {KINDS:?}: {counts:?}");
+    for ((kind, c), m) in KINDS.iter().zip(counts).zip(min) {
+        assert!(
+            c[0] >= m[0] && c[1] >= m[1],
+            "{what}: {kind} yes/no {c:?}, minimum {m:?}"
+        );
+    }
+}
+
+/// Minimum verdicts of the unmoved reference grasps, `[yes, no]` per kind
+/// (observed: force 1,824 / 976, torque 5,676 / 5,524, filter 796 / 2,004,
+/// closure 715 / 2,085); every ordering repeats them.
+const ORDERED_MIN: Counts = [[912, 488], [2838, 2762], [398, 1002], [357, 1042]];
+
+/// Minimum labelled (0/1) answers of the moved grasps, `[label 1, label 0]`
+/// per kind (the filter has no label of its own: its entry counts the
+/// grasps whose five labels are all robust, as passing or not). Observed:
+/// force 10,932 / 5,850, torque 33,948 / 33,006, filter 4,764 / 11,802,
+/// closure 4,278 / 12,492.
+const MOVED_MIN: Counts = [[5466, 2925], [16974, 16503], [2382, 5901], [2139, 6246]];
+
 #[test]
 fn all_24_orderings_give_identical_verdicts() {
     let reference = load_reference();
@@ -86,6 +129,7 @@ fn all_24_orderings_give_identical_verdicts() {
     assert_eq!(perms.len(), 24);
     let mut failures = Vec::new();
     let mut checked = 0usize;
+    let mut counts: Counts = [[0; 2]; 4];
     for item in &reference {
         let g = &item.grasp;
         let base = match verdicts(g) {
@@ -95,6 +139,7 @@ fn all_24_orderings_give_identical_verdicts() {
                 continue;
             }
         };
+        count(&mut counts, &base);
         for p in &perms {
             let permuted = Grasp::new(p.map(|i| g.contacts[i]));
             checked += 1;
@@ -123,6 +168,8 @@ fn all_24_orderings_give_identical_verdicts() {
         failures.len()
     );
     assert_no_failures(&failures);
+    assert_eq!(checked, 24 * reference.len());
+    assert_counts("unmoved verdicts", &counts, ORDERED_MIN);
 }
 
 /// A random rotation (unit quaternion) as a matrix.
@@ -153,6 +200,7 @@ fn random_rigid_motions_keep_every_robust_answer() {
     let mut rng = rng(0x8_0DE5);
     let mut failures = Vec::new();
     let (mut checked, mut band_changes) = (0usize, 0usize);
+    let mut counts: Counts = [[0; 2]; 4];
     for item in &reference {
         let g = &item.grasp;
         // Positions of the reference set reach ~1e3; translate on that scale.
@@ -199,6 +247,16 @@ fn random_rigid_motions_keep_every_robust_answer() {
                     &item.closure,
                     (&v.closure, &base.closure),
                 )));
+            // Robust labels compared: label 1 as yes, label 0 as no.
+            for (k, &label) in labels.iter().chain([&item.closure]).enumerate() {
+                let kind = [0, 1, 1, 1, 1, 3][k];
+                if label < 2 {
+                    counts[kind][usize::from(label == 0)] += 1;
+                }
+            }
+            if labels.iter().all(|&l| l < 2) {
+                counts[2][usize::from(labels.contains(&0))] += 1;
+            }
             for (k, (&label, (&now, &was))) in pairs.enumerate() {
                 if !agrees(label, now) {
                     failures.push(format!(
@@ -217,6 +275,8 @@ fn random_rigid_motions_keep_every_robust_answer() {
         failures.len()
     );
     assert_no_failures(&failures);
+    assert_eq!(checked, MOTIONS * reference.len());
+    assert_counts("moved labels", &counts, MOVED_MIN);
 }
 
 /// Fails with the count and the first ten failures, if any.
