@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Consumer tests of the C ABI, the way a user builds against it:
 #  1. the Rust tests of the extern "C" functions (tests/capi.rs, with the
-#     parallel batches: --features capi,std);
+#     parallel batches: --features capi,std; skipped when
+#     GRASPSPAN_FFI_SKIP_RUST_TESTS=1, as .ci/run sets after running them in
+#     its tests step);
 #  2. the committed header equals cbindgen's output (skipped with a note when
 #     cbindgen is not on PATH, a failure when CI is set);
 #  3. the crate package holds what users need and nothing else;
@@ -68,7 +70,10 @@ run_counted() {
 }
 
 echo "=== Rust tests of the C entry points"
-if out="$(cargo test --release --features capi,std --test capi 2>&1)"; then rc=0; else rc=$?; fi
+if [ "${GRASPSPAN_FFI_SKIP_RUST_TESTS:-0}" = 1 ]; then
+  echo "(skipped: GRASPSPAN_FFI_SKIP_RUST_TESTS=1, the caller ran them)"
+  out="" rc=0
+elif out="$(cargo test --release --features capi,std --test capi 2>&1)"; then rc=0; else rc=$?; fi
 printf '%s\n' "$out" | grep -E '^test |test result|panicked' | tail -n 30
 line="$(printf '%s\n' "$out" | grep -E '^test result:' | tail -n 1)"
 if [ -n "$line" ]; then

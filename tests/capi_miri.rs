@@ -1,5 +1,5 @@
-//! Issue 8: the C layer's memory contract, written for Miri (`cargo +nightly
-//! miri test --features capi --test capi_miri`), beyond `tests/capi.rs`:
+//! The C layer's memory contract, written for Miri (`cargo +nightly miri
+//! test --features capi --test capi_miri`), beyond `tests/capi.rs`:
 //!
 //! - inputs in allocations of exactly the size the count promises (so any
 //!   read past them is an out-of-bounds error under Miri), and counts the
@@ -17,7 +17,9 @@
 //!   last address overflows (refused before any read); the verifiers and
 //!   the indexed batches over exact allocations.
 //!
-//! Small and I/O-free, so it also runs in `cargo test --release`.
+//! Small and I/O-free, so it also runs natively in the README's test
+//! command, `cargo test --release --features capi,std` (without the `capi`
+//! feature this file compiles to no tests).
 #![cfg(feature = "capi")]
 
 use core::mem::MaybeUninit;
