@@ -1,7 +1,9 @@
 //! `graspspan::filter` and `graspspan_filter` (C) on any 112 bytes: the
-//! contract's error for bad input (same status from C), no panic, the same
-//! verdict from Rust, C and `filter_report`, and a false verdict backed by a
-//! report certificate that passes the exact check.
+//! contract's error for bad input (same status from C) and an answer for
+//! every valid one — finite positions whose differences overflow f32
+//! included —, no panic, the same verdict from Rust, C and `filter_report`,
+//! and a false verdict backed by a report certificate that passes the exact
+//! check.
 #![no_main]
 
 use graspspan::capi::graspspan_filter;
@@ -14,8 +16,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let verdict = filter(&g);
-    let overflow = can_overflow(g.contacts.map(|c| c.position));
-    assert_contract("filter", &verdict, contacts_error(&g.contacts), overflow);
+    assert_contract("filter", &verdict, contacts_error(&g.contacts), false);
 
     let cg = c_grasp(&g);
     let mut passes = 7u8; // sentinel: a bool written by C must be 0 or 1
@@ -29,12 +30,12 @@ fuzz_target!(|data: &[u8]| {
     }
 
     if let Ok(v) = verdict {
-        // Known: with lever overflow the early exit may answer before the
-        // report meets the overflowing lever (see VERIFICATION.md).
         let report = match filter_report(&g) {
             Ok(r) => r,
-            Err(_) if overflow => return,
-            Err(e) => panic!("report refuses ({e:?}) what filter accepted"),
+            Err(e) => panic!(
+                "report refuses ({e:?}) what filter accepted: {:#x?}",
+                grasp_bits(&g)
+            ),
         };
         assert_eq!(report.passes(), v, "filter and filter_report disagree");
         if !v {

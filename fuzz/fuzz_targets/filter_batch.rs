@@ -1,7 +1,9 @@
 //! `graspspan::filter_batch` and `graspspan_filter_batch` (C): 0 to 4
 //! grasps (count 0 with NULL arrays in C), every grasp processed, invalid
-//! ones answered false, the first error returned, each answer equal to
-//! `filter`; Rust slices of different lengths refused.
+//! ones answered false, the first error returned (the contract's error of
+//! the first invalid grasp: every valid grasp is answered, finite positions
+//! whose differences overflow f32 included), each answer equal to `filter`;
+//! Rust slices of different lengths refused.
 #![no_main]
 
 use graspspan::capi::graspspan_filter_batch;
@@ -23,7 +25,11 @@ fuzz_target!(|data: &[u8]| {
         grasps.push(g);
     }
     let singles: Vec<Result<bool, Error>> = grasps.iter().map(filter).collect();
-    let first_error = singles.iter().find_map(|s| s.err());
+    for (g, s) in grasps.iter().zip(&singles) {
+        assert_contract("filter", s, contacts_error(&g.contacts), false);
+    }
+    let first_error = grasps.iter().find_map(|g| contacts_error(&g.contacts));
+    assert_eq!(singles.iter().find_map(|s| s.err()), first_error);
 
     let mut passes = vec![true; count];
     let batch = filter_batch(&grasps, &mut passes);

@@ -1,5 +1,6 @@
 //! `graspspan::filter_report` and `graspspan_filter_report` (C): the
-//! contract's error for bad input, every one of the five rejections
+//! contract's error for bad input, an answer for every valid one (finite
+//! positions whose differences overflow f32 included), every one of the five rejections
 //! certified (exact f64 check, 1e-5 slack), and the C report equal to the
 //! Rust one bit for bit (zero certificate where a test spans).
 #![no_main]
@@ -14,13 +15,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let report = filter_report(&g);
-    let overflow = can_overflow(g.contacts.map(|c| c.position));
-    assert_contract(
-        "filter_report",
-        &report,
-        contacts_error(&g.contacts),
-        overflow,
-    );
+    assert_contract("filter_report", &report, contacts_error(&g.contacts), false);
 
     let cg = c_grasp(&g);
     let sentinel = graspspan_report {

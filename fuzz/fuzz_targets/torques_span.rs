@@ -1,8 +1,9 @@
 //! `graspspan::torques_span` and `graspspan_torques_span` (C) on 0 to 5
 //! contacts about any origin: counts outside 1..=4 refused, contact errors
-//! before origin errors, a non-finite origin refused, the same answer from
-//! C, every rejection certified (exact check) and accepted by
-//! `verify_torque_certificate`.
+//! before origin errors, a non-finite origin refused, an answer for every
+//! valid input (finite positions and origin whose differences overflow f32
+//! included), the same answer from C, every rejection certified (exact
+//! check) and accepted by `verify_torque_certificate`.
 #![no_main]
 
 use graspspan::capi::graspspan_torques_span;
@@ -26,8 +27,7 @@ fuzz_target!(|data: &[u8]| {
     let span = torques_span(&contacts, origin);
     let origin_finite = origin.x.is_finite() && origin.y.is_finite() && origin.z.is_finite();
     let expected = contacts_error(&contacts).or((!origin_finite).then_some(Error::NonFiniteOrigin));
-    let overflow = can_overflow(contacts.iter().map(|c| c.position).chain([origin]));
-    assert_contract("torques_span", &span, expected, overflow);
+    assert_contract("torques_span", &span, expected, false);
 
     let cc: Vec<_> = contacts.iter().map(c_contact).collect();
     let ptr = if count == 0 {

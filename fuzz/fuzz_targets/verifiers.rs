@@ -1,8 +1,14 @@
 //! The certificate verifiers (`verify_force_certificate`,
 //! `verify_torque_certificate`, `verify_wrench_certificate`) on arbitrary
 //! contacts and certificates, and the C strings (`graspspan_status_str` for
-//! any u32, `graspspan_version`): no panic, bad input refused with the
-//! contract's error, never NULL, NUL-terminated, printable.
+//! any u32, `graspspan_version`): no panic; bad contacts refused with the
+//! contract's error, a non-finite torque origin with `NonFiniteOrigin`;
+//! every other input answered; a zero or non-finite certificate (or
+//! wrench origin) answered false; and on valid input the verdict the exact
+//! f64 check demands wherever it is more than the verifiers' f32 rounding
+//! bound (20 half-ulps of the check's scale, as in tests/verifiers.rs) from
+//! the published slack. The C strings are never NULL, NUL-terminated and
+//! printable.
 #![no_main]
 
 use std::ffi::CStr;
@@ -10,8 +16,10 @@ use std::ffi::CStr;
 use graspspan::capi::{graspspan_status_str, graspspan_version};
 use graspspan::{
     verify_force_certificate, verify_torque_certificate, verify_wrench_certificate, Contact, Error,
-    Grasp, WrenchCertificate,
+    Grasp, Vec3, WrenchCertificate,
 };
+use graspspan_fuzz::common::check::{force_violation, torque_violation, wrench_violation, SLACK};
+use graspspan_fuzz::common::oracle::v64;
 use graspspan_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 
@@ -45,24 +53,78 @@ fuzz_target!(|data: &[u8]| {
     let force = verify_force_certificate(&contacts, v);
     assert_contract("verify_force_certificate", &force, expected, false);
     let torque = verify_torque_certificate(&contacts, o, v);
-    let origin_finite = o.x.is_finite() && o.y.is_finite() && o.z.is_finite();
-    // A non-finite origin may be refused, or answered false (no certificate
-    // about it can be checked); a true answer would be wrong.
-    if expected.is_some() {
-        assert_contract("verify_torque_certificate", &torque, expected, false);
-    } else if !origin_finite {
-        assert!(
-            matches!(torque, Ok(false) | Err(Error::NonFiniteOrigin)),
-            "{torque:?}"
+    let origin_finite = finite(o);
+    let torque_expected = expected.or((!origin_finite).then_some(Error::NonFiniteOrigin));
+    assert_contract("verify_torque_certificate", &torque, torque_expected, false);
+    if expected.is_none() {
+        let vf = v64(v);
+        assert_exact(
+            "force",
+            force,
+            finite(v).then(|| force_violation(&contacts, vf)).flatten(),
         );
+        if origin_finite {
+            let violation = finite(v)
+                .then(|| torque_violation(&contacts, v64(o), vf))
+                .flatten();
+            assert_exact("torque", torque, violation);
+        }
     }
     if count == 4 {
         let g = Grasp::new([contacts[0], contacts[1], contacts[2], contacts[3]]);
         let c = WrenchCertificate::new(v, w, o);
         let wrench = verify_wrench_certificate(&g, &c);
         assert_contract("verify_wrench_certificate", &wrench, expected, false);
-        if !(origin_finite && v.x.is_finite() && v.y.is_finite() && v.z.is_finite()) {
-            assert_ne!(wrench, Ok(true), "non-finite certificate accepted");
+        if expected.is_none() && !rescaling_loses_a_part(v, w) {
+            let violation = (finite(v) && finite(w) && origin_finite)
+                .then(|| wrench_violation(&g.contacts, v64(o), v64(v), v64(w)))
+                .flatten();
+            assert_exact("wrench", wrench, violation);
         }
     }
 });
+
+/// Known defect of `verify_wrench_certificate` (inputs kept in
+/// fuzz/regressions/verifiers/): `WrenchCertificate::rescaled` multiplies
+/// force and torque by the one power of two that brings their largest
+/// component into `[1, 2)`. When that component is subnormal nothing is
+/// scaled, the norms underflow to 0 and a valid certificate is refused as
+/// zero (subnormal-wrench-certificate); when the smaller part's largest
+/// component ends below 2^-126 it is flushed to zero, and with the contacts
+/// at the origin (where only the force part counts) a certificate the exact
+/// check refuses by 0.42 is accepted (flushed-force-part). Only such
+/// certificates are excused from the exact verdict.
+fn rescaling_loses_a_part(v: Vec3, w: Vec3) -> bool {
+    let (a, b) = (v.max_abs(), w.max_abs());
+    let m = a.max(b);
+    if !(m >= f32::MIN_POSITIVE) {
+        return m > 0.0;
+    }
+    // m in [2^e, 2^(e+1)) is scaled by 2^-e: the smaller part's largest
+    // component stays normal exactly when it is >= 2^(e - 126).
+    let e = ((m.to_bits() >> 23) & 0xff) as i32 - 127;
+    let small = a.min(b);
+    small > 0.0 && f64::from(small) < 2f64.powi(e - 126)
+}
+
+fn finite(v: Vec3) -> bool {
+    v.x.is_finite() && v.y.is_finite() && v.z.is_finite()
+}
+
+/// Bound on the verifiers' f32 rounding relative to the check's scale.
+const ROUNDING: f64 = 20.0 / (1u64 << 24) as f64;
+
+/// The verdict of a verifier on valid contacts against the exact relative
+/// violation (`None`: a zero or non-finite certificate, refused).
+fn assert_exact(what: &str, verdict: Result<bool, Error>, violation: Option<f64>) {
+    match violation {
+        None => assert_eq!(verdict, Ok(false), "{what}: zero or non-finite certificate"),
+        Some(x) if x > SLACK + ROUNDING => {
+            assert_eq!(verdict, Ok(false), "{what}: exact violation {x:e} accepted")
+        }
+        Some(x) if x < SLACK - ROUNDING => {
+            assert_eq!(verdict, Ok(true), "{what}: exact violation {x:e} refused")
+        }
+        Some(_) => assert!(verdict.is_ok(), "{what}: {verdict:?}"),
+    }
+}
