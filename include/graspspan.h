@@ -86,6 +86,37 @@ typedef uint32_t graspspan_status;
 #endif // __cplusplus
 
 /**
+ * The values of `graspspan_closure.verdict` (a `uint32_t`): the three
+ * verdicts of the exact complete test.
+ */
+enum graspspan_verdict
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Proven not force closure (the certificate fields hold the proof).
+   */
+  GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE = 0,
+  /**
+   * Proven force closure (the witness fields hold the proof).
+   */
+  GRASPSPAN_VERDICT_FORCE_CLOSURE = 1,
+  /**
+   * Neither could be proven (only within the numerical limits of the
+   * test; see `graspspan_force_closure`).
+   */
+  GRASPSPAN_VERDICT_UNDECIDED = 2,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum graspspan_verdict graspspan_verdict;
+#else
+typedef uint32_t graspspan_verdict;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A vector of R^3 in single precision: a position (any length unit, the
  * same for all contacts of one call), a normal, or a certificate direction.
  */
@@ -169,32 +200,57 @@ typedef struct graspspan_report {
 } graspspan_report;
 
 /**
- * The answer of a complete force-closure test. When `force_closure` is
- * false the certificate is a wrench-space direction `(force, torque)` about
- * `origin` with `force·f + torque·((p_i − origin) × f) >= 0` for every
- * contact `i` and every force `f` of its friction cone, checked with
- * `g_i = force + torque × (p_i − origin)` as
- * `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − origin|)`.
- * When `force_closure` is true all three vectors are zero.
+ * The answer of a complete force-closure test, with its proof.
+ *
+ * - `verdict == GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE`: the certificate is a
+ *   wrench-space direction `(force, torque)` about `origin` with
+ *   `force·f + torque·((p_i − origin) × f) >= 0` for every contact `i` and
+ *   every force `f` of its friction cone, checked with
+ *   `g_i = force + torque × (p_i − origin)` as
+ *   `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − origin|)`
+ *   (`graspspan_verify_wrench_certificate`).
+ * - `verdict == GRASPSPAN_VERDICT_FORCE_CLOSURE` (and `force_closure`
+ *   true): from `graspspan_force_closure`, `witness_forces[j]` is a force
+ *   inside the friction cone of contact `witness_contacts[j]`, and the
+ *   seven wrenches `(f_j, p × f_j)` positively span R^6
+ *   (`graspspan_verify_closure_witness`). The linearized baseline leaves
+ *   the witness zero.
+ * - `verdict == GRASPSPAN_VERDICT_UNDECIDED`: neither proven; all proof
+ *   fields are zero.
+ *
+ * Fields that do not belong to the verdict are zero.
  */
 typedef struct graspspan_closure {
   /**
-   * Is the grasp force closure (do its wrenches positively span R^6)?
+   * Is the grasp proven force closure (do its wrenches positively span
+   * R^6)? True exactly when `verdict` is `GRASPSPAN_VERDICT_FORCE_CLOSURE`.
    */
   bool force_closure;
   /**
-   * Force part of the separating direction (zero when force closure).
+   * One of the `graspspan_verdict` codes (`GRASPSPAN_VERDICT_*`).
+   */
+  uint32_t verdict;
+  /**
+   * Force part of the separating direction.
    */
   struct graspspan_vec3 certificate_force;
   /**
    * Torque part of the separating direction, paired with torques about
-   * `certificate_origin` (zero when force closure).
+   * `certificate_origin`.
    */
   struct graspspan_vec3 certificate_torque;
   /**
-   * The point torques are taken about (zero when force closure).
+   * The point torques are taken about.
    */
   struct graspspan_vec3 certificate_origin;
+  /**
+   * The contact (0 to 3) of each witness force.
+   */
+  uint32_t witness_contacts[7];
+  /**
+   * The seven witness forces.
+   */
+  struct graspspan_vec3 witness_forces[7];
 } graspspan_closure;
 
 /**
@@ -410,11 +466,12 @@ graspspan_status graspspan_torques_span(const struct graspspan_contact *contacts
 
 /**
  * The complete, exact force-closure test on the circular cones (the
- * filter first, then GJK in wrench space). `result->force_closure` false
- * comes with a verified certificate (see `graspspan_closure`); true is the
- * exact truth outside a band of 1e-3 rad of cone half-angle (and the
- * conservative answer inside it). `*result` is written only on
- * `GRASPSPAN_STATUS_OK`.
+ * filter first, then GJK in wrench space), with a three-way verdict:
+ * proven not force closure (with the verified certificate), proven force
+ * closure (with the verified witness), or undecided — only inside a band
+ * of 1e-3 rad of cone half-angle around the boundary or outside the
+ * workable range of positions (see `graspspan_closure`). `*result` is
+ * written only on `GRASPSPAN_STATUS_OK`.
  *
  * # Safety
  * Non-NULL pointers must be valid for a read of one grasp / a write of one
@@ -507,6 +564,26 @@ graspspan_status graspspan_verify_torque_certificate(const struct graspspan_cont
                                                      struct graspspan_vec3 origin,
                                                      struct graspspan_vec3 certificate,
                                                      bool *holds);
+
+/**
+ * Checks a closure witness of the complete test (the `witness_*` fields
+ * of `graspspan_closure`: `contacts[j]` in 0..3 and `forces[j]`, seven
+ * each): `*holds` is true when every force lies inside its contact's
+ * friction cone and the seven wrenches `(f_j, p × f_j)` positively span
+ * R^6, checked with rigorous rounding bounds and no slack, which proves
+ * the grasp is force closure. A contact index above 3 gives
+ * `GRASPSPAN_STATUS_INVALID_ARGUMENT`; a zero, non-finite or boundary
+ * force, or a flat set of wrenches, gives `*holds = false`. `*holds` is
+ * written only on `GRASPSPAN_STATUS_OK`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for a read of one grasp, of seven
+ * `uint32_t` and of seven `graspspan_vec3`, and a write of one `bool`.
+ */
+graspspan_status graspspan_verify_closure_witness(const struct graspspan_grasp *grasp,
+                                                  const uint32_t *contacts,
+                                                  const struct graspspan_vec3 *forces,
+                                                  bool *holds);
 
 /**
  * Checks a wrench certificate of the complete test, `(force, torque)` about

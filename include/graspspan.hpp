@@ -43,8 +43,24 @@ using Contact = graspspan_contact;
 using Grasp = graspspan_grasp;
 /** The five filter verdicts and their certificates. */
 using Report = graspspan_report;
-/** The complete test's answer and its wrench certificate. */
+/** The complete test's answer with its proof: the wrench certificate of a
+ *  "not force closure", the closure witness of a "force closure". */
 using Closure = graspspan_closure;
+
+/** The three verdicts of the exact complete test (Closure::verdict). */
+enum class Verdict : std::uint32_t {
+  /** Proven not force closure (the certificate fields hold the proof). */
+  NotForceClosure = GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE,
+  /** Proven force closure (the witness fields hold the proof). */
+  ForceClosure = GRASPSPAN_VERDICT_FORCE_CLOSURE,
+  /** Neither proven (only within the numerical limits of the test). */
+  Undecided = GRASPSPAN_VERDICT_UNDECIDED,
+};
+
+/** The verdict of a complete test's answer. */
+[[nodiscard]] inline Verdict verdict(const Closure& closure) noexcept {
+  return static_cast<Verdict>(closure.verdict);
+}
 /** A status code (GRASPSPAN_STATUS_OK on success). */
 using Status = graspspan_status;
 
@@ -59,10 +75,12 @@ static_assert(offsetof(Report, torques_span) == 1 && offsetof(Report, passes) ==
                   offsetof(Report, force_certificate) == 8 &&
                   offsetof(Report, torque_certificates) == 20,
               "graspspan_report field offsets");
-static_assert(sizeof(Closure) == 40 && alignof(Closure) == 4, "graspspan_closure layout");
-static_assert(offsetof(Closure, certificate_force) == 4 &&
-                  offsetof(Closure, certificate_torque) == 16 &&
-                  offsetof(Closure, certificate_origin) == 28,
+static_assert(sizeof(Closure) == 156 && alignof(Closure) == 4, "graspspan_closure layout");
+static_assert(offsetof(Closure, verdict) == 4 && offsetof(Closure, certificate_force) == 8 &&
+                  offsetof(Closure, certificate_torque) == 20 &&
+                  offsetof(Closure, certificate_origin) == 32 &&
+                  offsetof(Closure, witness_contacts) == 44 &&
+                  offsetof(Closure, witness_forces) == 72,
               "graspspan_closure field offsets");
 static_assert(sizeof(graspspan_quality_config) == 24 &&
                   offsetof(graspspan_quality_config, max_iterations) == 20,
@@ -389,6 +407,23 @@ template <typename Bools>
                                                             const Closure& closure) noexcept {
   return verify_wrench_certificate(grasp, closure.certificate_force, closure.certificate_torque,
                                    closure.certificate_origin);
+}
+
+/** Do the seven forces (forces[j] at contact contacts[j]) prove the grasp is
+ *  force closure: each inside its friction cone, their wrenches positively
+ *  spanning R^6? */
+[[nodiscard]] inline Result<bool> verify_closure_witness(const Grasp& grasp,
+                                                         const std::uint32_t (&contacts)[7],
+                                                         const Vec3 (&forces)[7]) noexcept {
+  Result<bool> r{GRASPSPAN_STATUS_OK, false};
+  r.status = graspspan_verify_closure_witness(&grasp, contacts, forces, &r.value);
+  return r;
+}
+
+/** verify_closure_witness on the witness of a complete test's answer. */
+[[nodiscard]] inline Result<bool> verify_closure_witness(const Grasp& grasp,
+                                                         const Closure& closure) noexcept {
+  return verify_closure_witness(grasp, closure.witness_contacts, closure.witness_forces);
 }
 
 /** A static description of any status code; never null. */

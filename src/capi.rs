@@ -39,8 +39,8 @@ use core::ffi::c_char;
 use core::ffi::CStr;
 
 use crate::{
-    Closure, Contact, Error, FilterReport, Grasp, Quality, QualityConfig, QualityError, Span, Vec3,
-    WrenchCertificate,
+    Closure, ClosureWitness, Contact, Error, FilterReport, Grasp, LinearizedClosure, Quality,
+    QualityConfig, QualityError, Span, Vec3, Verdict, WrenchCertificate, WITNESS_FORCES,
 };
 
 /// Result of every entry point. `GRASPSPAN_STATUS_OK` (0) means the outputs
@@ -136,39 +136,105 @@ pub struct graspspan_report {
     pub torque_certificates: [graspspan_vec3; 4],
 }
 
-/// The answer of a complete force-closure test. When `force_closure` is
-/// false the certificate is a wrench-space direction `(force, torque)` about
-/// `origin` with `force·f + torque·((p_i − origin) × f) >= 0` for every
-/// contact `i` and every force `f` of its friction cone, checked with
-/// `g_i = force + torque × (p_i − origin)` as
-/// `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − origin|)`.
-/// When `force_closure` is true all three vectors are zero.
+/// The values of `graspspan_closure.verdict` (a `uint32_t`): the three
+/// verdicts of the exact complete test.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum graspspan_verdict {
+    /// Proven not force closure (the certificate fields hold the proof).
+    GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE = 0,
+    /// Proven force closure (the witness fields hold the proof).
+    GRASPSPAN_VERDICT_FORCE_CLOSURE = 1,
+    /// Neither could be proven (only within the numerical limits of the
+    /// test; see `graspspan_force_closure`).
+    GRASPSPAN_VERDICT_UNDECIDED = 2,
+}
+
+/// The answer of a complete force-closure test, with its proof.
+///
+/// - `verdict == GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE`: the certificate is a
+///   wrench-space direction `(force, torque)` about `origin` with
+///   `force·f + torque·((p_i − origin) × f) >= 0` for every contact `i` and
+///   every force `f` of its friction cone, checked with
+///   `g_i = force + torque × (p_i − origin)` as
+///   `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − origin|)`
+///   (`graspspan_verify_wrench_certificate`).
+/// - `verdict == GRASPSPAN_VERDICT_FORCE_CLOSURE` (and `force_closure`
+///   true): from `graspspan_force_closure`, `witness_forces[j]` is a force
+///   inside the friction cone of contact `witness_contacts[j]`, and the
+///   seven wrenches `(f_j, p × f_j)` positively span R^6
+///   (`graspspan_verify_closure_witness`). The linearized baseline leaves
+///   the witness zero.
+/// - `verdict == GRASPSPAN_VERDICT_UNDECIDED`: neither proven; all proof
+///   fields are zero.
+///
+/// Fields that do not belong to the verdict are zero.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct graspspan_closure {
-    /// Is the grasp force closure (do its wrenches positively span R^6)?
+    /// Is the grasp proven force closure (do its wrenches positively span
+    /// R^6)? True exactly when `verdict` is `GRASPSPAN_VERDICT_FORCE_CLOSURE`.
     pub force_closure: bool,
-    /// Force part of the separating direction (zero when force closure).
+    /// One of the `graspspan_verdict` codes (`GRASPSPAN_VERDICT_*`).
+    pub verdict: u32,
+    /// Force part of the separating direction.
     pub certificate_force: graspspan_vec3,
     /// Torque part of the separating direction, paired with torques about
-    /// `certificate_origin` (zero when force closure).
+    /// `certificate_origin`.
     pub certificate_torque: graspspan_vec3,
-    /// The point torques are taken about (zero when force closure).
+    /// The point torques are taken about.
     pub certificate_origin: graspspan_vec3,
+    /// The contact (0 to 3) of each witness force.
+    pub witness_contacts: [u32; 7],
+    /// The seven witness forces.
+    pub witness_forces: [graspspan_vec3; 7],
+}
+
+/// The C code of a kernel verdict.
+pub fn verdict_code(v: Verdict) -> graspspan_verdict {
+    match v {
+        Verdict::NotForceClosure => graspspan_verdict::GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE,
+        Verdict::ForceClosure => graspspan_verdict::GRASPSPAN_VERDICT_FORCE_CLOSURE,
+        Verdict::Undecided => graspspan_verdict::GRASPSPAN_VERDICT_UNDECIDED,
+    }
 }
 
 impl From<&Closure> for graspspan_closure {
     fn from(c: &Closure) -> graspspan_closure {
+        let mut out = graspspan_closure {
+            force_closure: c.is_force_closure(),
+            verdict: verdict_code(c.verdict()) as u32,
+            ..Default::default()
+        };
+        if let Some(w) = c.certificate() {
+            out.certificate_force = w.force.into();
+            out.certificate_torque = w.torque.into();
+            out.certificate_origin = w.origin.into();
+        }
+        if let Some(w) = c.witness() {
+            // Contact indices are below 4 by construction.
+            out.witness_contacts = w.contacts.map(|i| i as u32);
+            out.witness_forces = w.forces.map(graspspan_vec3::from);
+        }
+        out
+    }
+}
+
+impl From<&LinearizedClosure> for graspspan_closure {
+    fn from(c: &LinearizedClosure) -> graspspan_closure {
         match c.certificate() {
             None => graspspan_closure {
                 force_closure: true,
+                verdict: graspspan_verdict::GRASPSPAN_VERDICT_FORCE_CLOSURE as u32,
                 ..Default::default()
             },
             Some(w) => graspspan_closure {
                 force_closure: false,
+                verdict: graspspan_verdict::GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE as u32,
                 certificate_force: w.force.into(),
                 certificate_torque: w.torque.into(),
                 certificate_origin: w.origin.into(),
+                ..Default::default()
             },
         }
     }
@@ -225,7 +291,9 @@ fn status_of(error: Error) -> graspspan_status {
         Error::NonFinite { .. } | Error::NonFiniteOrigin => NON_FINITE,
         Error::ZeroNormal { .. } => ZERO_NORMAL,
         Error::NegativeFriction { .. } => NEGATIVE_FRICTION,
-        Error::InvalidCount { .. } | Error::InvalidFacets { .. } => INVALID_ARGUMENT,
+        Error::InvalidCount { .. }
+        | Error::InvalidFacets { .. }
+        | Error::InvalidWitnessContact { .. } => INVALID_ARGUMENT,
     }
 }
 
@@ -539,11 +607,12 @@ unsafe fn torques_span_into(
 }
 
 /// The complete, exact force-closure test on the circular cones (the
-/// filter first, then GJK in wrench space). `result->force_closure` false
-/// comes with a verified certificate (see `graspspan_closure`); true is the
-/// exact truth outside a band of 1e-3 rad of cone half-angle (and the
-/// conservative answer inside it). `*result` is written only on
-/// `GRASPSPAN_STATUS_OK`.
+/// filter first, then GJK in wrench space), with a three-way verdict:
+/// proven not force closure (with the verified certificate), proven force
+/// closure (with the verified witness), or undecided — only inside a band
+/// of 1e-3 rad of cone half-angle around the boundary or outside the
+/// workable range of positions (see `graspspan_closure`). `*result` is
+/// written only on `GRASPSPAN_STATUS_OK`.
 ///
 /// # Safety
 /// Non-NULL pointers must be valid for a read of one grasp / a write of one
@@ -582,11 +651,14 @@ pub unsafe extern "C" fn graspspan_force_closure_gjk(
 ///
 /// # Safety
 /// As [`graspspan_force_closure`].
-unsafe fn closure_into(
+unsafe fn closure_into<T>(
     grasp: *const graspspan_grasp,
     result: *mut graspspan_closure,
-    test: impl FnOnce(&Grasp) -> Result<Closure, Error>,
-) -> Result<(), graspspan_status> {
+    test: impl FnOnce(&Grasp) -> Result<T, Error>,
+) -> Result<(), graspspan_status>
+where
+    for<'a> graspspan_closure: From<&'a T>,
+{
     // SAFETY: forwarded contract.
     let grasp = Grasp::from(unsafe { input(grasp) }?);
     let result = output(result)?;
@@ -785,6 +857,47 @@ pub unsafe extern "C" fn graspspan_verify_torque_certificate(
         contacts_test_into(contacts, count, holds, |c| {
             crate::verify_torque_certificate(c, origin.into(), certificate.into())
         })
+    })
+}
+
+/// Checks a closure witness of the complete test (the `witness_*` fields
+/// of `graspspan_closure`: `contacts[j]` in 0..3 and `forces[j]`, seven
+/// each): `*holds` is true when every force lies inside its contact's
+/// friction cone and the seven wrenches `(f_j, p × f_j)` positively span
+/// R^6, checked with rigorous rounding bounds and no slack, which proves
+/// the grasp is force closure. A contact index above 3 gives
+/// `GRASPSPAN_STATUS_INVALID_ARGUMENT`; a zero, non-finite or boundary
+/// force, or a flat set of wrenches, gives `*holds = false`. `*holds` is
+/// written only on `GRASPSPAN_STATUS_OK`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for a read of one grasp, of seven
+/// `uint32_t` and of seven `graspspan_vec3`, and a write of one `bool`.
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_verify_closure_witness(
+    grasp: *const graspspan_grasp,
+    contacts: *const u32,
+    forces: *const graspspan_vec3,
+    holds: *mut bool,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        let indices = input_array(contacts, WITNESS_FORCES);
+        let vectors = input_array(forces, WITNESS_FORCES);
+        match (indices, vectors) {
+            (Ok(indices), Ok(vectors)) => grasp_test_into(grasp, holds, |g| {
+                let witness = ClosureWitness {
+                    contacts: core::array::from_fn(|j| {
+                        indices.get(j).map_or(usize::MAX, |&i| i as usize)
+                    }),
+                    forces: core::array::from_fn(|j| {
+                        vectors.get(j).map_or(Vec3::ZERO, |&v| v.into())
+                    }),
+                };
+                crate::verify_closure_witness(g, &witness)
+            }),
+            (Err(e), _) | (_, Err(e)) => Err(e),
+        }
     })
 }
 
@@ -1085,25 +1198,23 @@ fn closure_answer(g: &Grasp) -> Result<graspspan_closure, Error> {
     crate::force_closure(g).map(|c| graspspan_closure::from(&c))
 }
 
-/// What an invalid grasp gets in a closure batch: not force closure, with
-/// an all-zero certificate (which no check accepts).
+/// What an invalid grasp gets in a closure batch: undecided, every proof
+/// field zero (which no check accepts).
 const REFUSED_CLOSURE: graspspan_closure = graspspan_closure {
     force_closure: false,
-    certificate_force: graspspan_vec3 {
-        x: 0.0,
-        y: 0.0,
-        z: 0.0,
-    },
-    certificate_torque: graspspan_vec3 {
-        x: 0.0,
-        y: 0.0,
-        z: 0.0,
-    },
-    certificate_origin: graspspan_vec3 {
-        x: 0.0,
-        y: 0.0,
-        z: 0.0,
-    },
+    verdict: graspspan_verdict::GRASPSPAN_VERDICT_UNDECIDED as u32,
+    certificate_force: ZERO_VEC3,
+    certificate_torque: ZERO_VEC3,
+    certificate_origin: ZERO_VEC3,
+    witness_contacts: [0; 7],
+    witness_forces: [ZERO_VEC3; 7],
+};
+
+/// The zero vector.
+const ZERO_VEC3: graspspan_vec3 = graspspan_vec3 {
+    x: 0.0,
+    y: 0.0,
+    z: 0.0,
 };
 
 /// How a batch runs: on the calling thread, or on up to `threads` threads.

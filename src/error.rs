@@ -35,6 +35,11 @@ pub enum Error {
     },
     /// The torque origin is NaN or infinite.
     NonFiniteOrigin,
+    /// An entry of a closure witness names a contact outside `0..4`.
+    InvalidWitnessContact {
+        /// Index of the entry (`0..7`).
+        entry: usize,
+    },
 }
 
 impl fmt::Display for Error {
@@ -54,6 +59,12 @@ impl fmt::Display for Error {
                 write!(f, "{facets} pyramid facets given, expected 3 to 64")
             }
             Error::NonFiniteOrigin => write!(f, "torque origin is NaN or infinite"),
+            Error::InvalidWitnessContact { entry } => {
+                write!(
+                    f,
+                    "closure witness entry {entry}: contact index outside 0..4"
+                )
+            }
         }
     }
 }

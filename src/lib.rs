@@ -65,12 +65,14 @@ pub mod quality;
 mod screen;
 pub mod separation;
 pub mod torque;
+pub mod witness;
 
 pub use certificate::{
     verify_force_certificate, verify_torque_certificate, Span, CERTIFICATE_SLACK,
 };
 pub use closure::{
-    force_closure, force_closure_gjk, verify_wrench_certificate, Closure, WrenchCertificate,
+    force_closure, force_closure_gjk, verify_wrench_certificate, Closure, LinearizedClosure,
+    Verdict, WrenchCertificate,
 };
 pub use cone::FrictionCone;
 pub use contact::{Contact, Grasp};
@@ -84,3 +86,4 @@ pub use quality::{
     quality, quality_in, Quality, QualityConfig, QualityError, QualityExit, QualityWorkspace,
 };
 pub use torque::{torques_span, TorqueSet};
+pub use witness::{verify_closure_witness, ClosureWitness, WITNESS_FORCES};

@@ -9,6 +9,8 @@
 //! test is skipped under Miri for time.
 #![cfg(feature = "capi")]
 
+mod common;
+
 use core::ffi::CStr;
 use core::mem::{align_of, offset_of, size_of};
 use core::ptr;
@@ -213,6 +215,149 @@ fn layouts_match_the_header_contract() {
     assert_eq!(offset_of!(graspspan_report, force_certificate), 8);
     assert_eq!(offset_of!(graspspan_report, torque_certificates), 20);
     assert_eq!(size_of::<graspspan_status>(), 4);
+    assert_eq!(
+        (
+            size_of::<graspspan_closure>(),
+            align_of::<graspspan_closure>()
+        ),
+        (156, 4)
+    );
+    assert_eq!(offset_of!(graspspan_closure, verdict), 4);
+    assert_eq!(offset_of!(graspspan_closure, certificate_force), 8);
+    assert_eq!(offset_of!(graspspan_closure, witness_contacts), 44);
+    assert_eq!(offset_of!(graspspan_closure, witness_forces), 72);
+    assert_eq!(size_of::<graspspan_verdict>(), 4);
+}
+
+#[test]
+fn verdict_codes_are_the_kernels() {
+    use graspspan::Verdict;
+    for (v, code, value) in [
+        (
+            Verdict::NotForceClosure,
+            graspspan_verdict::GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE,
+            0,
+        ),
+        (
+            Verdict::ForceClosure,
+            graspspan_verdict::GRASPSPAN_VERDICT_FORCE_CLOSURE,
+            1,
+        ),
+        (
+            Verdict::Undecided,
+            graspspan_verdict::GRASPSPAN_VERDICT_UNDECIDED,
+            2,
+        ),
+    ] {
+        assert_eq!(verdict_code(v), code);
+        assert_eq!((code as u32, v as u32), (value, value));
+    }
+}
+
+/// The kernel grasp of a C grasp.
+fn kernel_grasp(g: &graspspan_grasp) -> graspspan::Grasp {
+    graspspan::Grasp::new(g.contacts.map(|c| {
+        graspspan::Contact::new(
+            graspspan::Vec3::new(c.position.x, c.position.y, c.position.z),
+            graspspan::Vec3::new(c.normal.x, c.normal.y, c.normal.z),
+            c.mu,
+        )
+    }))
+}
+
+/// The witness fields of a C answer pass the independent exact check and
+/// the C verifier.
+fn witness_ok(g: &graspspan_grasp, c: &graspspan_closure) -> bool {
+    let witness = graspspan::ClosureWitness {
+        contacts: c.witness_contacts.map(|i| i as usize),
+        forces: c
+            .witness_forces
+            .map(|f| graspspan::Vec3::new(f.x, f.y, f.z)),
+    };
+    let mut holds = false;
+    // SAFETY: seven contacts, seven forces, one bool.
+    let s = unsafe {
+        graspspan_verify_closure_witness(
+            g,
+            c.witness_contacts.as_ptr(),
+            c.witness_forces.as_ptr(),
+            &mut holds,
+        )
+    };
+    s == GRASPSPAN_STATUS_OK
+        && holds
+        && common::exact::witness_proves_closure(&kernel_grasp(g), &witness)
+}
+
+#[test]
+fn closure_witness_check_refuses_bad_pointers_indices_and_mutations() {
+    let g = closure_grasp();
+    let (s, c) = closure(&g);
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    assert!(witness_ok(&g, &c));
+    let (contacts, forces) = (c.witness_contacts, c.witness_forces);
+    let mut holds = true;
+    // SAFETY: every non-NULL pointer is valid for its array.
+    unsafe {
+        for (s, what) in [
+            (
+                graspspan_verify_closure_witness(
+                    ptr::null(),
+                    contacts.as_ptr(),
+                    forces.as_ptr(),
+                    &mut holds,
+                ),
+                "grasp",
+            ),
+            (
+                graspspan_verify_closure_witness(&g, ptr::null(), forces.as_ptr(), &mut holds),
+                "contacts",
+            ),
+            (
+                graspspan_verify_closure_witness(&g, contacts.as_ptr(), ptr::null(), &mut holds),
+                "forces",
+            ),
+            (
+                graspspan_verify_closure_witness(
+                    &g,
+                    contacts.as_ptr(),
+                    forces.as_ptr(),
+                    ptr::null_mut(),
+                ),
+                "holds",
+            ),
+        ] {
+            assert_eq!(s, GRASPSPAN_STATUS_NULL_POINTER, "{what}");
+        }
+        assert!(holds, "written on error");
+        let mut bad = contacts;
+        bad[3] = 4;
+        assert_eq!(
+            graspspan_verify_closure_witness(&g, bad.as_ptr(), forces.as_ptr(), &mut holds),
+            GRASPSPAN_STATUS_INVALID_ARGUMENT
+        );
+        assert!(holds, "written on error");
+        // A force reversed (out of its cone), or moved to another contact
+        // whose cone does not hold it: refused.
+        let mut reversed = forces;
+        reversed[0] = graspspan_vec3 {
+            x: -forces[0].x,
+            y: -forces[0].y,
+            z: -forces[0].z,
+        };
+        assert_eq!(
+            graspspan_verify_closure_witness(&g, contacts.as_ptr(), reversed.as_ptr(), &mut holds),
+            GRASPSPAN_STATUS_OK
+        );
+        assert!(!holds);
+        let mut moved = contacts;
+        moved[0] = (contacts[0] + 1) % 4;
+        assert_eq!(
+            graspspan_verify_closure_witness(&g, moved.as_ptr(), forces.as_ptr(), &mut holds),
+            GRASPSPAN_STATUS_OK
+        );
+        assert!(!holds);
+    }
 }
 
 #[test]
@@ -267,16 +412,21 @@ fn hand_derived_grasps() {
     assert_eq!(forces(&g.contacts), (GRASPSPAN_STATUS_OK, false));
 
     let (s, c) = closure(&closure_grasp());
+    assert_eq!(s, GRASPSPAN_STATUS_OK);
+    assert!(c.force_closure);
     assert_eq!(
-        (s, c),
-        (
-            GRASPSPAN_STATUS_OK,
-            graspspan_closure {
-                force_closure: true,
-                ..Default::default()
-            }
-        )
+        c.verdict,
+        graspspan_verdict::GRASPSPAN_VERDICT_FORCE_CLOSURE as u32
     );
+    assert_eq!(
+        (
+            c.certificate_force,
+            c.certificate_torque,
+            c.certificate_origin
+        ),
+        (ORIGIN, ORIGIN, ORIGIN)
+    );
+    assert!(witness_ok(&closure_grasp(), &c));
     assert!(closure_gjk(&closure_grasp(), 32).1.force_closure);
     // Frictionless fingers (four wrenches cannot positively span R^6).
     let mut slippery = closure_grasp();
@@ -652,16 +802,25 @@ fn closure_agrees(g: &graspspan_grasp, label: u8, filter_passes: bool) -> Result
         ),
         (agrees(label, c.force_closure), "closure label"),
         (
-            c.force_closure || wrench_certificate_ok(g, &c),
+            c.force_closure
+                == (c.verdict == graspspan_verdict::GRASPSPAN_VERDICT_FORCE_CLOSURE as u32),
+            "verdict",
+        ),
+        (
+            label == 2 || c.verdict != graspspan_verdict::GRASPSPAN_VERDICT_UNDECIDED as u32,
+            "undecided outside the band",
+        ),
+        (
+            c.verdict != graspspan_verdict::GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE as u32
+                || wrench_certificate_ok(g, &c),
             "certificate",
         ),
         (
             !c.force_closure
-                || c == graspspan_closure {
-                    force_closure: true,
-                    ..Default::default()
-                },
-            "zero certificate",
+                || (witness_ok(g, &c)
+                    && c.certificate_force == ORIGIN
+                    && c.certificate_torque == ORIGIN),
+            "witness",
         ),
         (
             !c.force_closure || filter_passes,
@@ -1031,6 +1190,7 @@ fn verifiers_agree_with_f64_margins_away_from_the_boundary() {
                 certificate_force: d[0],
                 certificate_torque: d[1],
                 certificate_origin: g.contacts[j % 4].position,
+                ..Default::default()
             });
         }
         for w in &wrenches {
@@ -1102,7 +1262,11 @@ fn indexed_batches_report_the_first_bad_grasp() {
         if single == GRASPSPAN_STATUS_OK {
             assert_eq!(*r, c, "grasp {i}");
         } else {
-            assert_eq!(*r, graspspan_closure::default(), "grasp {i}");
+            let refused = graspspan_closure {
+                verdict: graspspan_verdict::GRASPSPAN_VERDICT_UNDECIDED as u32,
+                ..Default::default()
+            };
+            assert_eq!(*r, refused, "grasp {i}");
             assert!(!verify_wrench(g, r).1);
         }
     }

@@ -9,7 +9,7 @@ mod common;
 use graspspan::closure::{baseline_gjk, exact_gjk, GjkConfig, GjkExit};
 use graspspan::{
     force_closure, force_closure_gjk, verify_wrench_certificate, Closure, Contact, Error, Grasp,
-    Vec3, WrenchCertificate,
+    LinearizedClosure, Vec3, WrenchCertificate,
 };
 use rand::Rng;
 
@@ -28,25 +28,29 @@ fn parse(line: &str) -> Grasp {
 }
 
 fn exactly_certified(g: &Grasp, answer: &Closure) -> bool {
-    match answer {
-        Closure::ForceClosure => false,
-        Closure::NotForceClosure { certificate: c } => {
-            common::wrench_certificate_ok(&g.contacts, c.origin, c.force, c.torque)
-        }
-    }
+    answer
+        .certificate()
+        .is_some_and(|c| common::wrench_certificate_ok(&g.contacts, c.origin, c.force, c.torque))
+}
+
+/// A "force closure" answer whose witness passes the independent exact
+/// check of `tests/common/exact.rs`.
+fn exactly_witnessed(g: &Grasp, answer: &Closure) -> bool {
+    answer
+        .witness()
+        .is_some_and(|w| common::exact::witness_proves_closure(g, &w))
 }
 
 #[test]
 fn inside_exit_answers_force_closure() {
-    let run = exact_gjk(&tetrahedron(0.5), &GjkConfig::DEFAULT).unwrap();
+    let g = tetrahedron(0.5);
+    let run = exact_gjk(&g, &GjkConfig::DEFAULT).unwrap();
+    assert_eq!(run.exit, GjkExit::Inside);
+    assert!(exactly_witnessed(&g, &run.closure));
+    let run = baseline_gjk(&g, 32, &GjkConfig::DEFAULT).unwrap();
     assert_eq!(
         (run.exit, run.closure),
-        (GjkExit::Inside, Closure::ForceClosure)
-    );
-    let run = baseline_gjk(&tetrahedron(0.5), 32, &GjkConfig::DEFAULT).unwrap();
-    assert_eq!(
-        (run.exit, run.closure),
-        (GjkExit::Inside, Closure::ForceClosure)
+        (GjkExit::Inside, LinearizedClosure::ForceClosure)
     );
 }
 
@@ -60,7 +64,13 @@ fn separated_exit_answers_with_an_exactly_verified_certificate() {
     assert!(exactly_certified(&g, &run.closure));
     let run = baseline_gjk(&g, 32, &GjkConfig::DEFAULT).unwrap();
     assert_eq!(run.exit, GjkExit::Separated);
-    assert!(exactly_certified(&g, &run.closure));
+    let c = run.closure.certificate().unwrap();
+    assert!(common::wrench_certificate_ok(
+        &g.contacts,
+        c.origin,
+        c.force,
+        c.torque
+    ));
 }
 
 #[test]
@@ -74,7 +84,7 @@ fn stalled_exit_on_antipodal_frictionless_pairs() {
     let run = exact_gjk(&g, &GjkConfig::DEFAULT).unwrap();
     assert_eq!(
         (run.exit, run.closure),
-        (GjkExit::Stalled, Closure::ForceClosure)
+        (GjkExit::Stalled, Closure::Undecided)
     );
     let run = baseline_gjk(&g, 8, &GjkConfig::DEFAULT).unwrap();
     assert_eq!(run.exit, GjkExit::Stalled);
@@ -93,7 +103,7 @@ fn a_capped_run_is_settled_by_the_interior_search() {
     // (closure::interior) settles the grasp, which is force closure.
     let run = exact_gjk(&tetrahedron(0.5), &config).unwrap();
     assert_eq!((run.exit, run.iterations), (GjkExit::Inside, 2));
-    assert_eq!(run.closure, Closure::ForceClosure);
+    assert!(exactly_witnessed(&tetrahedron(0.5), &run.closure));
     let run = baseline_gjk(&tetrahedron(0.5), 32, &config).unwrap();
     assert_eq!(run.exit, GjkExit::Inside);
     assert!(run.closure.is_force_closure());
@@ -113,7 +123,7 @@ fn degenerate_exit_on_a_weakly_separated_grasp() {
     let run = exact_gjk(&g, &GjkConfig::DEFAULT).unwrap();
     assert_eq!(
         (run.exit, run.closure),
-        (GjkExit::Degenerate, Closure::ForceClosure)
+        (GjkExit::Degenerate, Closure::Undecided)
     );
     // The filter proves the truth (torques about contact 0 do not span).
     assert!(exactly_certified(&g, &force_closure(&g).unwrap()));
@@ -125,10 +135,8 @@ fn degenerate_exit_on_a_weakly_separated_grasp() {
         ..GjkConfig::DEFAULT
     };
     let run = exact_gjk(&tetrahedron(0.5), &strict).unwrap();
-    assert_eq!(
-        (run.exit, run.closure),
-        (GjkExit::Inside, Closure::ForceClosure)
-    );
+    assert_eq!(run.exit, GjkExit::Inside);
+    assert!(exactly_witnessed(&tetrahedron(0.5), &run.closure));
     let run = baseline_gjk(&tetrahedron(0.5), 32, &strict).unwrap();
     assert_eq!(run.exit, GjkExit::Inside);
     assert!(run.closure.is_force_closure());

@@ -27,12 +27,15 @@ fn random_grasp<R: Rng>(rng: &mut R) -> Grasp {
     }
 }
 
+/// Every answer but "undecided" carries a proof that passes its
+/// independent exact check.
 fn certified(g: &Grasp, answer: &Closure) -> bool {
     match answer {
-        Closure::ForceClosure => true,
+        Closure::ForceClosure { witness } => common::exact::witness_proves_closure(g, witness),
         Closure::NotForceClosure { certificate: c } => {
             common::wrench_certificate_ok(&g.contacts, c.origin, c.force, c.torque)
         }
+        Closure::Undecided => true,
     }
 }
 
@@ -69,7 +72,9 @@ fn exact_test_agrees_with_the_lp_oracle_outside_the_band() {
             common::Truth::No => no += 1,
             common::Truth::Band => band += 1,
         }
-        if !truth.accepts(answer.is_force_closure()) {
+        // Outside the band the answer is the truth, proven: never undecided.
+        let decided_wrongly = !truth.accepts(answer.is_force_closure());
+        if decided_wrongly || (truth != common::Truth::Band && answer.is_undecided()) {
             wrong.push(common::describe(&g));
         }
     }

@@ -1,22 +1,29 @@
 //! The complete force-closure test against the reference set (`tests/data`,
 //! labelled independently by LP on bracketing pyramids): every `closure`
-//! label 0/1 matched by `force_closure`, every "no" certified (checked
-//! exactly in f64 by `common::wrench_certificate_ok`), every bad grasp
+//! label 0/1 matched by `force_closure` (never "undecided" outside the
+//! band), every "no" certified (checked in f64 by
+//! `common::wrench_certificate_ok`), every "yes" witnessed (checked in
+//! exact integer arithmetic by `common::exact`), every bad grasp
 //! refused; the linearized baseline never contradicts a label in the
 //! direction it promises ("yes" implies force closure).
 
 mod common;
 
-use graspspan::{force_closure, force_closure_gjk, verify_wrench_certificate, Closure};
+use graspspan::{
+    force_closure, force_closure_gjk, verify_closure_witness, verify_wrench_certificate, Closure,
+};
 
 #[test]
 fn exact_test_matches_every_closure_label_and_certifies_every_no() {
     let reference = common::load_reference();
     assert_eq!(reference.len(), 2800);
     let mut wrong = Vec::new();
-    let (mut yes, mut no, mut band) = (0, 0, 0);
+    let (mut yes, mut no, mut band, mut band_undecided) = (0, 0, 0, 0);
     for r in &reference {
         let answer = force_closure(&r.grasp).unwrap();
+        if r.closure == 2 && answer.is_undecided() {
+            band_undecided += 1;
+        }
         match r.closure {
             1 => yes += 1,
             0 => no += 1,
@@ -24,7 +31,7 @@ fn exact_test_matches_every_closure_label_and_certifies_every_no() {
         }
         let agrees = match r.closure {
             1 => answer.is_force_closure(),
-            0 => !answer.is_force_closure(),
+            0 => answer.certificate().is_some(),
             _ => true,
         };
         if !agrees {
@@ -38,9 +45,17 @@ fn exact_test_matches_every_closure_label_and_certifies_every_no() {
             );
             assert_eq!(verify_wrench_certificate(&r.grasp, &c), Ok(true));
         }
+        if let Closure::ForceClosure { witness } = answer {
+            assert!(
+                common::exact::witness_proves_closure(&r.grasp, &witness),
+                "line {}: witness fails the exact check: {witness:?}",
+                r.line
+            );
+            assert_eq!(verify_closure_witness(&r.grasp, &witness), Ok(true));
+        }
     }
     println!(
-        "reference: {yes} yes, {no} no, {band} band labels; {} disagreements",
+        "reference: {yes} yes, {no} no, {band} band labels ({band_undecided} of them undecided); {} disagreements",
         wrong.len()
     );
     assert!(

@@ -20,7 +20,7 @@ mod common;
 use common::margin::{self, Magnitude};
 use common::oracle::{dot3, norm3, sub3, unit3};
 use common::*;
-use graspspan::{filter_report, force_closure, forces_span, Contact, Grasp, Vec3};
+use graspspan::{filter_report, force_closure, forces_span, Closure, Contact, Grasp, Vec3};
 use rand::Rng;
 
 /// Perturbation levels (relative); 0 is the degenerate grasp itself.
@@ -278,6 +278,13 @@ struct Tally {
     /// kernel's own check was wrong by more than its rounding bound
     /// (failures).
     over_kernel_slack: u64,
+    /// "Force closure" answers whose witness passed the exact integer
+    /// check (`common::exact`).
+    witnessed: u64,
+    /// "Undecided" answers inside the angle band.
+    band_undecided: u64,
+    /// "Undecided" answers outside it (failures).
+    undecided_outside: u64,
 }
 
 /// Bucket edges of the violation histogram: below 1e-9, then half decades
@@ -309,13 +316,17 @@ impl Tally {
         self.witness_only += o.witness_only;
         self.outside_both += o.outside_both;
         self.over_kernel_slack += o.over_kernel_slack;
+        self.witnessed += o.witnessed;
+        self.band_undecided += o.band_undecided;
+        self.undecided_outside += o.undecided_outside;
     }
 
     /// Tallies one answer and says whether it is acceptable: outside the
-    /// angle band it must match the oracle, except for a rejection inside
-    /// the magnitude band (the contract of VERIFICATION.md, finding 1);
-    /// every certificate must pass the published exact check and stay
-    /// within σ (the kernel's slack plus its rounding bound).
+    /// angle band it must match the oracle, except for a rejection that the
+    /// independent magnitude search (`common::margin`) places inside the
+    /// magnitude band σ (an exact certificate with relative slack σ exists
+    /// on the true cones); every certificate must pass the published exact
+    /// check and stay within σ.
     fn judge(
         &mut self,
         truth: Truth,
@@ -324,15 +335,8 @@ impl Tally {
         violation: Option<f64>,
         magnitude: impl FnOnce() -> Magnitude,
     ) -> bool {
-        self.questions += 1;
-        match truth {
-            Truth::Yes => self.yes += 1,
-            Truth::No => self.no += 1,
-            Truth::Band => {
-                self.band += 1;
-                self.band_spans += spans as u64;
-            }
-        }
+        self.count(truth);
+        self.band_spans += (truth == Truth::Band && spans) as u64;
         let agrees = truth.accepts(spans);
         self.disagreements += !agrees as u64;
         self.missed += (!agrees && spans) as u64;
@@ -350,6 +354,10 @@ impl Tally {
                 self.magnitude_band += 1;
                 excused = true;
             } else if within_sigma {
+                // The independent search found none, but the kernel's own
+                // certificate, re-checked exactly here, is within σ: an
+                // exact certificate with slack σ exists. Excused, and
+                // counted apart so the search's misses stay visible.
                 self.witness_only += 1;
                 excused = true;
             } else {
@@ -358,12 +366,33 @@ impl Tally {
         }
         certificate_ok && within_sigma && (agrees || excused)
     }
+
+    fn count(&mut self, truth: Truth) {
+        self.questions += 1;
+        match truth {
+            Truth::Yes => self.yes += 1,
+            Truth::No => self.no += 1,
+            Truth::Band => self.band += 1,
+        }
+    }
+
+    /// Tallies an "undecided" answer: acceptable only inside the angle band.
+    fn undecided(&mut self, truth: Truth) -> bool {
+        self.count(truth);
+        let inside = truth == Truth::Band;
+        self.band_undecided += inside as u64;
+        self.undecided_outside += !inside as u64;
+        inside
+    }
 }
 
-/// σ of the magnitude band: the kernel's acceptance slack plus the bound on
-/// the rounding of its f32 self-check (both from `graspspan::certificate`).
+/// σ of the magnitude band as VERIFICATION.md publishes it: the kernel
+/// accepts its certificates with relative slack 5e-6 in f32, whose rounding
+/// is below 1.2e-6 (20 half-ulps of a unit quantity), so no "no" needs
+/// more than 6.2e-6. Written here, not read from the library, so that a
+/// change of the library's constants fails this test.
 fn magnitude_band() -> f64 {
-    graspspan::certificate::KERNEL_SLACK as f64 + graspspan::certificate::KERNEL_ROUNDING as f64
+    6.2e-6
 }
 
 /// Which question a campaign asks.
@@ -380,8 +409,6 @@ struct Outcome {
     levels: [Tally; LEVELS.len()],
     grasps: u64,
     failures: Vec<String>,
-    /// Missed closure rejections (the conservative side), first 5.
-    missed: Vec<String>,
 }
 
 impl Outcome {
@@ -395,11 +422,6 @@ impl Outcome {
                 self.failures.push(f);
             }
         }
-        for m in o.missed {
-            if self.missed.len() < 5 {
-                self.missed.push(m);
-            }
-        }
     }
 }
 
@@ -411,7 +433,6 @@ fn ask(
     context: &str,
     tally: &mut Tally,
     failures: &mut Vec<String>,
-    missed: &mut Vec<String>,
 ) {
     let mut fail = |what: String| {
         if failures.len() < 20 {
@@ -471,27 +492,37 @@ fn ask(
         }
         Test::Closure => {
             let answer = force_closure(g).expect("valid grasp refused");
-            let ok = answer
-                .certificate()
-                .is_none_or(|w| wrench_certificate_ok(c, w.origin, w.force, w.torque));
-            let violation = answer.certificate().and_then(|w| {
-                let v = oracle::v64;
-                check::wrench_violation(c, v(w.origin), v(w.force), v(w.torque))
-            });
             let truth = oracle.closure_truth(g);
-            // A missed "not force closure" is the conservative side; it is an
-            // exactness gap of the complete test (counted and printed as
-            // `missed`, see VERIFICATION.md), not a soundness failure.
-            let magnitude = || margin::closure_magnitude(g, magnitude_band());
-            let judged = tally.judge(truth, answer.is_force_closure(), ok, violation, magnitude);
-            let conservative_miss = answer.is_force_closure() && ok;
-            if !judged && conservative_miss && missed.len() < 5 {
-                missed.push(format!("{context}: oracle {truth:?}\n{}", describe(g)));
-            }
-            if !(judged || conservative_miss) {
-                fail(format!(
-                    "closure: oracle {truth:?}, kernel {answer:?}, certificate ok {ok}"
-                ));
+            match answer {
+                Closure::Undecided => {
+                    if !tally.undecided(truth) {
+                        fail(format!(
+                            "closure: oracle {truth:?}, kernel undecided outside the band"
+                        ));
+                    }
+                }
+                Closure::ForceClosure { witness } => {
+                    let exact = common::exact::witness_proves_closure(g, &witness);
+                    tally.witnessed += exact as u64;
+                    let judged = tally.judge(truth, true, exact, None, || Magnitude::Outside);
+                    if !judged {
+                        fail(format!(
+                            "closure: oracle {truth:?}, kernel force closure, witness exact {exact}"
+                        ));
+                    }
+                }
+                Closure::NotForceClosure { certificate: w } => {
+                    let ok = wrench_certificate_ok(c, w.origin, w.force, w.torque);
+                    let v = oracle::v64;
+                    let violation =
+                        check::wrench_violation(c, v(w.origin), v(w.force), v(w.torque));
+                    let magnitude = || margin::closure_magnitude(g, magnitude_band());
+                    if !tally.judge(truth, false, ok, violation, magnitude) {
+                        fail(format!(
+                            "closure: oracle {truth:?}, kernel {answer:?}, certificate ok {ok}"
+                        ));
+                    }
+                }
             }
         }
     }
@@ -516,7 +547,6 @@ fn run_slice(test: Test, seed: u64, grasps: u64) -> Outcome {
             &context,
             &mut out.levels[level],
             &mut out.failures,
-            &mut out.missed,
         );
         out.grasps += 1;
     }
@@ -601,8 +631,14 @@ fn campaign(test: Test, seed: u64, slice: u64) {
         all.bad_certificates,
         100.0 * all.band_spans as f64 / all.questions.max(1) as f64
     );
-    for m in &outcome.missed {
-        println!("  missed rejection, {m}");
+    if test == Test::Closure {
+        println!(
+            "  force closure witnessed exactly: {}; undecided: {} inside the band ({:.4}% of all questions), {} outside it",
+            all.witnessed,
+            all.band_undecided,
+            100.0 * all.band_undecided as f64 / all.questions.max(1) as f64,
+            all.undecided_outside
+        );
     }
     assert!(
         outcome.failures.is_empty(),
@@ -615,11 +651,20 @@ fn campaign(test: Test, seed: u64, slice: u64) {
         all.over_kernel_slack,
         outcome.failures.join("\n")
     );
-    // The campaign must actually reach both sides of every boundary.
+    // The campaign must actually reach both sides of every boundary, and
+    // the band (a tenth of a percent of the questions or more in every
+    // slice seen), and, for the complete test, prove force closure.
+    let minimum = (all.questions / 1000).max(1);
     assert!(
-        all.yes > 0 && all.no > 0,
-        "{test:?}: one-sided campaign {all:?}"
+        all.yes >= minimum && all.no >= minimum && all.band >= minimum,
+        "{test:?}: campaign misses a side or the band: {all:?}"
     );
+    if test == Test::Closure {
+        assert!(
+            all.witnessed >= minimum,
+            "{test:?}: too few witnesses: {all:?}"
+        );
+    }
 }
 
 #[test]

@@ -1,12 +1,15 @@
 //! `graspspan::force_closure` and `graspspan_force_closure` (C): the
 //! contract's error for bad input, the same answer and certificate from C,
 //! every "not force closure" certified (exact wrench check) and accepted by
-//! `verify_wrench_certificate`; consistency with the filter (force closure
-//! ⇒ the filter passes; a filter rejection ⇒ not force closure).
+//! `verify_wrench_certificate`; every "force closure" witnessed (exact
+//! integer check of `tests/common/exact.rs`) and accepted by
+//! `verify_closure_witness`; the C verdict and witness equal to Rust's;
+//! consistency with the filter (force closure ⇒ the filter passes; a
+//! filter rejection ⇒ not force closure).
 #![no_main]
 
 use graspspan::capi::{graspspan_closure, graspspan_force_closure};
-use graspspan::{filter, force_closure, verify_wrench_certificate};
+use graspspan::{filter, force_closure, verify_closure_witness, verify_wrench_certificate};
 use graspspan_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 
@@ -38,6 +41,17 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     assert_eq!(out.force_closure, a.is_force_closure(), "C answer");
+    assert_eq!(out.verdict, a.verdict() as u32, "C verdict");
+    if let Some(w) = a.witness() {
+        assert_eq!(out.witness_contacts, w.contacts.map(|i| i as u32));
+        assert_eq!(out.witness_forces.map(|f| bits(rust_vec3(f))), w.forces.map(bits));
+        assert!(
+            common::exact::witness_proves_closure(&g, &w),
+            "witness {w:?} fails the exact check; grasp {:#x?}",
+            grasp_bits(&g)
+        );
+        assert_eq!(verify_closure_witness(&g, &w), Ok(true), "library verifier");
+    }
     if let Some(c) = a.certificate() {
         assert_eq!(bits(rust_vec3(out.certificate_force)), bits(c.force));
         assert_eq!(bits(rust_vec3(out.certificate_torque)), bits(c.torque));

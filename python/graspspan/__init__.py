@@ -50,6 +50,7 @@ __all__ = [
     "InvalidGraspError",
     "Quality",
     "QualityExit",
+    "Verdict",
     "__version__",
     "filter",
     "filter_report",
@@ -83,22 +84,48 @@ class FilterReport:
         return self.forces & self.torques.all(axis=-1)
 
 
+class Verdict(enum.IntEnum):
+    """The three verdicts of the exact complete test (the values of
+    :attr:`ForceClosure.verdict`)."""
+
+    #: Proven not force closure: the wrench certificate proves it.
+    NOT_FORCE_CLOSURE = 0
+    #: Proven force closure: the closure witness proves it.
+    FORCE_CLOSURE = 1
+    #: Neither could be proven (only within 1e-3 rad of cone half-angle of
+    #: the boundary, or at the numerical limits of the library).
+    UNDECIDED = 2
+
+
 @dataclass(frozen=True)
 class ForceClosure:
-    """The exact complete test's answers, per grasp.
+    """The exact complete test's answers, per grasp, each with its proof.
 
-    ``force_closure`` (batch shape, bool). For every ``False`` the wrench
-    certificate ``(certificate_force, certificate_torque)`` about
-    ``certificate_origin`` (each ``(..., 3)``, float32) proves it: for every
-    contact ``i`` and every force ``f`` of its cone,
-    ``force·f + torque·((p_i − origin) × f) >= 0`` (within the library's
-    certificate slack). Zeros where the grasp is force closure.
+    ``force_closure`` (batch shape, bool): proven force closure.
+    ``verdict`` (batch shape, uint8): a :class:`Verdict` value.
+
+    Where the verdict is ``NOT_FORCE_CLOSURE``, the wrench certificate
+    ``(certificate_force, certificate_torque)`` about ``certificate_origin``
+    (each ``(..., 3)``, float32) proves it: for every contact ``i`` and every
+    force ``f`` of its cone, ``force·f + torque·((p_i − origin) × f) >= 0``
+    (within the library's certificate slack).
+
+    Where it is ``FORCE_CLOSURE``, ``witness_forces[..., j, :]``
+    (``(..., 7, 3)``, float32) is a force inside the friction cone of contact
+    ``witness_contacts[..., j]`` (``(..., 7)``, uint8), and the seven wrenches
+    ``(f_j, p × f_j)`` positively span R^6 (checked by the library in
+    rigorously rounded arithmetic before it answered).
+
+    Proof fields that do not belong to a grasp's verdict are zero.
     """
 
     force_closure: np.ndarray
+    verdict: np.ndarray
     certificate_force: np.ndarray
     certificate_torque: np.ndarray
     certificate_origin: np.ndarray
+    witness_contacts: np.ndarray
+    witness_forces: np.ndarray
 
 
 def _floats(name: str, x) -> np.ndarray:
@@ -150,10 +177,10 @@ def filter_report(positions, normals, mu, *, threads=None) -> FilterReport:
 
 def force_closure(positions, normals, mu, *, threads=None) -> ForceClosure:
     """The exact complete test on the circular cones: the filter, then GJK on
-    the wrench disks. ``False`` always carries a verified certificate; where
-    no certificate can be verified the answer is ``True``, the conservative
-    side (exact outside a band of 1e-3 rad of cone half-angle).
-    See :class:`ForceClosure`.
+    the wrench disks, with a three-way verdict. "Not force closure" carries a
+    verified certificate, "force closure" a verified witness; "undecided"
+    (neither proven) occurs only within 1e-3 rad of cone half-angle of the
+    boundary. See :class:`ForceClosure` and :class:`Verdict`.
     """
     return ForceClosure(
         *_graspspan.force_closure(*_inputs(positions, normals, mu), _threads(threads))

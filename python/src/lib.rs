@@ -294,8 +294,10 @@ fn filter_report<'py>(
 }
 
 /// The exact complete test (GJK on the wrench disks after the filter):
-/// verdicts and the wrench certificates of the "not" answers (zeros for
-/// force-closure grasps).
+/// proven verdicts (`True` only for a proven force closure), the three-way
+/// verdict codes (0 not, 1 force closure, 2 undecided), the wrench
+/// certificates of the "not" answers and the closure witnesses of the
+/// "force closure" answers (zeros elsewhere).
 #[pyfunction]
 fn force_closure<'py>(
     py: Python<'py>,
@@ -306,31 +308,43 @@ fn force_closure<'py>(
 ) -> PyResult<Bound<'py, PyTuple>> {
     let batch = Batch::new(positions, normals, mu)?;
     let grasps = batch.grasps()?;
-    let mut answers = vec![Closure::ForceClosure; grasps.len];
+    let mut answers = vec![Closure::Undecided; grasps.len];
     let threads = batch::thread_count(threads, grasps.len);
     py.detach(|| batch::map_all(&grasps, &mut answers, threads, graspspan::force_closure))
         .map_err(|e| batch.error(py, e))?;
     let n = answers.len();
     let mut closure = Vec::with_capacity(n);
+    let mut verdict = Vec::with_capacity(n);
     let (mut force, mut torque, mut origin) = (
         Vec::with_capacity(3 * n),
         Vec::with_capacity(3 * n),
         Vec::with_capacity(3 * n),
     );
+    let (mut contacts, mut forces) = (Vec::with_capacity(7 * n), Vec::with_capacity(21 * n));
     for a in &answers {
         closure.push(a.is_force_closure());
+        verdict.push(a.verdict() as u8);
         let c = a.certificate();
         force.extend(components(c.map_or(Vec3::ZERO, |c| c.force)));
         torque.extend(components(c.map_or(Vec3::ZERO, |c| c.torque)));
         origin.extend(components(c.map_or(Vec3::ZERO, |c| c.origin)));
+        let w = a.witness();
+        // Contact indices are below 4 by construction.
+        contacts.extend(w.map_or([0; 7], |w| w.contacts.map(|i| i as u8)));
+        for f in w.map_or([Vec3::ZERO; 7], |w| w.forces) {
+            forces.extend(components(f));
+        }
     }
     PyTuple::new(
         py,
         [
             batch.array(py, closure, &[])?.into_any(),
+            batch.array(py, verdict, &[])?.into_any(),
             batch.array(py, force, &[3])?.into_any(),
             batch.array(py, torque, &[3])?.into_any(),
             batch.array(py, origin, &[3])?.into_any(),
+            batch.array(py, contacts, &[7])?.into_any(),
+            batch.array(py, forces, &[7, 3])?.into_any(),
         ],
     )
 }

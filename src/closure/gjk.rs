@@ -15,7 +15,7 @@
 //! rounding inside the engine can cost completeness near the boundary but
 //! never soundness.
 
-use super::interior::{confirms_inside, search, Interior};
+use super::interior::{confirms_inside, search_with_simplex, Interior, Tilted};
 
 /// A point (or direction) of wrench space: three force components, then
 /// three (scaled) torque components.
@@ -502,35 +502,84 @@ pub const SEARCH_PIVOTS: usize = 64;
 pub fn run_with_interior_search<S: SupportMap>(
     set: &S,
     config: &GjkConfig,
-    mut certify: impl FnMut(&Vec6) -> bool,
+    certify: impl FnMut(&Vec6) -> bool,
 ) -> GjkResult {
+    run_keeping_simplex(set, config, certify, false).0
+}
+
+/// [`run_with_interior_search`], also returning the 7-point simplex of
+/// support points that proves a [`GjkExit::Inside`] exit (Wolfe's own,
+/// confirmed by the f64 frame, or the interior search's); `None` for every
+/// other exit. With `tilt`, a search that ends neither inside nor
+/// separated is followed by one more on the [`Tilted`] set, whose "inside"
+/// simplex is kept (for symmetric grasps; see [`Tilted`]).
+pub(crate) fn run_keeping_simplex<S: SupportMap>(
+    set: &S,
+    config: &GjkConfig,
+    mut certify: impl FnMut(&Vec6) -> bool,
+    tilt: bool,
+) -> (GjkResult, Option<[Vec6; MAX_SIMPLEX]>) {
     let (result, simplex, margin) = wolfe(set, config, &mut certify);
-    let confirmed = match result.exit {
-        GjkExit::Separated => true,
-        GjkExit::Inside => confirms_inside(&simplex.points, margin),
-        _ => false,
-    };
-    if confirmed {
-        return result;
+    match result.exit {
+        GjkExit::Separated => return (result, None),
+        GjkExit::Inside if confirms_inside(&simplex.points, margin) => {
+            return (result, Some(simplex.points))
+        }
+        _ => {}
     }
     let seeds = simplex.points.get(..simplex.len).unwrap_or(&[]);
-    match search(set, seeds, margin, SEARCH_PIVOTS) {
-        Interior::Inside => GjkResult {
-            exit: GjkExit::Inside,
-            ..result
-        },
-        Interior::Separated(direction) if certify(&direction) => GjkResult {
-            exit: GjkExit::Separated,
-            direction,
-            ..result
-        },
-        // An f32 "inside" the f64 frame did not confirm is not believed.
-        _ if result.exit == GjkExit::Inside => GjkResult {
-            exit: GjkExit::Stalled,
-            ..result
-        },
-        _ => result,
+    match search_with_simplex(set, seeds, margin, SEARCH_PIVOTS) {
+        (Interior::Inside, points) => (
+            GjkResult {
+                exit: GjkExit::Inside,
+                ..result
+            },
+            Some(points),
+        ),
+        (Interior::Separated(direction), _) if certify(&direction) => (
+            GjkResult {
+                exit: GjkExit::Separated,
+                direction,
+                ..result
+            },
+            None,
+        ),
+        _ => {
+            // An f32 "inside" the f64 frame did not confirm is not believed.
+            let exit = match result.exit {
+                GjkExit::Inside => GjkExit::Stalled,
+                exit => exit,
+            };
+            let tilted = match tilt {
+                true => search_with_simplex(&Tilted(set), &[], margin, SEARCH_PIVOTS),
+                false => (Interior::Undecided, [[0.0; 6]; MAX_SIMPLEX]),
+            };
+            match tilted {
+                (Interior::Inside, points) => (
+                    GjkResult {
+                        exit: GjkExit::Inside,
+                        ..result
+                    },
+                    Some(points),
+                ),
+                _ => (GjkResult { exit, ..result }, None),
+            }
+        }
     }
+}
+
+/// [`run`], also returning Wolfe's 7-point simplex after a
+/// [`GjkExit::Inside`] exit (for builds without the interior search; the
+/// closure witness built from it is checked on its own).
+#[cfg(not(feature = "exact-search"))]
+pub(crate) fn run_keeping_wolfe_simplex<S: SupportMap>(
+    set: &S,
+    config: &GjkConfig,
+    mut certify: impl FnMut(&Vec6) -> bool,
+) -> (GjkResult, Option<[Vec6; MAX_SIMPLEX]>) {
+    let (result, simplex, _) = wolfe(set, config, &mut certify);
+    let inside = (result.exit == GjkExit::Inside).then_some(simplex.points);
+    (result, inside)
 }
 
 /// The 7-point simplex of support points of `set` that Wolfe's method
@@ -547,7 +596,7 @@ pub(crate) fn last_simplex<S: SupportMap>(
         return Some(simplex.points);
     }
     let seeds = simplex.points.get(..simplex.len).unwrap_or(&[]);
-    match super::interior::search_with_simplex(set, seeds, margin, SEARCH_PIVOTS) {
+    match search_with_simplex(set, seeds, margin, SEARCH_PIVOTS) {
         (Interior::Undecided, points) if points == [[0.0; 6]; MAX_SIMPLEX] => None,
         (_, points) => Some(points),
     }

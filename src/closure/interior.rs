@@ -36,6 +36,7 @@
 //! small against the margin proves nothing (`Undecided`).
 
 use super::gjk::{SupportMap, Vec6, MAX_SIMPLEX};
+use crate::math::linear;
 
 /// Rows of the barycentric system: six coordinates and the affine row.
 const DIM: usize = MAX_SIMPLEX;
@@ -69,47 +70,17 @@ struct Frame {
 }
 
 impl Frame {
-    /// Gauss–Jordan elimination with partial pivoting; `None` when flat.
+    /// `A⁻¹` for the columns `(p_j, 1)`; `None` when flat.
     fn of(points: &[Vec6; MAX_SIMPLEX]) -> Option<Frame> {
-        let mut m = [[0.0f64; 2 * DIM]; DIM];
-        let mut largest = 0.0f64;
-        for (r, row) in m.iter_mut().enumerate() {
-            for (c, p) in points.iter().enumerate() {
-                let v = p.get(r).map_or(1.0, |&x| f64::from(x));
-                largest = largest.max(v.abs());
-                set(row, c, v);
-            }
-            set(row, DIM + r, 1.0);
-        }
-        for c in 0..DIM {
-            let p = pivot_row(&m, c)?;
-            let pivot = entry(&m, p, c);
-            if !(pivot.abs() > FLAT_PIVOT * largest) {
-                return None;
-            }
-            swap_rows(&mut m, c, p);
-            let mut unit_row = m.get(c).copied()?;
-            for v in unit_row.iter_mut() {
-                *v /= pivot;
-            }
-            for (r, row) in m.iter_mut().enumerate() {
-                if r == c {
-                    *row = unit_row;
-                    continue;
-                }
-                let factor = row.get(c).copied().unwrap_or(0.0);
-                for (x, u) in row.iter_mut().zip(unit_row.iter()) {
-                    *x -= factor * u;
-                }
-            }
-        }
-        let mut inverse = [[0.0f64; DIM]; DIM];
-        for (inv_row, row) in inverse.iter_mut().zip(m.iter()) {
-            for (x, v) in inv_row.iter_mut().zip(row.iter().skip(DIM)) {
-                *x = *v;
-            }
-        }
-        Some(Frame { inverse })
+        let a: [[f64; DIM]; DIM] = core::array::from_fn(|r| {
+            core::array::from_fn(|c| {
+                points
+                    .get(c)
+                    .and_then(|p| p.get(r))
+                    .map_or(1.0, |&x| f64::from(x))
+            })
+        });
+        linear::inverse(&a, FLAT_PIVOT).map(|inverse| Frame { inverse })
     }
 
     /// Barycentric coordinates of `y`.
@@ -144,34 +115,6 @@ impl Frame {
         let largest = row.iter().take(DIM - 1).fold(0.0f64, |m, a| m.max(a.abs()));
         let scale = if largest > 0.0 { 1.0 / largest } else { 0.0 };
         core::array::from_fn(|k| (row.get(k).copied().unwrap_or(0.0) * scale) as f32)
-    }
-}
-
-#[inline]
-fn entry(m: &[[f64; 2 * DIM]; DIM], r: usize, c: usize) -> f64 {
-    m.get(r).and_then(|row| row.get(c)).copied().unwrap_or(0.0)
-}
-
-#[inline]
-fn set(row: &mut [f64; 2 * DIM], c: usize, v: f64) {
-    if let Some(slot) = row.get_mut(c) {
-        *slot = v;
-    }
-}
-
-/// The row at or below `c` with the largest entry in column `c`.
-fn pivot_row(m: &[[f64; 2 * DIM]; DIM], c: usize) -> Option<usize> {
-    (c..DIM).max_by(|&a, &b| entry(m, a, c).abs().total_cmp(&entry(m, b, c).abs()))
-}
-
-fn swap_rows(m: &mut [[f64; 2 * DIM]; DIM], a: usize, b: usize) {
-    if let (Some(&ra), Some(&rb)) = (m.get(a), m.get(b)) {
-        if let Some(slot) = m.get_mut(a) {
-            *slot = rb;
-        }
-        if let Some(slot) = m.get_mut(b) {
-            *slot = ra;
-        }
     }
 }
 
@@ -423,6 +366,40 @@ pub(crate) fn search_with_simplex<S: SupportMap>(
             (decided, points)
         }
         decided => (decided, points),
+    }
+}
+
+/// A set whose support map answers each direction `x` with the set's
+/// lowest point in the tilted direction `x + ε·T x` (`T` a fixed generic
+/// matrix, `ε` = [`TILT`]). Its points are still points of the set, so a
+/// simplex of them around the origin proves "inside" just as well; but
+/// the tilt breaks the symmetries (a grasp whose positions and normals lie
+/// in one plane is symmetric under the reflection through it) that keep
+/// every support point of a symmetric direction in a lower-dimensional
+/// subspace, where the pivots of [`search`] find no full simplex. Its
+/// "separated" proposals are not support-exact and are not used.
+pub(crate) struct Tilted<'a, S>(pub(crate) &'a S);
+
+/// Size of the tilt of [`Tilted`].
+const TILT: f32 = 1e-3;
+
+/// The generic coefficients of the tilt: row `i` of `T` has
+/// `TILT_COEFFICIENTS[i]` in column `i + 1` and `TILT_COEFFICIENTS[i + 3]`
+/// in column `i + 4` (indices mod 6), which mixes force and torque parts.
+const TILT_COEFFICIENTS: [f32; 6] = [0.31, -0.57, 0.83, -0.19, 0.67, -0.44];
+
+impl<S: SupportMap> SupportMap for Tilted<'_, S> {
+    fn lowest_point(&self, x: &Vec6) -> Vec6 {
+        let at = |i: usize| x.get(i % 6).copied().unwrap_or(0.0);
+        let coefficient = |i: usize| TILT_COEFFICIENTS.get(i % 6).copied().unwrap_or(0.0);
+        let tilted: Vec6 = core::array::from_fn(|i| {
+            at(i) + TILT * (coefficient(i) * at(i + 1) + coefficient(i + 3) * at(i + 4))
+        });
+        self.0.lowest_point(&tilted)
+    }
+
+    fn start_point(&self) -> Vec6 {
+        self.lowest_point(&TARGET_DIRECTION)
     }
 }
 

@@ -23,16 +23,25 @@
 //!   [`verify_wrench_certificate`]. A force rejection of the filter becomes
 //!   `(v, 0, centroid)`; a torque rejection about contact `k` becomes
 //!   `(0, v, p_k)`.
-//! - [`Closure::ForceClosure`] from [`force_closure`] is the answer whenever
-//!   no certificate could be verified (GJK found the origin inside, or
-//!   stalled on the boundary, hit its cap, or met a degenerate simplex): the
-//!   conservative side, like the filter's. Outside a band of 1e-3 rad of
-//!   cone half-angle around the boundary the answer is the exact truth.
+//! - [`Closure::ForceClosure`] from [`force_closure`] always carries a
+//!   [`ClosureWitness`] that [`verify_closure_witness`] accepted: seven
+//!   forces inside their cones whose wrenches positively span R^6, checked
+//!   with rigorous f64 rounding bounds (no slack). It is built from the
+//!   7-point simplex of disk points GJK (or the interior search after it)
+//!   ends on around the origin, each point pulled about 2e-6 rad toward its
+//!   cone's axis so that it lies strictly inside the exact cone.
+//! - [`Closure::Undecided`] is the answer when neither could be proven: GJK
+//!   stalled on the boundary, hit its cap or met a degenerate simplex and no
+//!   certificate passed, or the witness of an "inside" simplex failed its
+//!   check, or the positions are outside the workable range of the disks.
+//!   Outside a band of 1e-3 rad of cone half-angle around the boundary the
+//!   answer is never undecided (VERIFICATION.md gives the measured rate
+//!   inside it).
 //! - [`force_closure_gjk`] (the linearization) answers
-//!   [`Closure::ForceClosure`] only when GJK (or the pivot search of
+//!   [`LinearizedClosure::ForceClosure`] only when GJK (or the pivot search of
 //!   [`interior`] after it) found the origin strictly inside a 7-point
 //!   simplex of primitive wrenches, which implies force closure of the true
-//!   cones. Every other exit answers [`Closure::NotForceClosure`] with GJK's
+//!   cones. Every other exit answers [`LinearizedClosure::NotForceClosure`] with GJK's
 //!   last direction as certificate: after [`GjkExit::Separated`] it
 //!   separates the pyramids, and it proves non-closure of the true cones
 //!   exactly when [`verify_wrench_certificate`] accepts it (which the
@@ -65,6 +74,7 @@ use crate::contact::Grasp;
 use crate::error::Error;
 use crate::filter::{first_rejection, Rejection};
 use crate::math::{scalar, Vec3};
+pub use crate::witness::{verify_closure_witness, ClosureWitness};
 pub use gjk::{GjkConfig, GjkExit};
 
 /// A wrench-space separating direction: `force·f + torque·((p_i − origin) ×
@@ -100,42 +110,124 @@ impl WrenchCertificate {
     }
 }
 
-/// The answer of a complete force-closure test.
+/// The answer of the exact complete test, [`force_closure`]: every answer
+/// but [`Closure::Undecided`] carries its proof.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Closure {
-    /// The grasp is force closure (for [`force_closure`]: or no certificate
-    /// of the contrary could be verified — the conservative answer).
-    ForceClosure,
-    /// The grasp is not force closure; `certificate` proves it (see the
-    /// module docs for the baseline's weaker promise).
+    /// The grasp is force closure; `witness` proves it (check it with
+    /// [`verify_closure_witness`]).
+    ForceClosure {
+        /// Seven contact forces whose wrenches positively span R^6.
+        witness: ClosureWitness,
+    },
+    /// The grasp is not force closure; `certificate` proves it (check it
+    /// with [`verify_wrench_certificate`]).
     NotForceClosure {
         /// The separating direction.
         certificate: WrenchCertificate,
     },
+    /// Neither side could be proven: the grasp is within the numerical
+    /// limits of the test (the origin on or within rounding of the boundary
+    /// of the wrench hull, i.e. inside the 1e-3 rad band of cone
+    /// half-angle, or positions outside the workable range of
+    /// VERIFICATION.md). A planner treats it as "not proven to hold".
+    Undecided,
+}
+
+/// The three verdicts of [`Closure`] without their proofs (the C layer's
+/// `GRASPSPAN_VERDICT_*` codes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u32)]
+pub enum Verdict {
+    /// Proven not force closure.
+    NotForceClosure = 0,
+    /// Proven force closure.
+    ForceClosure = 1,
+    /// Neither proven.
+    Undecided = 2,
 }
 
 impl Closure {
-    /// True for [`Closure::ForceClosure`].
+    /// True only for a proven [`Closure::ForceClosure`].
     #[inline]
     pub fn is_force_closure(&self) -> bool {
-        matches!(self, Closure::ForceClosure)
+        matches!(self, Closure::ForceClosure { .. })
+    }
+
+    /// True for [`Closure::Undecided`].
+    #[inline]
+    pub fn is_undecided(&self) -> bool {
+        matches!(self, Closure::Undecided)
+    }
+
+    /// The verdict without its proof.
+    #[inline]
+    pub fn verdict(&self) -> Verdict {
+        match self {
+            Closure::ForceClosure { .. } => Verdict::ForceClosure,
+            Closure::NotForceClosure { .. } => Verdict::NotForceClosure,
+            Closure::Undecided => Verdict::Undecided,
+        }
     }
 
     /// The certificate of a "not force closure" answer.
     #[inline]
     pub fn certificate(&self) -> Option<WrenchCertificate> {
         match *self {
-            Closure::ForceClosure => None,
             Closure::NotForceClosure { certificate } => Some(certificate),
+            _ => None,
+        }
+    }
+
+    /// The witness of a "force closure" answer.
+    #[inline]
+    pub fn witness(&self) -> Option<ClosureWitness> {
+        match *self {
+            Closure::ForceClosure { witness } => Some(witness),
+            _ => None,
+        }
+    }
+}
+
+/// The answer of the paper's linearized test, [`force_closure_gjk`]: the
+/// pyramids inscribed in the cones either positively span R^6 (which
+/// implies force closure) or not.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LinearizedClosure {
+    /// The primitive wrenches of the inscribed pyramids positively span
+    /// R^6: the grasp is force closure.
+    ForceClosure,
+    /// GJK separated the pyramids (or could not show them spanning);
+    /// `certificate` is its last direction, which proves non-closure of
+    /// the true cones only when [`verify_wrench_certificate`] accepts it.
+    NotForceClosure {
+        /// GJK's last direction.
+        certificate: WrenchCertificate,
+    },
+}
+
+impl LinearizedClosure {
+    /// True for [`LinearizedClosure::ForceClosure`].
+    #[inline]
+    pub fn is_force_closure(&self) -> bool {
+        matches!(self, LinearizedClosure::ForceClosure)
+    }
+
+    /// GJK's last direction after a "not force closure" answer.
+    #[inline]
+    pub fn certificate(&self) -> Option<WrenchCertificate> {
+        match *self {
+            LinearizedClosure::ForceClosure => None,
+            LinearizedClosure::NotForceClosure { certificate } => Some(certificate),
         }
     }
 }
 
 /// A GJK run with its diagnostics.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct GjkRun {
+pub struct GjkRun<C> {
     /// The answer the run lands on.
-    pub closure: Closure,
+    pub closure: C,
     /// Why GJK stopped.
     pub exit: GjkExit,
     /// Support-map queries made.
@@ -188,27 +280,29 @@ fn filter_rejection(grasp: &Grasp) -> Result<Option<WrenchCertificate>, Error> {
 /// kept only if the kernel verifies it (in near-degenerate grasps Wolfe's
 /// 1e-6 relative tolerance stops short of directions that separate by about
 /// that much). [`GjkExit::Separated`] answers [`Closure::NotForceClosure`]
-/// with the verified certificate; every other exit answers
-/// [`Closure::ForceClosure`].
-pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun, Error> {
+/// with the verified certificate; [`GjkExit::Inside`] answers
+/// [`Closure::ForceClosure`] when the witness of its simplex verifies; every
+/// other case answers [`Closure::Undecided`].
+pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun<Closure>, Error> {
     let disks = wrench::WrenchDisks::of_grasp(grasp)?;
-    if !disks.workable_scale {
-        return Ok(GjkRun {
-            closure: Closure::ForceClosure,
-            exit: GjkExit::Degenerate,
-            iterations: 0,
-        });
-    }
-    let certify = |x: &gjk::Vec6| wrench::kernel_admits(grasp, &disks.certificate_of(x));
+    // Outside the workable range no f32 separation is trusted; an "inside"
+    // is still proven by its witness, whose check is f64 and scale-free.
+    let workable = disks.workable_scale;
+    let certify =
+        |x: &gjk::Vec6| workable && wrench::kernel_admits(grasp, &disks.certificate_of(x));
     #[cfg(feature = "exact-search")]
-    let result = gjk::run_with_interior_search(&disks, config, certify);
+    let (result, simplex) = gjk::run_keeping_simplex(&disks, config, certify, true);
     #[cfg(not(feature = "exact-search"))]
-    let result = gjk::run(&disks, config, certify);
-    let closure = match result.exit {
-        GjkExit::Separated => Closure::NotForceClosure {
+    let (result, simplex) = gjk::run_keeping_wolfe_simplex(&disks, config, certify);
+    let closure = match (result.exit, simplex) {
+        (GjkExit::Separated, _) => Closure::NotForceClosure {
             certificate: disks.certificate_of(&result.direction),
         },
-        _ => Closure::ForceClosure,
+        (GjkExit::Inside, Some(points)) => match proven_inside(grasp, &disks, &points) {
+            Closure::Undecided => deeper_search(grasp, &disks),
+            proven => proven,
+        },
+        _ => deeper_search(grasp, &disks),
     };
     Ok(GjkRun {
         closure,
@@ -217,11 +311,64 @@ pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun, Error> {
     })
 }
 
+/// "Force closure" with the witness of `points` (a simplex of disk points
+/// around the origin), if [`verify_closure_witness`] accepts it with one of
+/// the [`WITNESS_PULLS`]; otherwise undecided.
+fn proven_inside(grasp: &Grasp, disks: &wrench::WrenchDisks, points: &[gjk::Vec6; 7]) -> Closure {
+    for pull in WITNESS_PULLS {
+        if let Some(witness) = disks.witness_of(grasp, points, pull) {
+            if verify_closure_witness(grasp, &witness) == Ok(true) {
+                return Closure::ForceClosure { witness };
+            }
+        }
+    }
+    Closure::Undecided
+}
+
+/// The angles (radians) by which witness forces are turned inside their
+/// cones, tried in order: the first is twenty times the f32 direction
+/// error, the second four times it, for origins nearer the hull's boundary
+/// than the first moves the simplex.
+const WITNESS_PULLS: [f32; 2] = [2e-6, 4e-7];
+
+/// Interior margins, relative to the wrench hull's size, of the searches
+/// that follow an undecided run (the run's own margin is 1e-5).
+const DEEPER_MARGINS: [f32; 3] = [1e-6, 1e-7, 1e-8];
+
+/// After a run that proved nothing: the interior search again, plain and
+/// tilted ([`interior::Tilted`]), with the smaller [`DEEPER_MARGINS`]. The
+/// search's margin only guards its f32 points against rounding; the
+/// witness is checked on its own, so a thin hull (nearly collinear
+/// contacts make one torque direction small) can still be proven. At most
+/// six searches of [`gjk::SEARCH_PIVOTS`] pivots each.
+fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
+    use gjk::SupportMap;
+    let size = scalar::sqrt(largest_extent2(disks));
+    let start = [disks.start_point()];
+    for fraction in DEEPER_MARGINS {
+        let margin = fraction * size;
+        let plain = interior::search_with_simplex(disks, &start, margin, gjk::SEARCH_PIVOTS);
+        let tilted = || {
+            let tilted = interior::Tilted(disks);
+            interior::search_with_simplex(&tilted, &[], margin, gjk::SEARCH_PIVOTS)
+        };
+        for (found, points) in [plain, tilted()] {
+            if found == interior::Interior::Inside {
+                if let proven @ Closure::ForceClosure { .. } = proven_inside(grasp, disks, &points)
+                {
+                    return proven;
+                }
+            }
+        }
+    }
+    Closure::Undecided
+}
+
 /// The paper's linearized complete test: GJK on the `4 × facets` primitive
 /// wrenches of pyramids inscribed in the friction cones (`facets` in
 /// `3..=64`; the paper uses 32), no filter. "Force closure" from it implies
 /// force closure; see the [module docs](self) for its "not" answers.
-pub fn force_closure_gjk(grasp: &Grasp, facets: u32) -> Result<Closure, Error> {
+pub fn force_closure_gjk(grasp: &Grasp, facets: u32) -> Result<LinearizedClosure, Error> {
     Ok(baseline_gjk(grasp, facets, &GjkConfig::DEFAULT)?.closure)
 }
 
@@ -241,14 +388,18 @@ pub fn force_closure_gjk(grasp: &Grasp, facets: u32) -> Result<Closure, Error> {
 /// lies inside: force closure of the pyramids, reported as
 /// [`GjkExit::Inside`]. Otherwise the origin is on or near the boundary, and
 /// the answer stays "not".
-pub fn baseline_gjk(grasp: &Grasp, facets: u32, config: &GjkConfig) -> Result<GjkRun, Error> {
+pub fn baseline_gjk(
+    grasp: &Grasp,
+    facets: u32,
+    config: &GjkConfig,
+) -> Result<GjkRun<LinearizedClosure>, Error> {
     use gjk::SupportMap;
     let pyramids = baseline::Pyramids::of_grasp(grasp, facets)?;
     if !pyramids.disks.workable_scale {
         // No f32 answer is trusted at such scales; "not" is the baseline's
         // uncommitted side (its "yes" must imply force closure).
         return Ok(GjkRun {
-            closure: Closure::NotForceClosure {
+            closure: LinearizedClosure::NotForceClosure {
                 certificate: WrenchCertificate::new(Vec3::ZERO, Vec3::ZERO, Vec3::ZERO),
             },
             exit: GjkExit::Degenerate,
@@ -266,8 +417,8 @@ pub fn baseline_gjk(grasp: &Grasp, facets: u32, config: &GjkConfig) -> Result<Gj
         }
     }
     let closure = match result.exit {
-        GjkExit::Inside => Closure::ForceClosure,
-        _ => Closure::NotForceClosure {
+        GjkExit::Inside => LinearizedClosure::ForceClosure,
+        _ => LinearizedClosure::NotForceClosure {
             certificate: pyramids.disks.certificate_of(&result.direction),
         },
     };

@@ -24,6 +24,7 @@ use crate::cone::FrictionCone;
 use crate::contact::Grasp;
 use crate::error::Error;
 use crate::math::{scalar, Vec3};
+use crate::witness::{ClosureWitness, WITNESS_FORCES};
 
 /// One contact seen from the centroid: its cone and scaled lever.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -146,6 +147,87 @@ impl WrenchDisks {
         let torque = Vec3::new(d[3], d[4], d[5]) * self.lever_scale;
         WrenchCertificate::new(force, torque, self.origin).rescaled()
     }
+}
+
+impl WrenchDisks {
+    /// The closure witness that a simplex of disk points stands for: each
+    /// point's force, at the contact whose disk produced it, pulled
+    /// strictly inside the exact cone by the angle `pull` ([`inner_force`]).
+    /// `None` when a point belongs to no disk. The caller verifies the
+    /// witness.
+    pub fn witness_of(
+        &self,
+        grasp: &Grasp,
+        points: &[Vec6; WITNESS_FORCES],
+        pull: f32,
+    ) -> Option<ClosureWitness> {
+        let mut witness = ClosureWitness {
+            contacts: [0; WITNESS_FORCES],
+            forces: [Vec3::ZERO; WITNESS_FORCES],
+        };
+        for ((contact, force), w) in witness
+            .contacts
+            .iter_mut()
+            .zip(witness.forces.iter_mut())
+            .zip(points.iter())
+        {
+            let f = Vec3::new(w[0], w[1], w[2]);
+            let i = self.source_of(w)?;
+            let (disk, raw) = (self.disks.get(i)?, grasp.contacts.get(i)?);
+            *contact = i;
+            *force = inner_force(&disk.cone, raw.normal, f, pull);
+        }
+        Some(witness)
+    }
+}
+
+impl WrenchDisks {
+    /// The disk a simplex point comes from. The simplex holds the disks' own
+    /// f32 wrenches, so the disk that made a point reproduces it bit for
+    /// bit; contacts at one position reproduce each other's points too, and
+    /// then the disk whose rim the force lies on is the source.
+    fn source_of(&self, w: &Vec6) -> Option<usize> {
+        let f = Vec3::new(w[0], w[1], w[2]);
+        let mut best: Option<(usize, f32)> = None;
+        for (i, d) in self.disks.iter().enumerate() {
+            if d.wrench(f) != *w {
+                continue;
+            }
+            let axial = f.dot(d.cone.axis);
+            let lateral = (f - d.cone.axis * axial).norm();
+            let off_rim =
+                (axial - d.cone.cos_half_angle).abs() + (lateral - d.cone.sin_half_angle).abs();
+            if best.is_none_or(|(_, e)| off_rim < e) {
+                best = Some((i, off_rim));
+            }
+        }
+        best.map(|(i, _)| i)
+    }
+}
+
+/// A force of the cone strictly inside it by about the angle `pull`
+/// (radians; at least a few times the direction error of the f32 axis and
+/// of the rounded force components, about 1e-7 rad each, so that the
+/// pulled force lies strictly inside the exact cone of the raw normal): the
+/// disk point `f` with its axial part raised by `pull·|f|` (turns a wide
+/// cone's rim inward) and its lateral part shortened by the fraction
+/// `pull / sin φ` (turns a narrow cone's rim inward), `φ` the point's angle
+/// from the axis. Where that fraction reaches one half (the cone is
+/// narrower than about `2·pull`, e.g. frictionless), the force is the raw
+/// normal times an exact power of two: on the axis exactly, in the cone
+/// for every `mu >= 0`.
+fn inner_force(cone: &FrictionCone, raw_normal: Vec3, f: Vec3, pull: f32) -> Vec3 {
+    let n = cone.axis;
+    let size = f.norm();
+    let axial = f.dot(n);
+    let lateral = f - n * axial;
+    let sin_angle = lateral.norm() / size;
+    let on_axis = raw_normal * scalar::pow2_scale_for(raw_normal.max_abs());
+    if !(sin_angle > 2.0 * pull) || !(size > 0.0) {
+        return on_axis;
+    }
+    let shorten = pull / sin_angle;
+    n * (axial + pull * size) + lateral * (1.0 - shorten)
 }
 
 impl SupportMap for WrenchDisks {

@@ -5,6 +5,7 @@
 //! Nothing here knows about grasps; data flows one way, from this module up.
 
 pub(crate) mod lanes;
+pub mod linear;
 pub mod scalar;
 pub mod vec3;
 

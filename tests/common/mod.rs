@@ -8,12 +8,14 @@
 //! - [`check`]: the exact f64 certificate checks of issues 2 and 3;
 //! - [`margin`]: the magnitude band (a certificate with a small relative
 //!   slack exists on the true cones, found by cutting planes, checked exactly);
+//! - [`exact`]: the exact integer check of closure witnesses;
 //! - [`gen`]: seeded random grasp generators;
 //! - [`motion`]: rotations and rigid motions for invariance tests.
 #![allow(dead_code, unused_imports)]
 
 pub mod check;
 pub mod data;
+pub mod exact;
 pub mod gen;
 pub mod lp;
 pub mod margin;

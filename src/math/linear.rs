@@ -1,0 +1,234 @@
+//! Dense 7×7 linear algebra in f64: the barycentric frames of 7-point
+//! simplices in wrench space R^6 (six coordinates and the affine row), used
+//! by the interior search of the complete test and by the closure-witness
+//! check.
+//!
+//! Products of two f32 values are exact in f64, so systems built from f32
+//! data keep about 1e-16 times their condition number; every caller either
+//! bounds that error rigorously ([`enclosed_positive_solution`]) or checks
+//! its residual against a margin far above it.
+
+/// Order of the systems: a 7-point simplex of R^6 with its affine row.
+pub const N: usize = 7;
+
+/// A square f64 matrix, row-major.
+pub type Matrix = [[f64; N]; N];
+
+/// `m[r][c]`, zero outside the matrix (the kernel has no panicking index).
+#[inline]
+pub fn entry(m: &Matrix, r: usize, c: usize) -> f64 {
+    m.get(r).and_then(|row| row.get(c)).copied().unwrap_or(0.0)
+}
+
+/// `A⁻¹` by Gauss–Jordan elimination with partial pivoting, or `None` when
+/// a pivot is not larger than `flat` times the largest entry of `A` (the
+/// matrix is numerically singular) or not finite. At most `N` eliminations
+/// of `N` rows each.
+pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
+    let largest = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut m = [[0.0f64; 2 * N]; N];
+    for (r, row) in m.iter_mut().enumerate() {
+        for (c, slot) in row.iter_mut().enumerate() {
+            *slot = if c < N {
+                entry(a, r, c)
+            } else if c - N == r {
+                1.0
+            } else {
+                0.0
+            };
+        }
+    }
+    for c in 0..N {
+        let p = (c..N).max_by(|&x, &y| {
+            augmented(&m, x, c)
+                .abs()
+                .total_cmp(&augmented(&m, y, c).abs())
+        })?;
+        let pivot = augmented(&m, p, c);
+        if !(pivot.abs() > flat * largest && pivot.is_finite()) {
+            return None;
+        }
+        m.swap(c, p);
+        let mut unit_row = m.get(c).copied()?;
+        for v in unit_row.iter_mut() {
+            *v /= pivot;
+        }
+        for (r, row) in m.iter_mut().enumerate() {
+            if r == c {
+                *row = unit_row;
+                continue;
+            }
+            let factor = row.get(c).copied().unwrap_or(0.0);
+            for (x, u) in row.iter_mut().zip(unit_row.iter()) {
+                *x -= factor * u;
+            }
+        }
+    }
+    let mut inv = [[0.0f64; N]; N];
+    for (inv_row, row) in inv.iter_mut().zip(m.iter()) {
+        for (x, v) in inv_row.iter_mut().zip(row.iter().skip(N)) {
+            *x = *v;
+        }
+    }
+    Some(inv)
+}
+
+#[inline]
+fn augmented(m: &[[f64; 2 * N]; N], r: usize, c: usize) -> f64 {
+    m.get(r).and_then(|row| row.get(c)).copied().unwrap_or(0.0)
+}
+
+/// Relative rounding bound of an f64 dot product of at most `2N` terms
+/// (`γ_14 = 14u/(1 − 14u)` is 1.6e-15), doubled for safety.
+const DOT_ROUNDING: f64 = 4e-15;
+
+/// Inflation of every computed upper bound: the sums and products that form
+/// a bound round too (by less than `γ_14`).
+const INFLATE: f64 = 1.0 + 1e-13;
+
+/// Absolute allowance per dot product for underflow (each f64 operation
+/// loses at most 2^-1075 to it); callers keep their entries near unit size,
+/// so this is negligible yet covers any gradual underflow.
+const UNDERFLOW: f64 = 1e-290;
+
+/// Is the solution `λ` of `A λ = e_7` (the last unit vector) strictly
+/// positive, and `A` non-singular, for *every* matrix `A` within `err` of
+/// `a` entrywise (`|A − a| <= err`)? A rigorous check in f64 without
+/// directed rounding (a Krawczyk-type enclosure):
+/// - `R ≈ a⁻¹` and `λ̃ = R e_7` by elimination;
+/// - `β` bounds `‖I − R A‖∞` from the computed `I − R a`, its rounding
+///   ([`DOT_ROUNDING`] of the absolute sums) and `|R|·err`;
+/// - `r̂` bounds the residual `|e_7 − A λ̃|` the same way;
+/// - if `β < 1`, `R A` and hence `A` are non-singular and
+///   `‖λ − λ̃‖∞ <= ‖|R| r̂‖∞ / (1 − β)`; the answer is true when every
+///   `λ̃_j` exceeds that bound.
+///
+/// False whenever any quantity is not finite or the bound fails: "not
+/// proven", never a wrong "yes". Entries of `a` should be near unit size
+/// (scale rows and columns by powers of two first).
+pub fn enclosed_positive_solution(a: &Matrix, err: &Matrix) -> bool {
+    let Some(r) = inverse(a, 1e-14) else {
+        return false;
+    };
+    let lambda: [f64; N] = core::array::from_fn(|i| entry(&r, i, N - 1));
+    let beta = contraction_bound(a, err, &r);
+    if !(beta < 0.75) {
+        return false;
+    }
+    let residual = residual_bound(a, err, &lambda);
+    let mut reach = 0.0f64;
+    for row in r.iter() {
+        let s = row
+            .iter()
+            .zip(residual.iter())
+            .fold(0.0f64, |s, (x, y)| s + x.abs() * y);
+        reach = reach.max(s);
+    }
+    let bound = reach * INFLATE * INFLATE / (1.0 - beta) + UNDERFLOW;
+    bound.is_finite() && lambda.iter().all(|&l| l > bound)
+}
+
+/// Upper bound of `‖I − R A‖∞` over `|A − a| <= err`.
+fn contraction_bound(a: &Matrix, err: &Matrix, r: &Matrix) -> f64 {
+    let mut beta = 0.0f64;
+    for (i, r_row) in r.iter().enumerate() {
+        let mut row_sum = 0.0f64;
+        for k in 0..N {
+            let identity = if i == k { 1.0 } else { 0.0 };
+            let (mut c, mut magnitude, mut spread) = (identity, identity, 0.0f64);
+            for (l, &rl) in r_row.iter().enumerate() {
+                let alk = entry(a, l, k);
+                c -= rl * alk;
+                magnitude += (rl * alk).abs();
+                spread += rl.abs() * entry(err, l, k);
+            }
+            row_sum += (c.abs() + DOT_ROUNDING * magnitude + spread) * INFLATE + UNDERFLOW;
+        }
+        beta = beta.max(row_sum * INFLATE);
+    }
+    if beta.is_nan() {
+        f64::INFINITY
+    } else {
+        beta
+    }
+}
+
+/// Upper bound of `|e_7 − A λ̃|` (each row) over `|A − a| <= err`.
+fn residual_bound(a: &Matrix, err: &Matrix, lambda: &[f64; N]) -> [f64; N] {
+    core::array::from_fn(|i| {
+        let target = if i == N - 1 { 1.0 } else { 0.0 };
+        let (mut c, mut magnitude, mut spread) = (target, target, 0.0f64);
+        for (k, &l) in lambda.iter().enumerate() {
+            let aik = entry(a, i, k);
+            c -= aik * l;
+            magnitude += (aik * l).abs();
+            spread += entry(err, i, k) * l.abs();
+        }
+        let bound = (c.abs() + DOT_ROUNDING * magnitude + spread) * INFLATE + UNDERFLOW;
+        if bound.is_nan() {
+            f64::INFINITY
+        } else {
+            bound
+        }
+    })
+}
+
+#[cfg(test)]
+#[allow(clippy::indexing_slicing)]
+mod tests {
+    use super::*;
+
+    /// Seven points of R^6: the six unit vectors and `−(1,…,1)` (a simplex
+    /// with the origin inside at weights `1/7`… scaled: `λ_j = 1/7`).
+    fn simplex(shift: f64) -> Matrix {
+        let mut a = [[0.0; N]; N];
+        for (j, row) in a.iter_mut().enumerate().take(6) {
+            row[j] = 1.0;
+            row[6] = -1.0 + shift;
+        }
+        a[6] = [1.0; N];
+        a
+    }
+
+    #[test]
+    fn origin_inside_a_simplex_is_proven() {
+        // Hand-derived: Σ_{j<6} λ_j e_j + λ_6·(−1,…,1) = 0 and Σ λ = 1 give
+        // λ_j = λ_6 = 1/7.
+        let a = simplex(0.0);
+        let r = inverse(&a, 1e-14).unwrap();
+        for row in &r {
+            assert!((row[6] - 1.0 / 7.0).abs() < 1e-15);
+        }
+        assert!(enclosed_positive_solution(&a, &[[0.0; N]; N]));
+    }
+
+    #[test]
+    fn origin_on_or_outside_a_facet_is_not_proven() {
+        // The last point at (0,…,0): origin on the boundary (λ_j = 0 for
+        // j < 6); at (+1,…,+1): outside.
+        assert!(!enclosed_positive_solution(&simplex(1.0), &[[0.0; N]; N]));
+        assert!(!enclosed_positive_solution(&simplex(2.0), &[[0.0; N]; N]));
+    }
+
+    #[test]
+    fn an_error_allowance_that_reaches_the_boundary_refuses() {
+        // λ_j = 1/7 needs perturbations below about that to stay positive;
+        // an allowance of 0.2 in every entry admits a singular matrix.
+        let a = simplex(0.0);
+        assert!(enclosed_positive_solution(&a, &[[1e-6; N]; N]));
+        assert!(!enclosed_positive_solution(&a, &[[0.2; N]; N]));
+    }
+
+    #[test]
+    fn singular_and_non_finite_matrices_are_refused() {
+        let mut a = simplex(0.0);
+        a[1] = a[0];
+        assert!(!enclosed_positive_solution(&a, &[[0.0; N]; N]));
+        let mut b = simplex(0.0);
+        b[2][3] = f64::NAN;
+        assert!(!enclosed_positive_solution(&b, &[[0.0; N]; N]));
+        let mut c = simplex(0.0);
+        c[2][3] = f64::INFINITY;
+        assert!(!enclosed_positive_solution(&c, &[[0.0; N]; N]));
+    }
+}

@@ -1,0 +1,249 @@
+//! The proof of a "force closure" answer (Section II of the paper: a grasp
+//! is force closure when its contact wrenches positively span R^6).
+//!
+//! A [`ClosureWitness`] is seven contact forces `f_j` at contacts `i_j`.
+//! It proves force closure when
+//! 1. every `f_j` lies in the friction cone of contact `i_j` exactly:
+//!    `f·n >= 0` and `(f·n)²(1 + mu²) >= |f|²|n|²` for the raw normal `n`;
+//! 2. the wrenches `w_j = (f_j, p_{i_j} × f_j)` have rank 6 and a null
+//!    combination `Σ λ_j w_j = 0` with every `λ_j > 0`.
+//!
+//! Then the seven wrenches positively span R^6 (a rank-6 set of seven
+//! vectors with a strictly positive null combination spans its linear hull
+//! positively), and so do the grasp's wrench cones that contain them. The
+//! property does not depend on the point torques are taken about or on the
+//! torque scale (both are invertible linear maps of wrench space), nor on
+//! the length of any `f_j`.
+//!
+//! [`verify_closure_witness`] checks both conditions in f64 with rigorous
+//! rounding bounds (no slack: a witness on the boundary is refused, not
+//! excused):
+//! - (1) either exactly — `f` a positive multiple of `n`, decided by exact
+//!   f64 products — or with every rounding of the f64 evaluation bounded
+//!   against the inequality;
+//! - (2) as "the 7×7 system `[w_j; 1] λ = e_7` is non-singular with a
+//!   strictly positive solution", by the enclosure of
+//!   [`crate::math::linear::enclosed_positive_solution`], for every matrix
+//!   within the proven rounding of the torques (taken about the contacts'
+//!   f32 centroid, rows and columns scaled by exact powers of two).
+//!
+//! A non-singular `[w_j; 1]` makes the `w_j` affinely independent, hence of
+//! rank 6; `λ > 0` with `Σ λ_j = 1` puts the origin strictly inside their
+//! simplex.
+
+use crate::contact::{Contact, Grasp};
+use crate::error::Error;
+use crate::math::linear::{enclosed_positive_solution, Matrix, N};
+use crate::math::Vec3;
+
+/// Forces in a closure witness: one more than the dimension of wrench
+/// space.
+pub const WITNESS_FORCES: usize = 7;
+
+/// Seven contact forces whose wrenches positively span R^6 (see the module
+/// docs for what [`verify_closure_witness`] checks).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClosureWitness {
+    /// The contact each force acts at (indices into the grasp, `0..4`).
+    pub contacts: [usize; WITNESS_FORCES],
+    /// The forces, each inside its contact's friction cone.
+    pub forces: [Vec3; WITNESS_FORCES],
+}
+
+/// Half a unit of f64 roundoff, `2^-53`.
+const U: f64 = 1.0 / 9_007_199_254_740_992.0;
+
+/// Does `witness` prove that `grasp` is force closure? `Ok(true)` only when
+/// both conditions of the module docs hold under rigorous rounding bounds;
+/// `Ok(false)` when either fails or cannot be decided in f64 (a zero or
+/// non-finite force, a force outside or exactly on the boundary of its
+/// cone, a flat or nearly flat wrench simplex). Errors: the grasp's own
+/// ([`Grasp::validate`]), or [`Error::InvalidWitnessContact`] for a contact
+/// index outside `0..4`.
+///
+/// ```
+/// use graspspan::{force_closure, verify_closure_witness, Contact, Grasp, Vec3};
+/// let p = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
+///          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
+/// let grasp = Grasp::new(p.map(|p| Contact::new(p, -p, 0.5)));
+/// let witness = force_closure(&grasp)?.witness().expect("force closure");
+/// assert_eq!(verify_closure_witness(&grasp, &witness), Ok(true));
+/// # Ok::<(), graspspan::Error>(())
+/// ```
+pub fn verify_closure_witness(grasp: &Grasp, witness: &ClosureWitness) -> Result<bool, Error> {
+    grasp.validate()?;
+    let mut chosen = [Contact::default(); WITNESS_FORCES];
+    for (entry, (slot, &i)) in chosen.iter_mut().zip(witness.contacts.iter()).enumerate() {
+        *slot = *grasp
+            .contacts
+            .get(i)
+            .ok_or(Error::InvalidWitnessContact { entry })?;
+    }
+    let in_cones = chosen
+        .iter()
+        .zip(witness.forces.iter())
+        .all(|(c, &f)| force_in_cone(f, c));
+    Ok(in_cones && wrenches_span(&grasp.contacts, &chosen, &witness.forces))
+}
+
+/// Condition (1) for one force, decided soundly (see the module docs).
+fn force_in_cone(f: Vec3, contact: &Contact) -> bool {
+    let (f, n) = (wide(f), wide(contact.normal));
+    if !f.iter().all(|v| v.is_finite()) || f.iter().all(|&v| v == 0.0) {
+        return false;
+    }
+    let products = [f[0] * n[0], f[1] * n[1], f[2] * n[2]];
+    let along: f64 = products.iter().sum();
+    if on_axis(&f, &n) {
+        // `f = t·n` with `t ≠ 0`; the products `t·n_i²` share t's sign, so
+        // the rounded sum has it too.
+        return along > 0.0;
+    }
+    let magnitude: f64 = products.iter().map(|p| p.abs()).sum();
+    // Each product is exact (f32 × f32), the two additions round.
+    let along_low = along - 4.0 * U * magnitude;
+    if !(along_low > 0.0) {
+        return false;
+    }
+    let mu = f64::from(contact.mu);
+    let widening_low = (1.0 + mu * mu) * (1.0 - 2.0 * U);
+    let lhs_low = along_low * along_low * widening_low * (1.0 - 4.0 * U);
+    let f2: f64 = f.iter().map(|v| v * v).sum();
+    let n2: f64 = n.iter().map(|v| v * v).sum();
+    let rhs_high = f2 * n2 * (1.0 + 8.0 * U);
+    lhs_low >= rhs_high
+}
+
+/// Is `f × n = 0` exactly (each product of two f32 values is exact in f64)?
+fn on_axis(f: &[f64; 3], n: &[f64; 3]) -> bool {
+    f[0] * n[1] == f[1] * n[0] && f[1] * n[2] == f[2] * n[1] && f[0] * n[2] == f[2] * n[0]
+}
+
+#[inline]
+fn wide(v: Vec3) -> [f64; 3] {
+    [f64::from(v.x), f64::from(v.y), f64::from(v.z)]
+}
+
+/// Condition (2): the columns `(w_j, 1)`, torques about the f32 centroid
+/// `c` of the grasp (an exact linear change of wrench coordinates), with
+/// the proven rounding of `(p − c) × f` as the error allowance.
+fn wrenches_span(all: &[Contact; 4], chosen: &[Contact; N], forces: &[Vec3; N]) -> bool {
+    let c = all.iter().fold(Vec3::ZERO, |s, k| s + k.position * 0.25);
+    let c = wide(c);
+    let levers: [[f64; 3]; N] = core::array::from_fn(|j| {
+        let p = wide(chosen.get(j).map_or(Vec3::ZERO, |k| k.position));
+        [p[0] - c[0], p[1] - c[1], p[2] - c[2]]
+    });
+    let lever_size = levers.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    let torque_scale = if lever_size > 0.0 {
+        pow2_inverse(lever_size)
+    } else {
+        1.0
+    };
+    let mut a: Matrix = [[0.0; N]; N];
+    let mut err: Matrix = [[0.0; N]; N];
+    for (j, (q, &f)) in levers.iter().zip(forces.iter()).enumerate() {
+        let f = wide(f);
+        let (torque, rounding) = cross_with_rounding(q, &f);
+        let column: [f64; 6] = [
+            f[0],
+            f[1],
+            f[2],
+            torque[0] * torque_scale,
+            torque[1] * torque_scale,
+            torque[2] * torque_scale,
+        ];
+        let size = column.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if !(size > 0.0 && size.is_finite()) {
+            return false;
+        }
+        let s = pow2_inverse(size);
+        for (r, &v) in column.iter().enumerate() {
+            set(&mut a, r, j, v * s);
+        }
+        for (r, &e) in rounding.iter().enumerate() {
+            set(&mut err, r + 3, j, e * torque_scale * s);
+        }
+        set(&mut a, N - 1, j, 1.0);
+    }
+    enclosed_positive_solution(&a, &err)
+}
+
+/// `q × f` in f64 and a bound on its error against the exact cross product
+/// of the exact lever `p − c`: `q` is that lever rounded once (`u|q|`), each
+/// product rounds once and the difference once, so `5u` of the absolute
+/// products bounds it (with `q`'s own error counted relative to `q`).
+fn cross_with_rounding(q: &[f64; 3], f: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let t = [
+        q[1] * f[2] - q[2] * f[1],
+        q[2] * f[0] - q[0] * f[2],
+        q[0] * f[1] - q[1] * f[0],
+    ];
+    let bound = |a: f64, b: f64| 6.0 * U * (a.abs() + b.abs()) + 1e-300;
+    let e = [
+        bound(q[1] * f[2], q[2] * f[1]),
+        bound(q[2] * f[0], q[0] * f[2]),
+        bound(q[0] * f[1], q[1] * f[0]),
+    ];
+    (t, e)
+}
+
+#[inline]
+fn set(m: &mut Matrix, r: usize, c: usize, v: f64) {
+    if let Some(slot) = m.get_mut(r).and_then(|row| row.get_mut(c)) {
+        *slot = v;
+    }
+}
+
+/// The power of two `2^-e` with `2^e <= x < 2^(e+1)`, for finite `x > 0`
+/// (exact; `x` is at least 2^-600 here, products of f32 values, so the
+/// result is a normal f64).
+fn pow2_inverse(x: f64) -> f64 {
+    let biased = ((x.to_bits() >> 52) & 0x7ff) as i64;
+    if biased == 0 || biased == 0x7ff {
+        return 0.0;
+    }
+    let inverse = 2 * 1023 - biased;
+    f64::from_bits((inverse as u64) << 52)
+}
+
+#[cfg(test)]
+#[allow(clippy::indexing_slicing)]
+mod tests {
+    use super::*;
+
+    fn contact(n: Vec3, mu: f32) -> Contact {
+        Contact::new(Vec3::ZERO, n, mu)
+    }
+
+    #[test]
+    fn forces_along_the_normal_are_in_every_cone() {
+        let n = Vec3::new(0.3, -1.7, 2.9);
+        assert!(force_in_cone(n * 0.125, &contact(n, 0.0)));
+        assert!(!force_in_cone(n * -0.125, &contact(n, 0.0)));
+        assert!(!force_in_cone(Vec3::ZERO, &contact(n, 0.5)));
+        assert!(!force_in_cone(
+            Vec3::new(f32::NAN, 0.0, 1.0),
+            &contact(n, 0.5)
+        ));
+    }
+
+    #[test]
+    fn boundary_forces_are_refused_and_inner_ones_accepted() {
+        // Hand-derived: n = e_z, mu = 0.75 (3-4-5 triangle): (3, 0, 4) lies
+        // on the cone exactly ((4)²(1 + 9/16) = 25 = |f|²), so it is
+        // refused; (2.999, 0, 4) is inside, (3.001, 0, 4) outside.
+        let c = contact(Vec3::new(0.0, 0.0, 1.0), 0.75);
+        assert!(!force_in_cone(Vec3::new(3.0, 0.0, 4.0), &c));
+        assert!(force_in_cone(Vec3::new(2.999, 0.0, 4.0), &c));
+        assert!(!force_in_cone(Vec3::new(3.001, 0.0, 4.0), &c));
+    }
+
+    #[test]
+    fn pow2_inverse_is_the_reciprocal_power_of_two() {
+        assert_eq!(pow2_inverse(1.0), 1.0);
+        assert_eq!(pow2_inverse(3.0), 0.5);
+        assert_eq!(pow2_inverse(0.3), 4.0);
+        assert!(pow2_inverse(1e-300) * 1e-300 >= 1.0);
+    }
+}
