@@ -16,7 +16,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let verdict = filter(&g);
-    assert_contract("filter", &verdict, contacts_error(&g.contacts), false);
+    assert_contract("filter", &verdict, contacts_error(&g.contacts));
 
     let cg = c_grasp(&g);
     let mut passes = 7u8; // sentinel: a bool written by C must be 0 or 1

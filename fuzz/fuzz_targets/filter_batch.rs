@@ -26,7 +26,7 @@ fuzz_target!(|data: &[u8]| {
     }
     let singles: Vec<Result<bool, Error>> = grasps.iter().map(filter).collect();
     for (g, s) in grasps.iter().zip(&singles) {
-        assert_contract("filter", s, contacts_error(&g.contacts), false);
+        assert_contract("filter", s, contacts_error(&g.contacts));
     }
     let first_error = grasps.iter().find_map(|g| contacts_error(&g.contacts));
     assert_eq!(singles.iter().find_map(|s| s.err()), first_error);

@@ -15,7 +15,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let report = filter_report(&g);
-    assert_contract("filter_report", &report, contacts_error(&g.contacts), false);
+    assert_contract("filter_report", &report, contacts_error(&g.contacts));
 
     let cg = c_grasp(&g);
     let sentinel = graspspan_report {

@@ -18,13 +18,8 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let answer = force_closure(&g);
-    let overflow = can_overflow(g.contacts.map(|c| c.position));
-    assert_contract(
-        "force_closure",
-        &answer,
-        contacts_error(&g.contacts),
-        overflow,
-    );
+    // Finite inputs are answered, whatever their differences.
+    assert_contract("force_closure", &answer, contacts_error(&g.contacts));
 
     let cg = c_grasp(&g);
     let sentinel = graspspan_closure {
@@ -44,7 +39,10 @@ fuzz_target!(|data: &[u8]| {
     assert_eq!(out.verdict, a.verdict() as u32, "C verdict");
     if let Some(w) = a.witness() {
         assert_eq!(out.witness_contacts, w.contacts.map(|i| i as u32));
-        assert_eq!(out.witness_forces.map(|f| bits(rust_vec3(f))), w.forces.map(bits));
+        assert_eq!(
+            out.witness_forces.map(|f| bits(rust_vec3(f))),
+            w.forces.map(bits)
+        );
         assert!(
             common::exact::witness_proves_closure(&g, &w),
             "witness {w:?} fails the exact check; grasp {:#x?}",
@@ -61,17 +59,12 @@ fuzz_target!(|data: &[u8]| {
             "wrench certificate {c:?} fails; grasp {:#x?}",
             grasp_bits(&g)
         );
-        // Known: the f32 verifier overflows on levers near f32::MAX and
-        // answers false (see VERIFICATION.md); otherwise it must accept.
-        let verified = verify_wrench_certificate(&g, &c);
-        if !(overflow && verified == Ok(false)) {
-            assert_eq!(
-                verified,
-                Ok(true),
-                "library verifier refuses: {:#x?}",
-                grasp_bits(&g)
-            );
-        }
+        assert_eq!(
+            verify_wrench_certificate(&g, &c),
+            Ok(true),
+            "library verifier refuses: {:#x?}",
+            grasp_bits(&g)
+        );
     }
     if let Ok(passes) = filter(&g) {
         if a.is_force_closure() {

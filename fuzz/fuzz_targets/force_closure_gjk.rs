@@ -22,7 +22,6 @@ fuzz_target!(|data: &[u8]| {
     let answer = force_closure_gjk(&g, facets);
     let facets_ok = (3..=64).contains(&facets);
     let grasp_error = contacts_error(&g.contacts);
-    let overflow = can_overflow(g.contacts.map(|c| c.position));
     match (facets_ok, grasp_error) {
         (false, None) => assert_eq!(answer, Err(Error::InvalidFacets { facets })),
         // Both wrong: either error names a real problem.
@@ -30,7 +29,8 @@ fuzz_target!(|data: &[u8]| {
             answer == Err(Error::InvalidFacets { facets }) || answer == Err(e),
             "{answer:?}"
         ),
-        (true, e) => assert_contract("force_closure_gjk", &answer, e, overflow),
+        // Finite inputs are answered, whatever their differences.
+        (true, e) => assert_contract("force_closure_gjk", &answer, e),
     }
 
     let cg = c_grasp(&g);
@@ -50,11 +50,12 @@ fuzz_target!(|data: &[u8]| {
     if a.is_force_closure() {
         let exact = match force_closure(&g) {
             Ok(e) => e,
-            Err(_) if overflow => return,
             Err(e) => panic!("exact test refuses ({e:?}) what the baseline accepted"),
         };
+        // The baseline's "yes" proves force closure: the exact test may
+        // leave it undecided (numerical limits), never refute it.
         assert!(
-            exact.is_force_closure(),
+            exact.certificate().is_none(),
             "baseline ({facets} facets) says force closure, exact rejects with {:?}; grasp {:#x?}",
             exact.certificate(),
             grasp_bits(&g)

@@ -23,7 +23,7 @@ fuzz_target!(|data: &[u8]| {
         contacts.push(c);
     }
     let span = forces_span(&contacts);
-    assert_contract("forces_span", &span, contacts_error(&contacts), false);
+    assert_contract("forces_span", &span, contacts_error(&contacts));
 
     let cc: Vec<_> = contacts.iter().map(c_contact).collect();
     let ptr = if count == 0 {

@@ -27,7 +27,7 @@ fuzz_target!(|data: &[u8]| {
     let span = torques_span(&contacts, origin);
     let origin_finite = origin.x.is_finite() && origin.y.is_finite() && origin.z.is_finite();
     let expected = contacts_error(&contacts).or((!origin_finite).then_some(Error::NonFiniteOrigin));
-    assert_contract("torques_span", &span, expected, false);
+    assert_contract("torques_span", &span, expected);
 
     let cc: Vec<_> = contacts.iter().map(c_contact).collect();
     let ptr = if count == 0 {

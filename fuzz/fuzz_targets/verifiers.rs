@@ -51,11 +51,11 @@ fuzz_target!(|data: &[u8]| {
     }
     let expected = contacts_error(&contacts);
     let force = verify_force_certificate(&contacts, v);
-    assert_contract("verify_force_certificate", &force, expected, false);
+    assert_contract("verify_force_certificate", &force, expected);
     let torque = verify_torque_certificate(&contacts, o, v);
     let origin_finite = finite(o);
     let torque_expected = expected.or((!origin_finite).then_some(Error::NonFiniteOrigin));
-    assert_contract("verify_torque_certificate", &torque, torque_expected, false);
+    assert_contract("verify_torque_certificate", &torque, torque_expected);
     if expected.is_none() {
         let vf = v64(v);
         assert_exact(
@@ -74,37 +74,41 @@ fuzz_target!(|data: &[u8]| {
         let g = Grasp::new([contacts[0], contacts[1], contacts[2], contacts[3]]);
         let c = WrenchCertificate::new(v, w, o);
         let wrench = verify_wrench_certificate(&g, &c);
-        assert_contract("verify_wrench_certificate", &wrench, expected, false);
-        if expected.is_none() && !rescaling_loses_a_part(v, w) {
+        assert_contract("verify_wrench_certificate", &wrench, expected);
+        if expected.is_none() {
             let violation = (finite(v) && finite(w) && origin_finite)
                 .then(|| wrench_violation(&g.contacts, v64(o), v64(v), v64(w)))
                 .flatten();
-            assert_exact("wrench", wrench, violation);
+            if parts_far_apart(v, w) {
+                assert_eq!(wrench, Ok(false), "parts more than 2^100 apart are refused");
+            } else if subnormal(v, w) {
+                // A known limit (VERIFICATION.md): a certificate with only
+                // subnormal components may be refused; refusing is safe.
+                assert!(wrench.is_ok(), "{wrench:?}");
+            } else {
+                assert_exact("wrench", wrench, violation);
+            }
         }
     }
 });
 
-/// Known defect of `verify_wrench_certificate` (inputs kept in
-/// fuzz/regressions/verifiers/): `WrenchCertificate::rescaled` multiplies
-/// force and torque by the one power of two that brings their largest
-/// component into `[1, 2)`. When that component is subnormal nothing is
-/// scaled, the norms underflow to 0 and a valid certificate is refused as
-/// zero (subnormal-wrench-certificate); when the smaller part's largest
-/// component ends below 2^-126 it is flushed to zero, and with the contacts
-/// at the origin (where only the force part counts) a certificate the exact
-/// check refuses by 0.42 is accepted (flushed-force-part). Only such
-/// certificates are excused from the exact verdict.
-fn rescaling_loses_a_part(v: Vec3, w: Vec3) -> bool {
-    let (a, b) = (v.max_abs(), w.max_abs());
-    let m = a.max(b);
-    if !(m >= f32::MIN_POSITIVE) {
-        return m > 0.0;
+/// The published limit of `verify_wrench_certificate`: a certificate whose
+/// smaller non-zero part has its largest component more than 2^100 below
+/// the larger part's (2^e <= larger < 2^(e+1), smaller < 2^(e-100)) is
+/// refused, since f32 cannot hold both parts on one scale.
+fn parts_far_apart(v: Vec3, w: Vec3) -> bool {
+    let (a, b) = (f64::from(v.max_abs()), f64::from(w.max_abs()));
+    let (large, small) = (a.max(b), a.min(b));
+    if !(large > 0.0 && large.is_finite()) || small == 0.0 {
+        return false;
     }
-    // m in [2^e, 2^(e+1)) is scaled by 2^-e: the smaller part's largest
-    // component stays normal exactly when it is >= 2^(e - 126).
-    let e = ((m.to_bits() >> 23) & 0xff) as i32 - 127;
-    let small = a.min(b);
-    small > 0.0 && f64::from(small) < 2f64.powi(e - 126)
+    let e = large.log2().floor() as i32;
+    small < 2f64.powi(e - 100)
+}
+
+/// Every component of both parts below the smallest normal f32.
+fn subnormal(v: Vec3, w: Vec3) -> bool {
+    v.max_abs().max(w.max_abs()) < f32::MIN_POSITIVE
 }
 
 fn finite(v: Vec3) -> bool {

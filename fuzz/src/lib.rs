@@ -103,24 +103,13 @@ pub fn contacts_error(contacts: &[Contact]) -> Option<Error> {
         .find_map(|(i, c)| contact_error(c, i))
 }
 
-/// Positions (or an origin) so large that a difference of two of them can
-/// overflow f32: the kernel may then refuse a finite input with
-/// `NonFinite` (a lever `p − o` is not representable).
-pub fn can_overflow(points: impl IntoIterator<Item = Vec3>) -> bool {
-    const HUGE: f32 = 8.5e37; // ~2^126: the sum of two such values overflows.
-    points
-        .into_iter()
-        .any(|p| p.x.abs() >= HUGE || p.y.abs() >= HUGE || p.z.abs() >= HUGE)
-}
-
 /// Asserts that `result` is the contract's answer to the input: `expected`
-/// if the input is bad, otherwise `Ok` — or `NonFinite` when a lever can
-/// overflow (`overflow`).
+/// if the input is bad, otherwise `Ok` (finite inputs are answered, even
+/// where differences of positions overflow f32).
 pub fn assert_contract<T: std::fmt::Debug>(
     what: &str,
     result: &Result<T, Error>,
     expected: Option<Error>,
-    overflow: bool,
 ) {
     match (expected, result) {
         (Some(e), r) => assert_eq!(
@@ -129,7 +118,6 @@ pub fn assert_contract<T: std::fmt::Debug>(
             "{what}: bad input not refused as {e:?}: {r:?}"
         ),
         (None, Ok(_)) => {}
-        (None, Err(Error::NonFinite { .. } | Error::NonFiniteOrigin)) if overflow => {}
         (None, Err(e)) => panic!("{what}: valid input refused with {e:?}"),
     }
 }
@@ -141,7 +129,11 @@ pub fn status_for(result: Result<(), Error>) -> u32 {
         Err(Error::NonFinite { .. } | Error::NonFiniteOrigin) => 2,
         Err(Error::ZeroNormal { .. }) => 3,
         Err(Error::NegativeFriction { .. }) => 4,
-        Err(Error::InvalidCount { .. } | Error::InvalidFacets { .. }) => 5,
+        Err(
+            Error::InvalidCount { .. }
+            | Error::InvalidFacets { .. }
+            | Error::InvalidWitnessContact { .. },
+        ) => 5,
     }
 }
 

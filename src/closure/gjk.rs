@@ -15,7 +15,7 @@
 //! rounding inside the engine can cost completeness near the boundary but
 //! never soundness.
 
-use super::interior::{confirms_inside, search_with_simplex, Interior, Tilted};
+use super::interior::{confirms_inside, search_with_simplex, Interior, Tilted, TILTS};
 
 /// A point (or direction) of wrench space: three force components, then
 /// three (scaled) torque components.
@@ -551,7 +551,7 @@ pub(crate) fn run_keeping_simplex<S: SupportMap>(
                 exit => exit,
             };
             let tilted = match tilt {
-                true => search_with_simplex(&Tilted(set), &[], margin, SEARCH_PIVOTS),
+                true => search_with_simplex(&Tilted(set, TILTS[0]), &[], margin, SEARCH_PIVOTS),
                 false => (Interior::Undecided, [[0.0; 6]; MAX_SIMPLEX]),
             };
             match tilted {

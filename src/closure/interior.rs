@@ -371,17 +371,17 @@ pub(crate) fn search_with_simplex<S: SupportMap>(
 
 /// A set whose support map answers each direction `x` with the set's
 /// lowest point in the tilted direction `x + ε·T x` (`T` a fixed generic
-/// matrix, `ε` = [`TILT`]). Its points are still points of the set, so a
+/// matrix, `ε` one of [`TILTS`]). Its points are still points of the set, so a
 /// simplex of them around the origin proves "inside" just as well; but
 /// the tilt breaks the symmetries (a grasp whose positions and normals lie
 /// in one plane is symmetric under the reflection through it) that keep
 /// every support point of a symmetric direction in a lower-dimensional
 /// subspace, where the pivots of [`search`] find no full simplex. Its
 /// "separated" proposals are not support-exact and are not used.
-pub(crate) struct Tilted<'a, S>(pub(crate) &'a S);
+pub(crate) struct Tilted<'a, S>(pub(crate) &'a S, pub(crate) f32);
 
-/// Size of the tilt of [`Tilted`].
-const TILT: f32 = 1e-3;
+/// Sizes of the tilt of [`Tilted`] the searches try, smallest first.
+pub(crate) const TILTS: [f32; 2] = [1e-3, 3e-2];
 
 /// The generic coefficients of the tilt: row `i` of `T` has
 /// `TILT_COEFFICIENTS[i]` in column `i + 1` and `TILT_COEFFICIENTS[i + 3]`
@@ -393,7 +393,7 @@ impl<S: SupportMap> SupportMap for Tilted<'_, S> {
         let at = |i: usize| x.get(i % 6).copied().unwrap_or(0.0);
         let coefficient = |i: usize| TILT_COEFFICIENTS.get(i % 6).copied().unwrap_or(0.0);
         let tilted: Vec6 = core::array::from_fn(|i| {
-            at(i) + TILT * (coefficient(i) * at(i + 1) + coefficient(i + 3) * at(i + 4))
+            at(i) + self.1 * (coefficient(i) * at(i + 1) + coefficient(i + 3) * at(i + 4))
         });
         self.0.lowest_point(&tilted)
     }

@@ -102,11 +102,30 @@ impl WrenchCertificate {
 
     /// Force and torque multiplied by the one exact power of two that brings
     /// their largest component into `[1, 2)` (the check is homogeneous, so
-    /// this changes no verdict).
+    /// this changes no verdict); a subnormal largest component is lifted by
+    /// 2^64 first. A part more than 2^100 below the other can lose bits to
+    /// underflow here; the verifiers refuse such certificates
+    /// ([`WrenchCertificate::parts_representable`]).
     pub fn rescaled(&self) -> WrenchCertificate {
         let largest = self.force.max_abs().max(self.torque.max_abs());
-        let s = scalar::pow2_scale_for(largest);
+        let lift = if largest > 0.0 && largest < f32::MIN_POSITIVE {
+            scalar::TWO_POW_64
+        } else {
+            1.0
+        };
+        let s = scalar::pow2_scale_for(largest * lift) * lift;
         WrenchCertificate::new(self.force * s, self.torque * s, self.origin)
+    }
+
+    /// After [`WrenchCertificate::rescaled`]: is each non-zero part still at
+    /// least 2^-100 (so that none of its components lost more than 2^-26 of
+    /// the part to underflow, far below the slack)? A certificate whose
+    /// parts are more than 2^100 apart in scale is not representable in the
+    /// f32 check and is refused.
+    pub fn parts_representable(&self, original: &WrenchCertificate) -> bool {
+        const FLOOR: f32 = 7.888_609e-31; // 2^-100
+        let kept = |before: Vec3, after: Vec3| before.max_abs() == 0.0 || after.max_abs() >= FLOOR;
+        kept(original.force, self.force) && kept(original.torque, self.torque)
     }
 }
 
@@ -336,11 +355,11 @@ const WITNESS_PULLS: [f32; 2] = [2e-6, 4e-7];
 const DEEPER_MARGINS: [f32; 3] = [1e-6, 1e-7, 1e-8];
 
 /// After a run that proved nothing: the interior search again, plain and
-/// tilted ([`interior::Tilted`]), with the smaller [`DEEPER_MARGINS`]. The
+/// with both tilts ([`interior::Tilted`]), with the smaller [`DEEPER_MARGINS`]. The
 /// search's margin only guards its f32 points against rounding; the
 /// witness is checked on its own, so a thin hull (nearly collinear
 /// contacts make one torque direction small) can still be proven. At most
-/// six searches of [`gjk::SEARCH_PIVOTS`] pivots each.
+/// nine searches of [`gjk::SEARCH_PIVOTS`] pivots each.
 fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
     use gjk::SupportMap;
     let size = scalar::sqrt(largest_extent2(disks));
@@ -348,11 +367,12 @@ fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
     for fraction in DEEPER_MARGINS {
         let margin = fraction * size;
         let plain = interior::search_with_simplex(disks, &start, margin, gjk::SEARCH_PIVOTS);
-        let tilted = || {
-            let tilted = interior::Tilted(disks);
+        let tilted = |tilt| {
+            let tilted = interior::Tilted(disks, tilt);
             interior::search_with_simplex(&tilted, &[], margin, gjk::SEARCH_PIVOTS)
         };
-        for (found, points) in [plain, tilted()] {
+        let [small, large] = interior::TILTS;
+        for (found, points) in [plain, tilted(small), tilted(large)] {
             if found == interior::Interior::Inside {
                 if let proven @ Closure::ForceClosure { .. } = proven_inside(grasp, disks, &points)
                 {

@@ -107,10 +107,16 @@ impl WrenchDisks {
     pub fn of_grasp(grasp: &Grasp) -> Result<WrenchDisks, Error> {
         grasp.validate()?;
         let origin = centroid(grasp);
-        let mut levers = [Vec3::ZERO; 4];
+        // Finite positions whose differences overflow are taken at half
+        // scale (exact), all of them, so the levers keep one scale.
+        let full = grasp.contacts.map(|c| c.position - origin);
+        let (levers, half) = if full.iter().all(|l| l.is_finite()) {
+            (full, 1.0)
+        } else {
+            (grasp.contacts.map(|c| c.position * 0.5 - origin * 0.5), 0.5)
+        };
         let mut largest = 0.0f32;
-        for (i, (l, c)) in levers.iter_mut().zip(grasp.contacts.iter()).enumerate() {
-            *l = c.position - origin;
+        for (i, l) in levers.iter().enumerate() {
             if !l.is_finite() {
                 return Err(Error::NonFinite { contact: i });
             }
@@ -135,7 +141,8 @@ impl WrenchDisks {
         Ok(WrenchDisks {
             disks,
             origin,
-            lever_scale,
+            // `r = (p − c)·half·2^k`: the scale of the true lever.
+            lever_scale: lever_scale * half,
             workable_scale: largest >= WORKABLE_LEVERS.0 && largest <= WORKABLE_LEVERS.1,
         })
     }
@@ -294,7 +301,11 @@ fn each_contact_admits(
     }
     // A common power of two on force and torque changes nothing (the check
     // is homogeneous) and keeps the products in range.
+    let original = *c;
     let c = c.rescaled();
+    if !c.parts_representable(&original) {
+        return Ok(false);
+    }
     let force_norm = safe_norm(c.force);
     let torque_norm = safe_norm(c.torque);
     if !(force_norm > 0.0 || torque_norm > 0.0) {
