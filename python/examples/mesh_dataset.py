@@ -181,9 +181,12 @@ def main(argv=None) -> int:
     answer = graspspan.ForceClosure(*(
         np.concatenate([getattr(a, name) for a in parts]) if parts
         else np.zeros((0,) + shape, dtype)
-        for name, shape, dtype in [("force_closure", (), bool), ("certificate_force", (3,), np.float32),
+        for name, shape, dtype in [("force_closure", (), bool), ("verdict", (), np.uint8),
+                                   ("certificate_force", (3,), np.float32),
                                    ("certificate_torque", (3,), np.float32),
-                                   ("certificate_origin", (3,), np.float32)]
+                                   ("certificate_origin", (3,), np.float32),
+                                   ("witness_contacts", (7,), np.uint8),
+                                   ("witness_forces", (7, 3), np.float32)]
     ))
     closure = int(answer.force_closure.sum())
     per = 1e9 / max(len(survivors), 1)
