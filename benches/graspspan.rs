@@ -1,8 +1,8 @@
-//! Microbenchmarks (issue 6): the filter (Section III), its report, the
-//! exact complete test and the seed's linearized baseline (Section VI) on
+//! Microbenchmarks: the filter (Section III), its report, the exact
+//! complete test and the paper's linearized baseline (Section VI) on
 //! fixed seeded grasp sets of two kinds, from the shipped Spot mesh with
 //! 10° cones:
-//! - `random`: the seed's random grasps (four area-weighted surface samples),
+//! - `random`: the paper's random grasps (four area-weighted surface samples),
 //!   mostly rejected by the filter;
 //! - `passing`: random grasps that pass the filter (the ones the baseline
 //!   still has to decide in the filter + baseline pipeline).

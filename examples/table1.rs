@@ -1,10 +1,10 @@
-//! Reproduces the seed's Table I (Section VI) on the shipped meshes.
+//! Reproduces the paper's Table I (Section VI) on the shipped meshes.
 //!
 //! For each model, N random four-contact grasps (four area-weighted surface
 //! samples, inward normals, cones of a given half-angle) are tested by
 //! 1. the baseline `force_closure_gjk` (GJK on `facets`-sided pyramids) on
-//!    every grasp — the seed's "GJK" column;
-//! 2. the filter, then the baseline on the grasps that pass — the seed's
+//!    every grasp — the paper's "GJK" column;
+//! 2. the filter, then the baseline on the grasps that pass — the paper's
 //!    "NEW" column;
 //! 3. the exact `force_closure` on every grasp;
 //!
@@ -29,10 +29,10 @@ use graspspan::{
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
-/// The seed's Table I: GJK time (s), NEW time (s), positives, false positives
+/// The paper's Table I: GJK time (s), NEW time (s), positives, false positives
 /// (10^8 grasps per model, 10° half-angle, 32-sided pyramids; the text prints
 /// the two time columns swapped, so these are already corrected).
-const SEED_ROWS: [(&str, f64, f64, u64, u64); 4] = [
+const PAPER_ROWS: [(&str, f64, f64, u64, u64); 4] = [
     ("(a)", 347.98, 161.57, 273_142, 47_996),
     ("(b)", 421.42, 235.34, 301_762, 61_751),
     ("(c)", 187.75, 52.80, 48_461, 26_355),
@@ -436,11 +436,11 @@ fn print_tables(names: &[String], tallies: &[Tally], o: &Options) {
         o.threads,
         if o.wall_clock { "wall-clock" } else { "CPU (summed over threads)" }
     );
-    println!("| model | GJK (s) | NEW (s) | Ratio | Floor | Positive | False | Ratio | FC (exact) | False (exact) | seed row | seed GJK (s) | seed NEW (s) | seed Ratio | seed Positive | seed False | seed Ratio |");
+    println!("| model | GJK (s) | NEW (s) | Ratio | Floor | Positive | False | Ratio | FC (exact) | False (exact) | paper row | paper GJK (s) | paper NEW (s) | paper Ratio | paper Positive | paper False | paper Ratio |");
     println!("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|---|--:|--:|--:|--:|--:|--:|");
     for (i, (name, t)) in names.iter().zip(tallies).enumerate() {
         let base = secs(t.time_baseline);
-        let seed = SEED_ROWS[i % 4];
+        let paper = PAPER_ROWS[i % 4];
         println!(
             "| {name} | {:.3} | {:.3} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {} | {} | {} | {} |",
             base,
@@ -452,16 +452,16 @@ fn print_tables(names: &[String], tallies: &[Tally], o: &Options) {
             pct(t.false_vs_baseline as f64, t.positives as f64),
             t.exact_closure,
             t.false_vs_exact,
-            seed.0,
-            seed.1,
-            seed.2,
-            pct(seed.2, seed.1),
-            seed.3,
-            seed.4,
-            pct(seed.4 as f64, seed.3 as f64),
+            paper.0,
+            paper.1,
+            paper.2,
+            pct(paper.2, paper.1),
+            paper.3,
+            paper.4,
+            pct(paper.4 as f64, paper.3 as f64),
         );
     }
-    println!("\nGJK = baseline on every grasp; NEW = filter, then baseline on the grasps that pass; Ratio = NEW/GJK; Floor = baseline time on the force-closure grasps alone / GJK (an ideal filter); Positive = grasps passing the filter; False = of those, the ones the baseline rejects (the seed's count); FC (exact) / False (exact) = the same against the exact `force_closure`. The seed's rows (a)–(d) are its Fig. 8 models, which the text does not name: they are placed beside ours in order, not matched.\n");
+    println!("\nGJK = baseline on every grasp; NEW = filter, then baseline on the grasps that pass; Ratio = NEW/GJK; Floor = baseline time on the force-closure grasps alone / GJK (an ideal filter); Positive = grasps passing the filter; False = of those, the ones the baseline rejects (the paper's count); FC (exact) / False (exact) = the same against the exact `force_closure`. The paper's rows (a)–(d) are its Fig. 8 models, which the text does not name: they are placed beside ours in order, not matched.\n");
     println!("| model | filter | filter_batch | filter_report | baseline (GJK) | filter + baseline | floor | exact force_closure | filter / baseline | filter_batch / baseline | NEW / floor | median exact on passing | median baseline on passing |");
     println!("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|");
     for (name, t) in names.iter().zip(tallies) {

@@ -99,7 +99,7 @@ target_compile_options(header_cpp17 PRIVATE ${STRICT})
 target_link_libraries(header_cpp17 PRIVATE graspspan::graspspan)
 
 # ---------------------------------------------------------------------------
-# Issue 7: Bullet and FCL harnesses checked against a qhull peer (harness/).
+# Bullet and FCL harnesses checked against a qhull peer (harness/).
 # Distribution packages: libbullet-dev, libfcl-dev, libqhull-dev. The targets
 # are EXCLUDE_FROM_ALL so that a machine without them still builds the tests
 # above; run.sh builds them explicitly (cmake --build ... --target

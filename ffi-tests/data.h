@@ -1,6 +1,6 @@
 /* Reader of the reference set in tests/data/ (format: tests/data/README.md)
- * and the certificate checks of issues 2 and 3, shared by the C99 and C++17
- * tests. The checks are computed in double from the float inputs: every
+ * and the published certificate checks (force, torque, wrench), shared by the
+ * C99 and C++17 tests. The checks are computed in double from the float inputs: every
  * product of two floats is exact in double, and the remaining roundings
  * (~1e-16 relative) are far below the published slack of 1e-5. */
 #ifndef GRASPSPAN_FFI_TESTS_DATA_H
@@ -32,15 +32,15 @@ size_t read_labels(const char *path, labels **out);
 /** A 0/1/2 label agrees with an answer (2, the tolerance band, accepts both). */
 bool label_agrees(int label, bool answer);
 
-/** Issue 2's force certificate: v.n >= |n||v|(sin(theta) - 1e-5), every contact. */
+/** The published force certificate check: v.n >= |n||v|(sin(theta) - 1e-5), every contact. */
 bool force_certificate_ok(const graspspan_contact *c, size_t count, graspspan_vec3 v);
 
-/** Issue 2's torque certificate about o: u = v x (p - o),
+/** The published torque certificate check about o: u = v x (p - o),
  * u.n >= |n|(|u| sin(theta) - 1e-5 |v||p - o|), every contact. */
 bool torque_certificate_ok(const graspspan_contact *c, size_t count, graspspan_vec3 o,
                            graspspan_vec3 v);
 
-/** Issue 3's wrench certificate: g = force + torque x (p - o),
+/** The published wrench certificate check: g = force + torque x (p - o),
  * g.n >= |n|(|g| sin(theta) - 1e-5(|force| + |torque||p - o|)), every contact. */
 bool wrench_certificate_ok(const graspspan_grasp *g, const graspspan_closure *c);
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the seed corpus of every fuzz target under fuzz/corpus/<target>/.
+"""Writes the starting corpus of every fuzz target under fuzz/corpus/<target>/.
 
 Seeds: a few grasps of every family of the reference set (tests/data: the
 degenerate-* catalogue, collinear, fan-plane-edge, near-* boundary grasps and

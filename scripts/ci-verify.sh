@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI's adversarial verification run (issue 8; VERIFICATION.md sections 1-2),
+# CI's adversarial verification run (VERIFICATION.md sections 1-2),
 # self-contained for a fresh machine with rustup and stable Rust:
 #   1. installs a pinned nightly (minimal profile + miri + rust-src) and a
 #      pinned cargo-fuzz if missing;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 8's whole verification run (see VERIFICATION.md):
+# The whole verification run (see VERIFICATION.md):
 #   1-2. scripts/ci-verify.sh: every cargo-fuzz target for at least
 #        GRASPSPAN_FUZZ_RUNS executions (default 10^6 each) and Miri on the
 #        C-layer tests (it installs the pinned nightly and cargo-fuzz);

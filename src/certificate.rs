@@ -25,7 +25,8 @@
 //! span" exactly (outside the 1e-3 rad angle band of the exactness contract) *or* within the
 //! magnitude band `KERNEL_SLACK + KERNEL_ROUNDING`: where an exact
 //! certificate with that slack exists although the exact sets span.
-//! VERIFICATION.md (finding 1) measures this contract.
+//! VERIFICATION.md ("The magnitude band of rejections") measures this
+//! contract.
 
 use crate::cone::{cones_of, FrictionCone};
 use crate::contact::Contact;
@@ -39,20 +40,15 @@ pub const CERTIFICATE_SLACK: f32 = 1e-5;
 /// before it rejects); with [`KERNEL_ROUNDING`] it is the width of the
 /// magnitude band of its "does not span" answers (module docs).
 ///
-/// Why half the published slack (5e-6), measured in tests/differential.rs and
-/// VERIFICATION.md (finding 1):
-/// - soundness of the published check needs only `KERNEL_SLACK +
-///   KERNEL_ROUNDING <= 1e-5` (any value below 8.8e-6);
-/// - smaller values were tried: at 1e-6, 5e-7 and 2.5e-7 every 0/1 label of
-///   the reference set still agrees, and slack-only torque rejections of
-///   the differential slice fall only from 2,025 to 1,512 / 1,268 / 1,023;
-/// - but the reference labels must also survive random rigid
-///   motions, and a rotated, translated and f32-rounded exactly collinear
-///   grasp is off its line by up to a few ulp of `|p|`, i.e. several 1e-7 of
-///   `|r|` when the positions are far from the origin: at 5e-7, 3 of the
-///   16,800 moved reference grasps (collinear family) lose their label 0
-///   (tests/orderings.rs). The slack must absorb that rounding, so it stays
-///   at 5e-6 until a value between 1e-6 and 5e-6 is shown to pass it.
+/// Invariant: `KERNEL_SLACK + KERNEL_ROUNDING <= CERTIFICATE_SLACK` (5e-6 +
+/// 1.2e-6 = 6.2e-6 against 1e-5), so every certificate the kernel accepts
+/// passes the published check. The slack must also absorb the f32 rounding
+/// of a rigid motion: a rotated, translated and f32-rounded exactly
+/// collinear grasp is off its line by up to a few ulp of `|p|`, i.e. several
+/// 1e-7 of `|r|` when the positions are far from the origin, and keeps its
+/// "does not span" answer only if the slack covers that (tests/orderings.rs).
+/// VERIFICATION.md ("The magnitude band of rejections") measures the answers
+/// at this and smaller values.
 pub const KERNEL_SLACK: f32 = 0.5 * CERTIFICATE_SLACK;
 
 /// Bound on the rounding of the kernel's f32 certificate check, relative to
@@ -113,7 +109,7 @@ pub(crate) fn torque_set_admits(lc: &LeverCone, v: Vec3, v_norm: f32, slack: f32
 /// published measure `|w| sin θ − w·n̂` is quadratic in the angle by which
 /// `w` misses the dual when `θ` nears 90° (the dual is then a thin cone
 /// about `n̂`): a direction 7e-4 rad off the dual of a mu = 1e30 contact
-/// passes it with a "slack" of 2.4e-7 (found by fuzzing). The distance is
+/// passes it with a "slack" of only 2.4e-7. The distance is
 /// linear in that angle for every `θ`, so a certificate the kernel accepts
 /// misses each dual by at most the kernel's slack, whatever the friction.
 /// `w` and `allowance` are brought to one scale by an exact power of two.

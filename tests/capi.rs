@@ -83,7 +83,7 @@ fn norm(a: [f64; 3]) -> f64 {
     dot(a, a).sqrt()
 }
 
-/// Issue 2's force certificate, in f64 from the f32 values (products of two
+/// The published force certificate check, in f64 from the f32 values (products of two
 /// f32 are exact in f64): `v·n̂ >= |v| sin θ − 1e-5|v|` for every contact.
 fn force_certificate_ok(contacts: &[graspspan_contact], cert: graspspan_vec3) -> bool {
     let c = f64s(cert);
@@ -95,7 +95,7 @@ fn force_certificate_ok(contacts: &[graspspan_contact], cert: graspspan_vec3) ->
         })
 }
 
-/// Issue 2's torque certificate about `o`: with `u = v × (p_i − o)`,
+/// The published torque certificate check about `o`: with `u = v × (p_i − o)`,
 /// `u·n̂ >= |u| sin θ − 1e-5|v||p_i − o|` for every contact.
 fn torque_certificate_ok(
     contacts: &[graspspan_contact],
@@ -157,7 +157,7 @@ fn closure_gjk(g: &graspspan_grasp, facets: u32) -> (graspspan_status, graspspan
     (s, r)
 }
 
-/// Issue 3's wrench certificate: with `g_i = force + torque × (p_i − o)`,
+/// The published wrench certificate check: with `g_i = force + torque × (p_i − o)`,
 /// `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − o|)`.
 fn wrench_certificate_ok(g: &graspspan_grasp, c: &graspspan_closure) -> bool {
     let (f, t, o) = (
@@ -790,7 +790,7 @@ fn bad_reference_grasps_are_refused_by_every_entry_point() {
 }
 
 /// The complete test through C: its label, its certificate, and the
-/// implications of issue 3 (exact yes ⇒ filter passes; 32-facet baseline
+/// implications between the tests (exact yes ⇒ filter passes; 32-facet baseline
 /// yes ⇒ exact yes). Returns what is wrong.
 fn closure_agrees(g: &graspspan_grasp, label: u8, filter_passes: bool) -> Result<(), String> {
     let (s, c) = closure(g);

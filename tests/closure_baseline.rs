@@ -1,7 +1,7 @@
-//! The seed's linearized complete test (`force_closure_gjk`, GJK on the
+//! The paper's linearized complete test (`force_closure_gjk`, GJK on the
 //! primitive wrenches of inscribed pyramids) against an f64 LP on the same
-//! pyramids (issue 7: the baseline must agree with a GraspIt!-style peer
-//! wherever both are certain).
+//! pyramids (the baseline must agree with a GraspIt!-style peer wherever
+//! both are certain).
 //!
 //! The pyramid is the one the library documents: edge `k` of contact `i` is
 //! `cos θ·n̂ + sin θ·(cos φ_k a + sin φ_k b)`, `φ_k = 2πk/m`, `a` the unit
@@ -229,9 +229,10 @@ fn baseline_agrees_with_an_lp_on_its_own_pyramids() {
     );
 }
 
-/// A Bullet-harness grasp (seed 1) that the 8-sided baseline once missed:
-/// the pivots of the interior search cycled between two simplices with the
-/// origin on a shared lower-dimensional face. qhull puts the origin 0.029
+/// A symmetric Bullet-harness grasp (seed 1) on which the pivots of the
+/// 8-sided baseline's interior search can cycle between two simplices with
+/// the origin on a shared lower-dimensional face; the search must break the
+/// cycle. qhull puts the origin 0.029
 /// inside the 8-sided hull; the LP here must agree before the baseline is
 /// asked.
 #[test]

@@ -2,8 +2,8 @@
 //! (bracketing pyramids, `common::Oracle`) outside the 1e-3 rad band, every
 //! "no" certificate checked exactly, and the consistency chain
 //! exact yes ⇒ filter passes, baseline yes ⇒ exact yes, filter rejects ⇒
-//! baseline no. Counts: `GRASPSPAN_CLOSURE_ORACLE` (default 10^4, which the
-//! issue requires) and `GRASPSPAN_CLOSURE_CONSISTENCY` (default 10^5).
+//! baseline no. Counts: `GRASPSPAN_CLOSURE_ORACLE` (default 10^4) and
+//! `GRASPSPAN_CLOSURE_CONSISTENCY` (default 10^5).
 
 mod common;
 

@@ -436,8 +436,8 @@ fn signed_zeros() {
 
 /// Subnormals (1): a subnormal normal is not zero and points the same way
 /// as its normal-sized multiple, so the two-rays-and-a-cone case still
-/// spans. (Regression: `pow2_scale_for` overflowed to infinity below
-/// ~2^-127 and such a normal was refused as zero.)
+/// spans. (The exact power-of-two rescale must not overflow to infinity
+/// below ~2^-127, or such a normal would be refused as zero.)
 #[test]
 fn subnormal_normals() {
     let tiny = 1e-40f32;
@@ -448,7 +448,7 @@ fn subnormal_normals() {
         c(Vec3::ZERO, v(0.0, tiny, 0.0), 0.0),
         c(Vec3::ZERO, v(-tiny, -tiny, 0.0), mu),
     ];
-    force_case("brief's case with subnormal normals", &set, SPANS);
+    force_case("two subnormal rays and a subnormal cone", &set, SPANS);
     let g = Grasp::new(planar_grasp().contacts.map(|k| Contact {
         normal: k.normal * tiny,
         ..k

@@ -159,7 +159,7 @@ __attribute__((noinline)) static unsigned stack_used(void (*volatile call)(void)
 
 static unsigned stack_filter, stack_filter_report, stack_force_closure;
 
-/* Baseline facets for graspspan_force_closure_gjk (the seed's linearization). */
+/* Baseline facets for graspspan_force_closure_gjk (the paper's linearization). */
 #define GJK_FACETS 8u
 
 /* ---- The checks. Each returns NULL on success or what went wrong. */

@@ -1,5 +1,5 @@
 //! Test objects for the Section VI experiment: a small std-only OBJ reader,
-//! area-weighted surface sampling with inward normals, and the seed's random
+//! area-weighted surface sampling with inward normals, and the paper's random
 //! four-contact grasps (four independent surface samples, friction cones of a
 //! given half-angle).
 //!
@@ -160,7 +160,7 @@ impl Mesh {
     }
 }
 
-/// The seed's random grasp (Section VI): four independent area-weighted
+/// The paper's random grasp (Section VI): four independent area-weighted
 /// surface samples with inward normals, all with friction coefficient `mu`
 /// (use [`mu_of_half_angle_deg`] for a half-angle).
 pub fn random_grasp<R: Rng + ?Sized>(mesh: &Mesh, mu: f32, rng: &mut R) -> Grasp {

@@ -1,4 +1,4 @@
-// Bullet harness (issue 7): contacts from ray casts on the repository's
+// Bullet harness: contacts from ray casts on the repository's
 // meshes, loaded into btBvhTriangleMeshShape and queried with
 // btCollisionWorld::rayTest, evaluated through graspspan.hpp and checked
 // against the qhull peer (evaluate.cpp).

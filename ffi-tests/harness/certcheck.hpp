@@ -1,7 +1,7 @@
 // Independent re-check of the library's certificates in long double, from
 // the f32 inputs and the f32 certificate, with the published relative slack
-// of 1e-5 (issue 2 for the filter's force and torque certificates, issue 3
-// for the complete test's wrench certificates). Nothing here calls the
+// of 1e-5 (the filter's force and torque certificates and the complete
+// test's wrench certificates). Nothing here calls the
 // library: it is the harnesses' own reading of the contract in graspspan.h.
 #ifndef GRASPSPAN_HARNESS_CERTCHECK_HPP
 #define GRASPSPAN_HARNESS_CERTCHECK_HPP

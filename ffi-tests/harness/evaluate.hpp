@@ -1,7 +1,7 @@
 // The evaluation both harnesses share: every grasp through the library's
 // C API (filter, filter report, exact complete test, GJK baseline on 32-
 // and 8-sided pyramids) and through the qhull peer on the same pyramids,
-// the cross-checks of issue 7, and the figures (agreement counts, ns per
+// the cross-checks between them (evaluate.cpp), and the figures (agreement counts, ns per
 // grasp). Results are counted as named checks; the harness ends with
 // "N passed, M failed" like the other ffi-tests.
 #ifndef GRASPSPAN_HARNESS_EVALUATE_HPP

@@ -1,4 +1,4 @@
-// FCL harness (issue 7): fingertips are spheres, moved onto the mesh with
+// FCL harness: fingertips are spheres, moved onto the mesh with
 // fcl::distance (nearest points between the sphere and a BVHModel<OBBRSS>
 // of the mesh); the nearest point on the mesh is the contact and the
 // direction from the sphere's centre to it the inward normal (on a face it

@@ -40,7 +40,7 @@ class Rng {
   std::mt19937_64 engine_;
 };
 
-/// The half-angle the issue names as default: 10 degrees, mu = tan(10°).
+/// The default half-angle, the paper's: 10 degrees, mu = tan(10°).
 inline double default_mu() { return std::tan(10.0 * kPi / 180.0); }
 
 /// Friction of the four contacts of one grasp: half the grasps use the

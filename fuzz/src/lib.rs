@@ -1,4 +1,4 @@
-//! Shared support of the fuzz targets (issue 8): decoding raw bytes into
+//! Shared support of the fuzz targets: decoding raw bytes into
 //! f32 bit patterns (NaN payloads, infinities, subnormals, ±0, any exponent),
 //! an independent statement of the input contract (which input must be
 //! refused, with which error and which C status), and the exact certificate

@@ -101,7 +101,7 @@ impl<'py> Batch<'py> {
         let mu = Borrowed::of("mu", mu)?;
         let vectors = |name: &str, a: &Borrowed<'_>| -> PyResult<Vec<usize>> {
             match a.shape() {
-                [lead @ .., 4, 3] => Ok(lead.to_vec()),
+                [outer @ .., 4, 3] => Ok(outer.to_vec()),
                 s => Err(PyValueError::new_err(format!(
                     "{name} must have shape (..., 4, 3), got {}",
                     shape_text(s)
@@ -112,7 +112,7 @@ impl<'py> Batch<'py> {
         let n_lead = vectors("normals", &normals)?;
         let mu_lead = match mu.shape() {
             [] => Vec::new(),
-            [lead @ .., 4 | 1] => lead.to_vec(),
+            [outer @ .., 4 | 1] => outer.to_vec(),
             s => {
                 return Err(PyValueError::new_err(format!(
                     "mu must be a scalar or have shape (..., 4), got {}",

@@ -1,7 +1,7 @@
-//! Certificate checks exactly as issue 2 (and issue 3 for wrenches) defines
-//! them, in f64 from the f32 inputs: every product of two f32 values is exact
-//! in f64, and the remaining roundings (~1e-16 relative) are far below the
-//! 1e-5 slack. Conditions are multiplied through by `|n|` so that the normal
+//! Certificate checks exactly as the published contract defines them (force,
+//! torque and wrench certificates), in f64 from the f32 inputs: every product
+//! of two f32 values is exact in f64, and the remaining roundings (~1e-16
+//! relative) are far below the 1e-5 slack. Conditions are multiplied through by `|n|` so that the normal
 //! is never divided.
 
 use super::oracle::{cross3, dot3, norm3, sub3, v64};
@@ -47,7 +47,7 @@ pub fn torque_certificate_ok(contacts: &[Contact], origin: Vec3, v: Vec3) -> boo
     })
 }
 
-/// Wrench certificate (issue 3) about `o`: `(force, torque) ≠ 0` and, with
+/// Wrench certificate about `o`: `(force, torque) ≠ 0` and, with
 /// `g_i = force + torque × (p_i − o)`,
 /// `g_i·n̂ >= |g_i| sin θ_i − 1e-5(|force| + |torque||p_i − o|)`.
 pub fn wrench_certificate_ok(

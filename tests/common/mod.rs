@@ -5,7 +5,7 @@
 //!   phase-1 simplex — an oracle independent of the paper's construction;
 //! - [`oracle`]: bracketing polyhedral cones and [`oracle::Truth`] for the
 //!   force, torque and force-closure questions;
-//! - [`check`]: the exact f64 certificate checks of issues 2 and 3;
+//! - [`check`]: the exact f64 checks of the published certificates;
 //! - [`margin`]: the magnitude band (a certificate with a small relative
 //!   slack exists on the true cones, found by cutting planes, checked exactly);
 //! - [`exact`]: the exact integer check of closure witnesses;

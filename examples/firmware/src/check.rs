@@ -10,7 +10,7 @@
 //! - the complete test `force_closure` equals the closure label wherever it
 //!   is 0 or 1 and the host's answer, and its "not force closure"
 //!   certificate passes `verify_wrench_certificate` and the f64 check;
-//! - the seed's linearized baseline `force_closure_gjk` never calls a
+//! - the paper's linearized baseline `force_closure_gjk` never calls a
 //!   non-closure grasp force closure.
 //!
 //! Every grasp of `bad.txt` must be refused by every entry point.
@@ -114,7 +114,7 @@ fn check_closure(
     if yes && !report.passes() {
         return Err(Failure::ClosureAfterRejection);
     }
-    // The seed's linearization (inscribed pyramids) says yes only with proof.
+    // The paper's linearization (inscribed pyramids) says yes only with proof.
     let baseline = graspspan::force_closure_gjk(grasp, BASELINE_FACETS);
     if label == 0 && baseline.map_or(true, |b| b.is_force_closure()) {
         return Err(Failure::BaselineUnsound);

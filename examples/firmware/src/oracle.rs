@@ -1,4 +1,4 @@
-//! An f64 check of certificates written from the contract in the issue, not
+//! An f64 check of certificates written from the published contract, not
 //! from the kernel's code: for unit normal `n̂` and `sin θ = mu/√(1+mu²)`,
 //! - force certificate `v`: `v·n̂ >= |v| sin θ − 1e-5·|v|` for every contact;
 //! - torque certificate `v` about `o`, lever `r = p − o`, `u = v × r`:
