@@ -14,8 +14,8 @@
 // factor. So disagreements are expected when the qhull margin is below a
 // few times 1e-5; kAgreementBand = 1e-4 leaves room for the f32 rounding of
 // the pyramid edges (about 1e-7) and the shape condition. A disagreement
-// farther out than the band is a failure (a hard check, since the baseline's
-// f64 interior search: no "known defect" path). Where the qhull32 verdict is
+// farther out than the band is a failure (a hard check: with the baseline's
+// f64 interior search there is no "known defect" path). Where the qhull32 verdict is
 // implied by qhull8 (nested pyramids, see evaluate()) its margin is unknown:
 // the verdict is compared, and qhull8's margin is a lower bound of qhull32's
 // (hull8 is inside hull32), so a GJK32 "not force closure" against it is
