@@ -13,6 +13,10 @@
  *   struct-of-arrays, an N x 4 x 3 array and a padded vertex buffer, and on
  *   several threads when GRASPSPAN_PARALLEL is defined), equal to the
  *   single-grasp calls; every bad layout and NULL argument refused;
+ * - the complete test's three-way verdict: verdict and force_closure agree,
+ *   every witness accepted by graspspan_verify_closure_witness and refused
+ *   with a force negated, no witness without FORCE_CLOSURE; NULL pointers,
+ *   contact indices above 3 and bad grasps refused, nothing written;
  * - in the *_noalloc builds, no library call allocates (alloc_counter.c),
  *   except the *_parallel batches with more than one thread (LIB_THREADS).
  * Ends with "N passed, M failed"; exits non-zero on any failure. */
@@ -99,12 +103,18 @@ static void test_version_and_layout(void) {
   CHECK(strcmp(expected, GRASPSPAN_VERSION_STRING) == 0, 0);
   CHECK(sizeof(graspspan_vec3) == 12 && sizeof(graspspan_contact) == 28, 0);
   CHECK(sizeof(graspspan_grasp) == 112 && sizeof(graspspan_report) == 68, 0);
-  CHECK(sizeof(graspspan_closure) == 40 && sizeof(graspspan_status) == 4, 0);
+  CHECK(sizeof(graspspan_closure) == 156 && sizeof(graspspan_status) == 4, 0);
+  CHECK(sizeof(graspspan_verdict) == 4 && offsetof(graspspan_closure, verdict) == 4, 0);
   CHECK(offsetof(graspspan_report, torques_span) == 1 && offsetof(graspspan_report, passes) == 5, 0);
   CHECK(offsetof(graspspan_report, force_certificate) == 8, 0);
   CHECK(offsetof(graspspan_report, torque_certificates) == 20, 0);
-  CHECK(offsetof(graspspan_closure, certificate_force) == 4, 0);
-  CHECK(offsetof(graspspan_closure, certificate_origin) == 28, 0);
+  CHECK(offsetof(graspspan_closure, certificate_force) == 8, 0);
+  CHECK(offsetof(graspspan_closure, certificate_origin) == 32, 0);
+  CHECK(offsetof(graspspan_closure, witness_contacts) == 44, 0);
+  CHECK(offsetof(graspspan_closure, witness_forces) == 72, 0);
+  CHECK(GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE == 0 && GRASPSPAN_VERDICT_FORCE_CLOSURE == 1 &&
+            GRASPSPAN_VERDICT_UNDECIDED == 2,
+        0);
 }
 
 /* The grasp quality: a force-closure tetrahedron grasp gets a certified,
@@ -462,19 +472,185 @@ static void test_verifiers_refuse(const graspspan_grasp *bad, size_t nbad) {
         0);
 }
 
+/* A bool output poisoned before a call that must write nothing, and read
+ * back as a byte (never as a bool). */
+#define UNTOUCHED_BYTE 0x5a
+static void poison(bool *holds) { memset(holds, UNTOUCHED_BYTE, sizeof *holds); }
+static bool untouched(const bool *holds) {
+  unsigned char b;
+  memcpy(&b, holds, 1);
+  return b == UNTOUCHED_BYTE;
+}
+
+static bool certificate_is_zero(const graspspan_closure *c) {
+  return vec_is_zero(c->certificate_force) && vec_is_zero(c->certificate_torque) &&
+         vec_is_zero(c->certificate_origin);
+}
+
+static bool witness_is_zero(const graspspan_closure *c) {
+  int j;
+  bool zero = true;
+  for (j = 0; j < 7; j++) {
+    zero = zero && c->witness_contacts[j] == 0 && vec_is_zero(c->witness_forces[j]);
+  }
+  return zero;
+}
+
+/* Each witness entry names a contact 0..3 and pushes into it: f.n > 0 in
+ * double (each product of two floats is exact; a witness force lies
+ * strictly inside its cone, far from f.n = 0). */
+static bool witness_points_inward(const graspspan_grasp *g, const graspspan_closure *c) {
+  int j;
+  for (j = 0; j < 7; j++) {
+    const graspspan_vec3 f = c->witness_forces[j];
+    graspspan_vec3 n;
+    if (c->witness_contacts[j] > 3) {
+      return false;
+    }
+    n = g->contacts[c->witness_contacts[j]].normal;
+    if (!((double)f.x * n.x + (double)f.y * n.y + (double)f.z * n.z > 0.0)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/* The three-way verdict on the reference set: verdict and force_closure
+ * agree; every 1 label is FORCE_CLOSURE and every 0 label
+ * NOT_FORCE_CLOSURE; a FORCE_CLOSURE answer carries no certificate and a
+ * witness graspspan_verify_closure_witness accepts, and with any one force
+ * negated (outside its cone) the witness is refused; a NOT_FORCE_CLOSURE
+ * answer carries an all-zero witness (which proves nothing) and a
+ * certificate the independent check of data.c accepts; an UNDECIDED answer
+ * carries no proof. */
+static void test_witnesses_reference(const graspspan_grasp *grasps, const labels *l, size_t n) {
+  size_t i;
+  size_t witnessed = 0, refuted = 0, undecided = 0, negations = 0;
+  for (i = 0; i < n; i++) {
+    const graspspan_grasp *g = &grasps[i];
+    const long item = (long)(i + 1);
+    graspspan_closure c;
+    bool holds;
+    int j;
+    CHECK(LIB(graspspan_force_closure(g, &c)) == GRASPSPAN_STATUS_OK, item);
+    CHECK(c.verdict <= GRASPSPAN_VERDICT_UNDECIDED, item);
+    CHECK(c.force_closure == (c.verdict == GRASPSPAN_VERDICT_FORCE_CLOSURE), item);
+    CHECK(l[i].closure != 1 || c.verdict == GRASPSPAN_VERDICT_FORCE_CLOSURE, item);
+    CHECK(l[i].closure != 0 || c.verdict == GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE, item);
+    if (c.verdict == GRASPSPAN_VERDICT_FORCE_CLOSURE) {
+      witnessed++;
+      CHECK(certificate_is_zero(&c) && witness_points_inward(g, &c), item);
+      holds = false;
+      CHECK(LIB(graspspan_verify_closure_witness(g, c.witness_contacts, c.witness_forces, &holds)) ==
+                    GRASPSPAN_STATUS_OK &&
+                holds,
+            item);
+      for (j = 0; j < 7; j++) {
+        graspspan_vec3 f[7];
+        memcpy(f, c.witness_forces, sizeof f);
+        f[j] = negated(f[j]);
+        holds = true;
+        CHECK(LIB(graspspan_verify_closure_witness(g, c.witness_contacts, f, &holds)) == GRASPSPAN_STATUS_OK &&
+                  !holds,
+              item * 10 + j);
+        negations++;
+      }
+    } else if (c.verdict == GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE) {
+      refuted++;
+      CHECK(witness_is_zero(&c) && wrench_certificate_ok(g, &c), item);
+      holds = true;
+      CHECK(LIB(graspspan_verify_closure_witness(g, c.witness_contacts, c.witness_forces, &holds)) ==
+                    GRASPSPAN_STATUS_OK &&
+                !holds,
+            item);
+    } else {
+      undecided++;
+      CHECK(certificate_is_zero(&c) && witness_is_zero(&c), item);
+    }
+  }
+  CHECK(witnessed >= 700 && refuted >= 2000 && undecided <= 5, (long)witnessed);
+  CHECK(negations == 7 * witnessed, (long)negations);
+}
+
+/* graspspan_verify_closure_witness refuses NULL for each pointer
+ * (NULL_POINTER), a contact index above 3 in any entry
+ * (INVALID_ARGUMENT) and every grasp of bad.txt (the status its values
+ * call for), writing nothing each time; the linearized baseline leaves the
+ * witness zero. */
+static void test_witness_arguments(const graspspan_grasp *bad, size_t nbad) {
+  static const uint32_t bad_indices[] = {4, 5, 255, 65536, UINT32_MAX};
+  const graspspan_grasp g = tetrahedron_grasp();
+  graspspan_closure c, base;
+  bool holds;
+  size_t i, k;
+  int j;
+  CHECK(LIB(graspspan_force_closure(&g, &c)) == GRASPSPAN_STATUS_OK && c.verdict == GRASPSPAN_VERDICT_FORCE_CLOSURE,
+        0);
+  holds = false;
+  CHECK(LIB(graspspan_verify_closure_witness(&g, c.witness_contacts, c.witness_forces, &holds)) ==
+                GRASPSPAN_STATUS_OK &&
+            holds,
+        0);
+  poison(&holds);
+  CHECK(LIB(graspspan_verify_closure_witness(NULL, c.witness_contacts, c.witness_forces, &holds)) ==
+                GRASPSPAN_STATUS_NULL_POINTER &&
+            untouched(&holds),
+        0);
+  CHECK(LIB(graspspan_verify_closure_witness(&g, NULL, c.witness_forces, &holds)) == GRASPSPAN_STATUS_NULL_POINTER &&
+            untouched(&holds),
+        1);
+  CHECK(LIB(graspspan_verify_closure_witness(&g, c.witness_contacts, NULL, &holds)) == GRASPSPAN_STATUS_NULL_POINTER &&
+            untouched(&holds),
+        2);
+  CHECK(LIB(graspspan_verify_closure_witness(&g, c.witness_contacts, c.witness_forces, NULL)) ==
+            GRASPSPAN_STATUS_NULL_POINTER,
+        3);
+  for (j = 0; j < 7; j++) {
+    for (k = 0; k < sizeof bad_indices / sizeof bad_indices[0]; k++) {
+      uint32_t idx[7];
+      memcpy(idx, c.witness_contacts, sizeof idx);
+      idx[j] = bad_indices[k];
+      poison(&holds);
+      CHECK(LIB(graspspan_verify_closure_witness(&g, idx, c.witness_forces, &holds)) ==
+                    GRASPSPAN_STATUS_INVALID_ARGUMENT &&
+                untouched(&holds),
+            j * 10 + (long)k);
+    }
+  }
+  for (i = 0; i < nbad; i++) {
+    poison(&holds);
+    CHECK(LIB(graspspan_verify_closure_witness(&bad[i], c.witness_contacts, c.witness_forces, &holds)) ==
+                  expected_status(&bad[i]) &&
+              untouched(&holds),
+          i + 1);
+  }
+  CHECK(LIB(graspspan_force_closure_gjk(&g, 32, &base)) == GRASPSPAN_STATUS_OK && base.force_closure &&
+            witness_is_zero(&base) && certificate_is_zero(&base),
+        0);
+}
+
 /* The batches' answers must equal the single-grasp calls. */
 static bool vec_equal(graspspan_vec3 a, graspspan_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 /* Field by field: the padding after force_closure is unspecified. */
 static bool closure_equal(const graspspan_closure *a, const graspspan_closure *b) {
-  return a->force_closure == b->force_closure && vec_equal(a->certificate_force, b->certificate_force) &&
-         vec_equal(a->certificate_torque, b->certificate_torque) &&
-         vec_equal(a->certificate_origin, b->certificate_origin);
+  int j;
+  bool same = a->force_closure == b->force_closure && a->verdict == b->verdict &&
+              vec_equal(a->certificate_force, b->certificate_force) &&
+              vec_equal(a->certificate_torque, b->certificate_torque) &&
+              vec_equal(a->certificate_origin, b->certificate_origin);
+  for (j = 0; j < 7; j++) {
+    same = same && a->witness_contacts[j] == b->witness_contacts[j] &&
+           vec_equal(a->witness_forces[j], b->witness_forces[j]);
+  }
+  return same;
 }
 
+/* A batch slot of an invalid grasp: undecided, every proof field zero. */
 static bool closure_refused(const graspspan_closure *c) {
   graspspan_closure zero;
   memset(&zero, 0, sizeof zero);
+  zero.verdict = GRASPSPAN_VERDICT_UNDECIDED;
   return closure_equal(c, &zero);
 }
 
@@ -501,7 +677,9 @@ static bool single_answers(const graspspan_grasp *g, size_t n, batch_answers *a)
     CHECK(LIB(graspspan_force_closure(&g[i], &a->closures[i])) == s, i);
     if (s != GRASPSPAN_STATUS_OK) {
       a->passes[i] = false;
+      /* A batch slot of an invalid grasp: undecided, no proof. */
       memset(&a->closures[i], 0, sizeof a->closures[i]);
+      a->closures[i].verdict = GRASPSPAN_VERDICT_UNDECIDED;
       if (a->first == n) {
         a->first = i;
         a->status = s;
@@ -806,7 +984,7 @@ static void test_batches_with_bad(const graspspan_grasp *good, size_t ngood, con
       CHECK(LIB(graspspan_force_closure_batch(bad, nbad, c, &first)) == expected_status(&bad[0]) && first == 0,
             0);
       for (i = 0; i < nbad; i++) {
-        /* Refused: not force closure, and the all-zero certificate. */
+        /* Refused: undecided, with no certificate and no witness. */
         CHECK(closure_refused(&c[i]), i + 1);
       }
     }
@@ -960,9 +1138,11 @@ int main(int argc, char **argv) {
     test_reference(grasps, l, n);
     test_verifiers_reference(grasps, n);
     test_batches_on("grasps.txt", grasps, n);
+    test_witnesses_reference(grasps, l, n);
   }
   if (bad != NULL) {
     test_verifiers_refuse(bad, nbad);
+    test_witness_arguments(bad, nbad);
   }
   if (grasps != NULL && bad != NULL) {
     test_batches_with_bad(grasps, n, bad, nbad);

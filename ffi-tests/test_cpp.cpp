@@ -36,11 +36,42 @@ void check(bool ok, const char* what, long item) {
 
 #define CHECK(cond, item) check((cond), #cond, static_cast<long>(item))
 
+inline bool same_vec(const graspspan::Vec3& u, const graspspan::Vec3& v) {
+  return u.x == v.x && u.y == v.y && u.z == v.z;
+}
+
 // Field by field: the padding after force_closure is unspecified.
 inline bool same_closure(const graspspan::Closure& a, const graspspan::Closure& b) {
-  auto eq = [](const graspspan::Vec3& u, const graspspan::Vec3& v) { return u.x == v.x && u.y == v.y && u.z == v.z; };
-  return a.force_closure == b.force_closure && eq(a.certificate_force, b.certificate_force) &&
-         eq(a.certificate_torque, b.certificate_torque) && eq(a.certificate_origin, b.certificate_origin);
+  bool same = a.force_closure == b.force_closure && a.verdict == b.verdict &&
+              same_vec(a.certificate_force, b.certificate_force) &&
+              same_vec(a.certificate_torque, b.certificate_torque) &&
+              same_vec(a.certificate_origin, b.certificate_origin);
+  for (int j = 0; j < 7; ++j) {
+    same = same && a.witness_contacts[j] == b.witness_contacts[j] &&
+           same_vec(a.witness_forces[j], b.witness_forces[j]);
+  }
+  return same;
+}
+
+// The answer a batch gives for an invalid grasp: undecided, no proof.
+inline graspspan::Closure refused_slot() {
+  graspspan::Closure c{};
+  c.verdict = GRASPSPAN_VERDICT_UNDECIDED;
+  return c;
+}
+
+inline bool no_witness(const graspspan::Closure& c) {
+  bool zero = true;
+  for (int j = 0; j < 7; ++j) {
+    zero = zero && c.witness_contacts[j] == 0 && same_vec(c.witness_forces[j], graspspan::Vec3{0.0f, 0.0f, 0.0f});
+  }
+  return zero;
+}
+
+inline bool no_certificate(const graspspan::Closure& c) {
+  const graspspan::Vec3 zero{0.0f, 0.0f, 0.0f};
+  return same_vec(c.certificate_force, zero) && same_vec(c.certificate_torque, zero) &&
+         same_vec(c.certificate_origin, zero);
 }
 
 
@@ -161,7 +192,7 @@ void test_batches(const std::vector<graspspan::Grasp>& grasps, const std::vector
     const auto c = graspspan::force_closure(g[i]);
     CHECK(f.status == c.status, i);
     single[i] = f.value;
-    single_closure[i] = c.value;
+    single_closure[i] = c.ok() ? c.value : refused_slot();
   }
   CHECK(!graspspan::filter(g[100]).ok() && !graspspan::filter(g[300]).ok(), 0);
   const graspspan::Span<const graspspan::Grasp> all(g.data(), n);
@@ -242,7 +273,7 @@ void test_batches(const std::vector<graspspan::Grasp>& grasps, const std::vector
       CHECK(sf.status == f.status && sc.status == f.status, i);
     }
     wrong += strided[i] != (f.ok() && f.value);
-    graspspan::Closure want = cl.value;
+    graspspan::Closure want = cl.ok() ? cl.value : refused_slot();
     wrong += !same_closure(strided_closures[i], want);
   }
   CHECK(sf.first_error_index == first_bad && sc.first_error_index == first_bad, first_bad);
@@ -295,6 +326,59 @@ void test_verifiers(const std::vector<graspspan::Grasp>& grasps) {
         0);
 }
 
+// The three-way verdict through the wrapper on the reference set:
+// graspspan::verdict() agrees with force_closure and with the labels (1:
+// ForceClosure, 0: NotForceClosure); a ForceClosure answer's witness is
+// accepted by verify_closure_witness (the Closure overload and the array
+// overload alike, and the C function called directly), refused with any one
+// force negated, and refused with status INVALID_ARGUMENT (value untouched)
+// with a contact index of 4; other answers carry no witness, and their zero
+// witness proves nothing.
+void test_witnesses(const std::vector<graspspan::Grasp>& grasps, const std::vector<labels>& l) {
+  std::size_t witnessed = 0;
+  std::size_t refuted = 0;
+  for (std::size_t i = 0; i < grasps.size() && i < l.size(); ++i) {
+    const auto& g = grasps[i];
+    const auto c = graspspan::force_closure(g);
+    const graspspan::Verdict v = graspspan::verdict(c.value);
+    CHECK(c.ok() && c.value.force_closure == (v == graspspan::Verdict::ForceClosure), i);
+    CHECK(l[i].closure != 1 || v == graspspan::Verdict::ForceClosure, i);
+    CHECK(l[i].closure != 0 || v == graspspan::Verdict::NotForceClosure, i);
+    const auto w = graspspan::verify_closure_witness(g, c.value);
+    if (v == graspspan::Verdict::ForceClosure) {
+      ++witnessed;
+      CHECK(w.ok() && w.value && no_certificate(c.value), i);
+      const auto a = graspspan::verify_closure_witness(g, c.value.witness_contacts, c.value.witness_forces);
+      bool direct = false;
+      CHECK(graspspan_verify_closure_witness(&g, c.value.witness_contacts, c.value.witness_forces, &direct) ==
+                    GRASPSPAN_STATUS_OK &&
+                direct && a.ok() && a.value,
+            i);
+      for (int j = 0; j < 7; ++j) {
+        graspspan::Vec3 forces[7];
+        std::memcpy(forces, c.value.witness_forces, sizeof forces);
+        forces[j] = graspspan::Vec3{-forces[j].x, -forces[j].y, -forces[j].z};
+        const auto n = graspspan::verify_closure_witness(g, c.value.witness_contacts, forces);
+        CHECK(n.ok() && !n.value, i * 10 + static_cast<std::size_t>(j));
+      }
+      std::uint32_t contacts[7];
+      std::memcpy(contacts, c.value.witness_contacts, sizeof contacts);
+      contacts[static_cast<int>(i % 7)] = 4;
+      const auto bad = graspspan::verify_closure_witness(g, contacts, c.value.witness_forces);
+      CHECK(bad.status == GRASPSPAN_STATUS_INVALID_ARGUMENT && !bad.value, i);
+    } else {
+      refuted += v == graspspan::Verdict::NotForceClosure;
+      CHECK(no_witness(c.value) && w.ok() && !w.value, i);
+      CHECK(v == graspspan::Verdict::NotForceClosure || no_certificate(c.value), i);
+    }
+  }
+  CHECK(witnessed >= 700 && refuted >= 2000, witnessed);
+  const graspspan::Grasp* none = nullptr;
+  bool holds = true;
+  CHECK(graspspan_verify_closure_witness(none, nullptr, nullptr, &holds) == GRASPSPAN_STATUS_NULL_POINTER && holds,
+        0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -308,6 +392,7 @@ int main(int argc, char** argv) {
   test_bad(grasps_of(dir + "/bad.txt"));
   test_batches(grasps_of(dir + "/grasps.txt"), grasps_of(dir + "/bad.txt"));
   test_verifiers(grasps_of(dir + "/grasps.txt"));
+  test_witnesses(grasps_of(dir + "/grasps.txt"), labels_of(dir + "/labels.txt"));
   std::printf("%lu passed, %lu failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }
