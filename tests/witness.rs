@@ -30,6 +30,7 @@ use graspspan::{
 };
 use rand::seq::SliceRandom;
 use rand::Rng;
+use std::collections::BTreeMap;
 
 /// Angles past the boundary of a cone (radians) a force is rotated to; at
 /// the smallest, f32 rounding sometimes lands the force back inside, and
@@ -60,12 +61,16 @@ struct Tally {
     scaled: usize,
     permuted: usize,
     wrong: usize,
+    /// Wrong verdicts per mutation kind.
+    wrong_by_kind: BTreeMap<String, usize>,
     failures: Vec<String>,
 }
 
 impl Tally {
     fn fail(&mut self, msg: String) {
         self.wrong += 1;
+        let kind = msg.split(':').next().unwrap_or_default().to_string();
+        *self.wrong_by_kind.entry(kind).or_default() += 1;
         if self.failures.len() < 5 {
             self.failures.push(msg);
         }
@@ -75,8 +80,9 @@ impl Tally {
         eprintln!("{what}: {self:#?}");
         assert!(
             self.wrong == 0,
-            "{what}: {} wrong verdicts, the first:\n{}",
+            "{what}: {} wrong verdicts ({:?}), the first:\n{}",
             self.wrong,
+            self.wrong_by_kind,
             self.failures.join("\n")
         );
         let w = self.witnesses;
@@ -204,7 +210,7 @@ fn negate(t: &mut Tally, g: &Grasp, w: &ClosureWitness) {
         let mut m = *w;
         m.forces[j] = -w.forces[j];
         if force_in_cone(m.forces[j], c.normal, c.mu) {
-            t.fail(format!("negated force {j} inside its cone: {w:?}"));
+            t.fail(format!("negated, inside its cone: force {j} of {w:?}"));
             continue;
         }
         if judge(t, g, &m, Some(false), "negated") {
@@ -280,7 +286,7 @@ fn duplicate(t: &mut Tally, g: &Grasp, w: &ClosureWitness) {
                 m.forces[j] = w.forces[k] * factor;
                 if witness_proves_closure(g, &m) {
                     t.fail(format!(
-                        "duplicate {j} <- {k} passes the exact check: {w:?}"
+                        "duplicate passes the exact check: {j} <- {k} of {w:?}"
                     ));
                 } else if judge(t, g, &m, Some(false), "duplicated") {
                     t.duplicated += 1;
@@ -325,7 +331,7 @@ fn bad_indices(t: &mut Tally, g: &Grasp, w: &ClosureWitness) {
             if got != Err(Error::InvalidWitnessContact { entry: j })
                 || witness_proves_closure(g, &m)
             {
-                t.fail(format!("index {i} at entry {j}: {got:?}"));
+                t.fail(format!("index outside 0..4: {i} at entry {j}, {got:?}"));
             } else {
                 t.bad_index += 1;
             }
@@ -348,7 +354,7 @@ fn scale(t: &mut Tally, g: &Grasp, w: &ClosureWitness) {
                 continue;
             }
             if !witness_proves_closure(g, &m) {
-                t.fail(format!("scaled by 2^{k} fails the exact check: {w:?}"));
+                t.fail(format!("scaled, fails the exact check: 2^{k} on {w:?}"));
             } else if judge(t, g, &m, Some(true), "scaled by a power of two") {
                 t.scaled += 1;
             }
@@ -374,7 +380,7 @@ fn permute<R: Rng>(t: &mut Tally, rng: &mut R, g: &Grasp, w: &ClosureWitness) {
             forces: o.map(|j| w.forces[j]),
         };
         if !witness_proves_closure(g, &m) {
-            t.fail(format!("permutation {o:?} fails the exact check: {w:?}"));
+            t.fail(format!("permuted, fails the exact check: {o:?} of {w:?}"));
         } else if judge(t, g, &m, Some(true), "permuted") {
             t.permuted += 1;
         }
@@ -387,7 +393,7 @@ fn exercise<R: Rng>(t: &mut Tally, rng: &mut R, g: &Grasp, w: &ClosureWitness, n
     let (library, exact) = (verify_closure_witness(g, w), witness_proves_closure(g, w));
     if library != Ok(true) || !exact {
         t.fail(format!(
-            "{name}: witness: library {library:?}, exact {exact}: {w:?}"
+            "witness of force_closure: {name}, library {library:?}, exact {exact}: {w:?}"
         ));
         return;
     }
