@@ -369,6 +369,65 @@ pub(crate) fn search_with_simplex<S: SupportMap>(
     }
 }
 
+/// The origin's depth in a simplex: the smallest signed squared distance
+/// to a facet (negative outside), or `None` for a flat or inaccurate frame.
+fn origin_depth2(points: &[Vec6; MAX_SIMPLEX]) -> Option<f64> {
+    // Only to rank simplices: the witness built from the deepest one is
+    // checked on its own, so the frame's residual needs no bound here.
+    let reading = read_frame(points, &[0.0; 6], f64::INFINITY)?;
+    reading.facets.first().map(|&(_, depth2)| depth2)
+}
+
+/// Deepens a simplex of hull points around the origin greedily: the hull
+/// point farthest beyond the nearest facet replaces whichever vertex leaves
+/// the origin deepest, while that gains depth. Unlike the ratio test of
+/// [`search`] (which keeps the origin inside but, with the origin on a
+/// facet, can swap the same two points forever), this keeps both points of
+/// a pair that straddles a hyperplane through the origin, which is what a
+/// hull thin in one direction needs. At most `pivots` swaps of seven trial
+/// frames each; returns the deepest simplex found (the input if none is
+/// deeper).
+pub(crate) fn deepen<S: SupportMap>(
+    set: &S,
+    mut points: [Vec6; MAX_SIMPLEX],
+    pivots: usize,
+) -> [Vec6; MAX_SIMPLEX] {
+    let Some(mut depth2) = origin_depth2(&points) else {
+        return points;
+    };
+    for _ in 0..pivots {
+        let Some(frame) = Frame::of(&points) else {
+            break;
+        };
+        let weights = frame.weights_of(&[0.0; 6]);
+        let nearest = facets_by_depth(&frame, &weights).first().map(|&(j, _)| j);
+        let Some(j) = nearest else {
+            break;
+        };
+        let candidate = set.lowest_point(&frame.gradient(j));
+        let mut best: Option<([Vec6; MAX_SIMPLEX], f64)> = None;
+        for k in 0..MAX_SIMPLEX {
+            let mut trial = points;
+            if let Some(slot) = trial.get_mut(k) {
+                *slot = candidate;
+            }
+            if let Some(d2) = origin_depth2(&trial) {
+                if d2 > best.map_or(depth2, |(_, b)| b) {
+                    best = Some((trial, d2));
+                }
+            }
+        }
+        match best {
+            Some((trial, d2)) => {
+                points = trial;
+                depth2 = d2;
+            }
+            None => break,
+        }
+    }
+    points
+}
+
 /// A set whose support map answers each direction `x` with the set's
 /// lowest point in the tilted direction `x + ε·T x` (`T` a fixed generic
 /// matrix, `ε` one of [`TILTS`]). Its points are still points of the set, so a

@@ -352,14 +352,19 @@ const WITNESS_PULLS: [f32; 2] = [2e-6, 4e-7];
 
 /// Interior margins, relative to the wrench hull's size, of the searches
 /// that follow an undecided run (the run's own margin is 1e-5).
-const DEEPER_MARGINS: [f32; 3] = [1e-6, 1e-7, 1e-8];
+const DEEPER_MARGINS: [f32; 4] = [1e-6, 1e-7, 1e-8, 1e-9];
+
+/// Most swaps of the greedy deepening ([`interior::deepen`]) of a shallow
+/// inside simplex.
+const DEEPEN_PIVOTS: usize = 64;
 
 /// After a run that proved nothing: the interior search again, plain and
 /// with both tilts ([`interior::Tilted`]), with the smaller [`DEEPER_MARGINS`]. The
 /// search's margin only guards its f32 points against rounding; the
 /// witness is checked on its own, so a thin hull (nearly collinear
 /// contacts make one torque direction small) can still be proven. At most
-/// nine searches of [`gjk::SEARCH_PIVOTS`] pivots each.
+/// twelve searches of [`gjk::SEARCH_PIVOTS`] pivots each, each inside one
+/// followed by at most [`DEEPEN_PIVOTS`] greedy swaps.
 fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
     use gjk::SupportMap;
     let size = scalar::sqrt(largest_extent2(disks));
@@ -373,8 +378,15 @@ fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
         };
         let [small, large] = interior::TILTS;
         for (found, points) in [plain, tilted(small), tilted(large)] {
-            if found == interior::Interior::Inside {
-                if let proven @ Closure::ForceClosure { .. } = proven_inside(grasp, disks, &points)
+            if found != interior::Interior::Inside {
+                continue;
+            }
+            // Inside by the margin, but possibly too shallow for the
+            // witness's pull: as found, then deepened greedily.
+            let deeper = || interior::deepen(disks, points, DEEPEN_PIVOTS);
+            for candidate in [points, deeper()] {
+                if let proven @ Closure::ForceClosure { .. } =
+                    proven_inside(grasp, disks, &candidate)
                 {
                     return proven;
                 }

@@ -48,7 +48,7 @@ pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
         if !(pivot.abs() > flat * largest && pivot.is_finite()) {
             return None;
         }
-        m.swap(c, p);
+        swap_rows(&mut m, c, p);
         let mut unit_row = m.get(c).copied()?;
         for v in unit_row.iter_mut() {
             *v /= pivot;
@@ -71,6 +71,19 @@ pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
         }
     }
     Some(inv)
+}
+
+/// Exchanges rows `a` and `b` (no panicking path: out-of-range indices
+/// leave the matrix as it is).
+fn swap_rows(m: &mut [[f64; 2 * N]; N], a: usize, b: usize) {
+    if let (Some(&ra), Some(&rb)) = (m.get(a), m.get(b)) {
+        if let Some(slot) = m.get_mut(a) {
+            *slot = rb;
+        }
+        if let Some(slot) = m.get_mut(b) {
+            *slot = ra;
+        }
+    }
 }
 
 #[inline]
