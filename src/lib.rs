@@ -7,7 +7,7 @@
 //! Force-Closure Grasps": a force-closure grasp must have friction cones that
 //! positively span the force space R^3 ([`forces_span`], Section IV), and for
 //! each contact `K` torque sets of the other contacts about `p_K` that
-//! positively span R^3 ([`torques_span`], Section V). [`filter`] runs the five
+//! positively span R^3 ([`torques_span`], Section V). [`filter()`] runs the five
 //! tests (Section III).
 //!
 //! Every "no" carries a certificate: a separating direction anyone can check

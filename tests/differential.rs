@@ -1,4 +1,4 @@
-//! Issue 8's near-degenerate differential campaign: exactly degenerate
+//! The near-degenerate differential campaign: exactly degenerate
 //! grasps (cones tangent to a common plane, touching cone pairs, antiparallel
 //! normals, coplanar contacts, a contact on the line of another cone's axis,
 //! a contact on the fan/plane edge of another cone, collinear contacts) are
@@ -706,12 +706,12 @@ fn degenerate_families_sit_on_a_boundary() {
     }
 }
 
-/// Issue 2 accepts "any finite positions". Found by the `filter` fuzz
-/// target (input kept in fuzz/regressions/filter/lever-overflow-early-exit):
-/// positions whose difference overflows f32 are refused with `NonFinite`
-/// by `filter_report` (and `force_closure`), while the early-exit `filter`
-/// answers `Ok(false)` on the same grasp. Expected: an answer from all of
-/// them (levers can be taken at half scale, as the closure's centroid is).
+/// The contract answers any finite positions, also where their
+/// differences overflow f32 (input fuzz/regressions/filter/
+/// lever-overflow-early-exit): the early-exit `filter` never forms the
+/// overflowing lever and answers `Ok(false)`; `filter_report` and
+/// `force_closure` form it and must answer too (a lever is taken from
+/// halved positions, as the closure's centroid is).
 #[test]
 fn finite_positions_whose_differences_overflow_are_answered() {
     let words: [u32; 28] = [
@@ -740,12 +740,11 @@ fn finite_positions_whose_differences_overflow_are_answered() {
     );
 }
 
-/// Found by the `force_closure` fuzz target (input kept in
-/// fuzz/regressions/force_closure/verifier-overflow-huge-position): the
-/// regular tetrahedron grasp with contact 2 moved to x = -f32::MAX. The
-/// answer "not force closure" carries a certificate that passes the exact
-/// check, but the library's own `verify_wrench_certificate` answers
-/// `Ok(false)` (its f32 products overflow on the huge lever).
+/// The regular tetrahedron grasp with contact 2 moved to x = -f32::MAX
+/// (input fuzz/regressions/force_closure/verifier-overflow-huge-position):
+/// the answer "not force closure" carries a certificate that passes the
+/// exact check, and the library's own `verify_wrench_certificate` must
+/// accept it although f32 products on the huge lever would overflow.
 #[test]
 fn huge_position_certificate_passes_the_library_verifier() {
     let p = [
@@ -788,11 +787,11 @@ fn grasp_of_bits(words: [u32; 28]) -> Grasp {
     }))
 }
 
-/// Found by the `force_closure` fuzz target (input kept in
-/// fuzz/regressions/force_closure/invalid-wrench-certificate-subnormal):
-/// positions and normals around 1e-38 (subnormal and tiny normal values).
-/// `force_closure` answers "not force closure" with a certificate that fails
-/// the exact check.
+/// Positions and normals around 1e-38 (subnormal and tiny normal values;
+/// input fuzz/regressions/force_closure/invalid-wrench-certificate-subnormal):
+/// any "not force closure" must carry a certificate that passes the exact
+/// check, although an f32 check of GJK separations loses such levers to
+/// underflow.
 #[test]
 fn subnormal_grasp_gets_a_valid_wrench_certificate() {
     let g = grasp_of_bits([
@@ -811,11 +810,11 @@ fn subnormal_grasp_gets_a_valid_wrench_certificate() {
     }
 }
 
-/// Found by the `force_closure_gjk` fuzz target (input kept in
+/// Wildly mixed scales (positions 1e-34..2e36, mu ~2.7e21; input
 /// fuzz/regressions/force_closure_gjk/baseline-closure-exact-rejects, after
-/// its 5 control bytes): wildly mixed scales (positions 1e-34..2e36,
-/// mu ~2.7e21). The 32-facet baseline says force closure (inscribed
-/// pyramids: that implies force closure) while `force_closure` rejects.
+/// its 5 control bytes): if the 32-facet baseline says force closure
+/// (inscribed pyramids: that implies force closure), `force_closure` must
+/// not reject.
 #[test]
 fn baseline_closure_is_never_rejected_by_the_exact_test() {
     let g = grasp_of_bits([

@@ -496,9 +496,9 @@ pub const SEARCH_PIVOTS: usize = 64;
 /// simplex) decides "inside" or proposes a separating direction to
 /// `certify`; otherwise the run's own exit stands. Wolfe's own "inside" is
 /// believed only once the f64 frame confirms it
-/// ([`super::interior::confirms_inside`]; the f32 test was fooled by a
-/// fuzzed grasp mixing a 13.5 lever with unit ones and a mu = 2.6e13
-/// contact).
+/// ([`super::interior::confirms_inside`]): the f32 test alone can answer
+/// "inside" wrongly where levers of different scales (13.5 against unit
+/// ones) meet a huge friction (mu = 2.6e13).
 pub fn run_with_interior_search<S: SupportMap>(
     set: &S,
     config: &GjkConfig,

@@ -159,7 +159,7 @@ impl WrenchDisks {
 impl WrenchDisks {
     /// The closure witness that a simplex of disk points stands for: each
     /// point's force, at the contact whose disk produced it, pulled
-    /// strictly inside the exact cone by the angle `pull` ([`inner_force`]).
+    /// strictly inside the exact cone by the angle `pull` (`inner_force`).
     /// `None` when a point belongs to no disk. The caller verifies the
     /// witness.
     pub fn witness_of(

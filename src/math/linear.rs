@@ -110,7 +110,7 @@ const UNDERFLOW: f64 = 1e-290;
 /// directed rounding (a Krawczyk-type enclosure):
 /// - `R ≈ a⁻¹` and `λ̃ = R e_7` by elimination;
 /// - `β` bounds `‖I − R A‖∞` from the computed `I − R a`, its rounding
-///   ([`DOT_ROUNDING`] of the absolute sums) and `|R|·err`;
+///   (`DOT_ROUNDING` of the absolute sums) and `|R|·err`;
 /// - `r̂` bounds the residual `|e_7 − A λ̃|` the same way;
 /// - if `β < 1`, `R A` and hence `A` are non-singular and
 ///   `‖λ − λ̃‖∞ <= ‖|R| r̂‖∞ / (1 − β)`; the answer is true when every

@@ -1,7 +1,7 @@
 //! The magnitude band: does a certificate exist that separates every *true*
 //! (circular) cone up to a relative slack `σ`, with exact arithmetic?
 //!
-//! A certificate `d` with relative slack `σ` (published check of issue 2,
+//! A certificate `d` with relative slack `σ` (the published check,
 //! `|g_i| sin θ_i − g_i·n̂_i <= σ·S_i(d)`, see `check.rs`) proves "does not
 //! span" only for a grasp moved by about `σ` (a torque certificate that is
 //! off by `σ|v||r|` separates the sets of contacts moved by `σ|r|`). So a
