@@ -292,6 +292,7 @@ fn status_of(error: Error) -> graspspan_status {
         Error::ZeroNormal { .. } => ZERO_NORMAL,
         Error::NegativeFriction { .. } => NEGATIVE_FRICTION,
         Error::InvalidCount { .. }
+        | Error::LengthMismatch { .. }
         | Error::InvalidFacets { .. }
         | Error::InvalidWitnessContact { .. } => INVALID_ARGUMENT,
     }

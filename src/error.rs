@@ -35,6 +35,14 @@ pub enum Error {
     },
     /// The torque origin is NaN or infinite.
     NonFiniteOrigin,
+    /// Two slices that must have one length do not (a batch's grasps and
+    /// its answers).
+    LengthMismatch {
+        /// Length of the input slice.
+        inputs: usize,
+        /// Length of the output slice.
+        outputs: usize,
+    },
     /// An entry of a closure witness names a contact outside `0..4`.
     InvalidWitnessContact {
         /// Index of the entry (`0..7`).
@@ -59,6 +67,9 @@ impl fmt::Display for Error {
                 write!(f, "{facets} pyramid facets given, expected 3 to 64")
             }
             Error::NonFiniteOrigin => write!(f, "torque origin is NaN or infinite"),
+            Error::LengthMismatch { inputs, outputs } => {
+                write!(f, "{inputs} inputs but room for {outputs} answers")
+            }
             Error::InvalidWitnessContact { entry } => {
                 write!(
                     f,

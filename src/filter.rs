@@ -210,7 +210,7 @@ pub const BATCH_LANES: usize = 8;
 /// The filter over many grasps: `passes[i]` answers for `grasps[i]`, exactly
 /// as [`filter`] would. Every grasp is processed; an invalid grasp gets
 /// `false` and the first error is returned after the whole batch. Slices of
-/// different lengths are refused with [`Error::InvalidCount`] before
+/// different lengths are refused with [`Error::LengthMismatch`] before
 /// anything is written.
 ///
 /// Grasps go through the first cheap certificate of each of the five tests
@@ -221,8 +221,9 @@ pub const BATCH_LANES: usize = 8;
 /// answers are identical.
 pub fn filter_batch(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     if grasps.len() != passes.len() {
-        return Err(Error::InvalidCount {
-            count: passes.len(),
+        return Err(Error::LengthMismatch {
+            inputs: grasps.len(),
+            outputs: passes.len(),
         });
     }
     let mut first_error = None;

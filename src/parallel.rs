@@ -12,7 +12,7 @@ use crate::filter::filter_batch;
 
 /// [`crate::filter_batch`] on `threads` threads (`0` or `1` runs on the
 /// calling thread). Slices of different lengths are refused with
-/// [`Error::InvalidCount`] before anything is written.
+/// [`Error::LengthMismatch`] before anything is written.
 ///
 /// ```
 /// use graspspan::{filter_batch_parallel, Contact, Grasp, Vec3};
@@ -30,8 +30,9 @@ pub fn filter_batch_parallel(
     threads: usize,
 ) -> Result<(), Error> {
     if grasps.len() != passes.len() {
-        return Err(Error::InvalidCount {
-            count: passes.len(),
+        return Err(Error::LengthMismatch {
+            inputs: grasps.len(),
+            outputs: passes.len(),
         });
     }
     if threads <= 1 || grasps.len() < 2 * threads {

@@ -159,7 +159,10 @@ fn bad_grasps_at_every_block_position_and_partial_blocks() {
     let mut passes = vec![true; 3];
     assert_eq!(
         filter_batch(&good[..2], &mut passes),
-        Err(Error::InvalidCount { count: 3 })
+        Err(Error::LengthMismatch {
+            inputs: 2,
+            outputs: 3
+        })
     );
     assert_eq!(passes, [true; 3], "a refused batch writes nothing");
 }

@@ -41,7 +41,10 @@ fuzz_target!(|data: &[u8]| {
     let mut longer = vec![true; count + 1];
     assert_eq!(
         filter_batch(&grasps, &mut longer),
-        Err(Error::InvalidCount { count: count + 1 })
+        Err(Error::LengthMismatch {
+            inputs: count,
+            outputs: count + 1
+        })
     );
     assert!(longer.iter().all(|&p| p));
 

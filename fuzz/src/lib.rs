@@ -131,6 +131,7 @@ pub fn status_for(result: Result<(), Error>) -> u32 {
         Err(Error::NegativeFriction { .. }) => 4,
         Err(
             Error::InvalidCount { .. }
+            | Error::LengthMismatch { .. }
             | Error::InvalidFacets { .. }
             | Error::InvalidWitnessContact { .. },
         ) => 5,
