@@ -9,7 +9,7 @@
 //! the cone. The angles come from a table of `cos 2π/m`, `sin 2π/m` and an
 //! f64 rotation recurrence, computed once per call (no trigonometry).
 
-use super::gjk::{dot6, lower_or_nan, SupportMap, Vec6};
+use super::space::{dot6, lower_or_nan, SupportMap, Vec6};
 use super::wrench::{WrenchDisk, WrenchDisks};
 use crate::error::Error;
 use crate::math::Vec3;

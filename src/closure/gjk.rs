@@ -15,14 +15,7 @@
 //! rounding inside the engine can cost completeness near the boundary but
 //! never soundness.
 
-use super::interior::{confirms_inside, search_with_simplex, Interior, Tilted, TILTS};
-
-/// A point (or direction) of wrench space: three force components, then
-/// three (scaled) torque components.
-pub type Vec6 = [f32; 6];
-
-/// Most points of an affinely independent set in R^6.
-pub const MAX_SIMPLEX: usize = 7;
+pub use super::space::{dot6, lower_or_nan, SupportMap, Vec6, MAX_SIMPLEX};
 
 /// Why the engine stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -87,15 +80,6 @@ impl Default for GjkConfig {
     }
 }
 
-/// What the engine needs from a convex set.
-pub trait SupportMap {
-    /// A point of the set minimising `x·w` (the support point in direction
-    /// `−x`).
-    fn lowest_point(&self, x: &Vec6) -> Vec6;
-    /// A point of the set to start from.
-    fn start_point(&self) -> Vec6;
-}
-
 /// The engine's result: the exit, the last iterate (a candidate separating
 /// direction, `x·w > 0` on the hull when separated) and the iteration count.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -106,12 +90,6 @@ pub struct GjkResult {
     pub direction: Vec6,
     /// Support-map queries made.
     pub iterations: u32,
-}
-
-/// Dot product in R^6.
-#[inline]
-pub fn dot6(a: &Vec6, b: &Vec6) -> f32 {
-    a.iter().zip(b.iter()).map(|(x, y)| x * y).sum()
 }
 
 #[inline]
@@ -129,10 +107,10 @@ fn is_finite6(a: &Vec6) -> bool {
 }
 
 /// The current simplex with barycentric weights.
-struct Simplex {
-    points: [Vec6; MAX_SIMPLEX],
+pub(crate) struct Simplex {
+    pub(crate) points: [Vec6; MAX_SIMPLEX],
     weights: [f32; MAX_SIMPLEX],
-    len: usize,
+    pub(crate) len: usize,
 }
 
 /// Outcome of one affine least-norm solve.
@@ -485,126 +463,9 @@ pub fn run<S: SupportMap>(
     wolfe(set, config, &mut certify).0
 }
 
-/// Most pivots of the interior search after an undecided run.
-pub const SEARCH_PIVOTS: usize = 64;
-
-/// [`run`] for a set whose "inside" answer matters (the baseline's force
-/// closure): when Wolfe's method ends undecided (its 7-point simplex has
-/// the origin too near a facet, or it stalled, met a degenerate simplex or
-/// hit its cap), an f64 simplex-pivot search ([`super::interior::search`],
-/// at most [`SEARCH_PIVOTS`] swaps, starting from the engine's last
-/// simplex) decides "inside" or proposes a separating direction to
-/// `certify`; otherwise the run's own exit stands. Wolfe's own "inside" is
-/// believed only once the f64 frame confirms it
-/// ([`super::interior::confirms_inside`]): the f32 test alone can answer
-/// "inside" wrongly where levers of different scales (13.5 against unit
-/// ones) meet a huge friction (mu = 2.6e13).
-pub fn run_with_interior_search<S: SupportMap>(
-    set: &S,
-    config: &GjkConfig,
-    certify: impl FnMut(&Vec6) -> bool,
-) -> GjkResult {
-    run_keeping_simplex(set, config, certify, false).0
-}
-
-/// [`run_with_interior_search`], also returning the 7-point simplex of
-/// support points that proves a [`GjkExit::Inside`] exit (Wolfe's own,
-/// confirmed by the f64 frame, or the interior search's); `None` for every
-/// other exit. With `tilt`, a search that ends neither inside nor
-/// separated is followed by one more on the [`Tilted`] set, whose "inside"
-/// simplex is kept (for symmetric grasps; see [`Tilted`]).
-pub(crate) fn run_keeping_simplex<S: SupportMap>(
-    set: &S,
-    config: &GjkConfig,
-    mut certify: impl FnMut(&Vec6) -> bool,
-    tilt: bool,
-) -> (GjkResult, Option<[Vec6; MAX_SIMPLEX]>) {
-    let (result, simplex, margin) = wolfe(set, config, &mut certify);
-    match result.exit {
-        GjkExit::Separated => return (result, None),
-        GjkExit::Inside if confirms_inside(&simplex.points, margin) => {
-            return (result, Some(simplex.points))
-        }
-        _ => {}
-    }
-    let seeds = simplex.points.get(..simplex.len).unwrap_or(&[]);
-    match search_with_simplex(set, seeds, margin, SEARCH_PIVOTS) {
-        (Interior::Inside, points) => (
-            GjkResult {
-                exit: GjkExit::Inside,
-                ..result
-            },
-            Some(points),
-        ),
-        (Interior::Separated(direction), _) if certify(&direction) => (
-            GjkResult {
-                exit: GjkExit::Separated,
-                direction,
-                ..result
-            },
-            None,
-        ),
-        _ => {
-            // An f32 "inside" the f64 frame did not confirm is not believed.
-            let exit = match result.exit {
-                GjkExit::Inside => GjkExit::Stalled,
-                exit => exit,
-            };
-            let tilted = match tilt {
-                true => search_with_simplex(&Tilted(set, TILTS[0]), &[], margin, SEARCH_PIVOTS),
-                false => (Interior::Undecided, [[0.0; 6]; MAX_SIMPLEX]),
-            };
-            match tilted {
-                (Interior::Inside, points) => (
-                    GjkResult {
-                        exit: GjkExit::Inside,
-                        ..result
-                    },
-                    Some(points),
-                ),
-                _ => (GjkResult { exit, ..result }, None),
-            }
-        }
-    }
-}
-
-/// [`run`], also returning Wolfe's 7-point simplex after a
-/// [`GjkExit::Inside`] exit (for builds without the interior search; the
-/// closure witness built from it is checked on its own).
-#[cfg(not(feature = "exact-search"))]
-pub(crate) fn run_keeping_wolfe_simplex<S: SupportMap>(
-    set: &S,
-    config: &GjkConfig,
-    mut certify: impl FnMut(&Vec6) -> bool,
-) -> (GjkResult, Option<[Vec6; MAX_SIMPLEX]>) {
-    let (result, simplex, _) = wolfe(set, config, &mut certify);
-    let inside = (result.exit == GjkExit::Inside).then_some(simplex.points);
-    (result, inside)
-}
-
-/// The 7-point simplex of support points of `set` that Wolfe's method
-/// ends on when it finds the origin inside (confirmed by the f64 frame),
-/// else the one the interior search after it ends on, whatever its verdict
-/// (`None` when it cannot start). No separation is certified. The quality
-/// measure proves its own starting simplex from it.
-pub(crate) fn last_simplex<S: SupportMap>(
-    set: &S,
-    config: &GjkConfig,
-) -> Option<[Vec6; MAX_SIMPLEX]> {
-    let (result, simplex, margin) = wolfe(set, config, &mut |_: &Vec6| false);
-    if result.exit == GjkExit::Inside && confirms_inside(&simplex.points, margin) {
-        return Some(simplex.points);
-    }
-    let seeds = simplex.points.get(..simplex.len).unwrap_or(&[]);
-    match search_with_simplex(set, seeds, margin, SEARCH_PIVOTS) {
-        (Interior::Undecided, points) if points == [[0.0; 6]; MAX_SIMPLEX] => None,
-        (_, points) => Some(points),
-    }
-}
-
 /// Wolfe's method proper: the result, the simplex it ended on and the
 /// inside margin it used (for [`run_with_interior_search`]).
-fn wolfe<S: SupportMap>(
+pub(crate) fn wolfe<S: SupportMap>(
     set: &S,
     config: &GjkConfig,
     certify: &mut impl FnMut(&Vec6) -> bool,
@@ -701,13 +562,6 @@ fn give_up(exit: GjkExit, x: &Vec6, certify: &mut impl FnMut(&Vec6) -> bool) -> 
 #[inline]
 fn exceeds(a: f32, b: f32) -> bool {
     a > b
-}
-
-/// Is `v` lower than `best`, or NaN (so that a NaN reaches the engine's
-/// finiteness checks instead of being skipped)?
-#[inline]
-pub fn lower_or_nan(v: f32, best: f32) -> bool {
-    v < best || v.is_nan()
 }
 
 #[cfg(test)]

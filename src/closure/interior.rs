@@ -35,7 +35,7 @@
 //! number, far below the 1e-5 relative margin. A frame whose residual is not
 //! small against the margin proves nothing (`Undecided`).
 
-use super::gjk::{SupportMap, Vec6, MAX_SIMPLEX};
+use super::space::{SupportMap, Vec6, MAX_SIMPLEX};
 use crate::math::linear;
 
 /// Rows of the barycentric system: six coordinates and the affine row.

@@ -65,8 +65,10 @@
 //! ```
 
 pub mod baseline;
+mod engine;
 pub mod gjk;
 pub mod interior;
+pub mod space;
 pub mod wrench;
 
 use crate::certificate::CERTIFICATE_SLACK;
@@ -75,6 +77,7 @@ use crate::error::Error;
 use crate::filter::{first_rejection, Rejection};
 use crate::math::{scalar, Vec3};
 pub use crate::witness::{verify_closure_witness, ClosureWitness};
+pub(crate) use engine::{last_simplex, SEARCH_PIVOTS};
 pub use gjk::{GjkConfig, GjkExit};
 
 /// A wrench-space separating direction: `force·f + torque·((p_i − origin) ×
@@ -310,9 +313,9 @@ pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun<Closure>, E
     let certify =
         |x: &gjk::Vec6| workable && wrench::kernel_admits(grasp, &disks.certificate_of(x));
     #[cfg(feature = "exact-search")]
-    let (result, simplex) = gjk::run_keeping_simplex(&disks, config, certify, true);
+    let (result, simplex) = engine::run_keeping_simplex(&disks, config, certify, true);
     #[cfg(not(feature = "exact-search"))]
-    let (result, simplex) = gjk::run_keeping_wolfe_simplex(&disks, config, certify);
+    let (result, simplex) = engine::run_keeping_wolfe_simplex(&disks, config, certify);
     let closure = match (result.exit, simplex) {
         (GjkExit::Separated, _) => Closure::NotForceClosure {
             certificate: disks.certificate_of(&result.direction),
@@ -363,7 +366,7 @@ const DEEPEN_PIVOTS: usize = 64;
 /// search's margin only guards its f32 points against rounding; the
 /// witness is checked on its own, so a thin hull (nearly collinear
 /// contacts make one torque direction small) can still be proven. At most
-/// twelve searches of [`gjk::SEARCH_PIVOTS`] pivots each, each inside one
+/// twelve searches of [`engine::SEARCH_PIVOTS`] pivots each, each inside one
 /// followed by at most [`DEEPEN_PIVOTS`] greedy swaps.
 fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
     use gjk::SupportMap;
@@ -371,10 +374,10 @@ fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
     let start = [disks.start_point()];
     for fraction in DEEPER_MARGINS {
         let margin = fraction * size;
-        let plain = interior::search_with_simplex(disks, &start, margin, gjk::SEARCH_PIVOTS);
+        let plain = interior::search_with_simplex(disks, &start, margin, engine::SEARCH_PIVOTS);
         let tilted = |tilt| {
             let tilted = interior::Tilted(disks, tilt);
-            interior::search_with_simplex(&tilted, &[], margin, gjk::SEARCH_PIVOTS)
+            interior::search_with_simplex(&tilted, &[], margin, engine::SEARCH_PIVOTS)
         };
         let [small, large] = interior::TILTS;
         for (found, points) in [plain, tilted(small), tilted(large)] {
@@ -439,7 +442,7 @@ pub fn baseline_gjk(
         });
     }
     let separates = |x: &gjk::Vec6| gjk::dot6(x, &pyramids.lowest_point(x)) > 0.0;
-    let mut result = gjk::run_with_interior_search(&pyramids, config, separates);
+    let mut result = engine::run_with_interior_search(&pyramids, config, separates);
     let mut iterations = result.iterations;
     if !matches!(result.exit, GjkExit::Inside | GjkExit::Separated) {
         let (inside, probe_iterations) = ball_about_origin_inside(&pyramids, config);
@@ -483,7 +486,7 @@ fn ball_about_origin_inside<S: gjk::SupportMap>(set: &S, config: &GjkConfig) -> 
             } * size;
         }
         let shifted = Shifted { set, shift };
-        let run = gjk::run_with_interior_search(&shifted, config, |_| false);
+        let run = engine::run_with_interior_search(&shifted, config, |_| false);
         iterations = iterations.saturating_add(run.iterations);
         let reach = PROBE_TOLERANCE * size;
         let distance2 = gjk::dot6(&run.direction, &run.direction);

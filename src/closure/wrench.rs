@@ -17,7 +17,7 @@
 //! [`super::WrenchCertificate`] `(force = d_f, torque = d_τ·σ, origin = c)`,
 //! since `torque·((p_i − c) × f) = d_τ·(r_i × f)`.
 
-use super::gjk::{SupportMap, Vec6};
+use super::space::{SupportMap, Vec6};
 use super::WrenchCertificate;
 use crate::certificate::{dual_distance_admits, KERNEL_SLACK};
 use crate::cone::FrictionCone;

@@ -13,7 +13,7 @@
 //! [`Disks::vertex_error`] of the exact disk.
 
 use super::round::{self, Point, MARGIN};
-use crate::closure::gjk::{SupportMap, Vec6};
+use crate::closure::space::{SupportMap, Vec6};
 use crate::contact::Grasp;
 use crate::math::Vec3;
 

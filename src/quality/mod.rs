@@ -28,9 +28,9 @@
 //! solve proves it) and grows by expanding-polytope steps towards the
 //! nearest facet, until `upper − lower <= tolerance·upper`.
 //!
-//! A grasp that [`crate::force_closure`] proves not force closure gets
+//! A grasp that [`crate::closure::force_closure`] proves not force closure gets
 //! `lower = upper = 0` and its certificate. Because the complete test
-//! rejects within the kernel's magnitude band ([`crate::CERTIFICATE_SLACK`]),
+//! rejects within the kernel's magnitude band ([`crate::certificate::CERTIFICATE_SLACK`]),
 //! a grasp whose true ε is below about that slack times the wrench
 //! set's size may get 0: the interval is guaranteed up to that published
 //! relative slack, and exactly (up to the f64 margins of `round`) for
@@ -185,7 +185,7 @@ pub struct Quality {
     pub lower: f32,
     /// Certified upper bound of ε: `h_W(direction)`, rounded upward.
     pub upper: f32,
-    /// The complete test's answer ([`crate::force_closure`]).
+    /// The complete test's answer ([`crate::closure::force_closure`]).
     pub force_closure: bool,
     /// Why the refinement stopped.
     pub exit: QualityExit,

@@ -18,8 +18,10 @@
 
 use super::disks::Disks;
 use super::round::{swap_rows, Point, MARGIN};
-use crate::closure::gjk::{self, GjkConfig, SupportMap, Vec6};
+use crate::closure::gjk::GjkConfig;
 use crate::closure::interior::search_with_simplex;
+use crate::closure::space::{dot6, SupportMap, Vec6};
+use crate::closure::{last_simplex, SEARCH_PIVOTS};
 
 /// Seven disk points (f64) with the origin proved strictly inside their
 /// simplex, or `None` when the engine finds none or the proof fails (the
@@ -30,7 +32,7 @@ pub(crate) fn simplex(disks: &Disks) -> Option<[Point; 7]> {
         let points = points.map(|w| disks.project(&w));
         contains_origin(&points).then_some(points)
     };
-    if let Some(found) = gjk::last_simplex(&f32_disks, &GjkConfig::DEFAULT).and_then(proved) {
+    if let Some(found) = last_simplex(&f32_disks, &GjkConfig::DEFAULT).and_then(proved) {
         return Some(found);
     }
     // Symmetric grasps put the origin on lower-dimensional faces of the
@@ -38,11 +40,11 @@ pub(crate) fn simplex(disks: &Disks) -> Option<[Point; 7]> {
     // ratio tests tie. Support points in seven fixed directions of no
     // symmetry, pivoted by the same search, break the ties.
     let seeds = GENERIC.map(|d| f32_disks.lowest_point(&d));
-    let size = seeds.iter().map(|p| gjk::dot6(p, p)).fold(0.0f32, f32::max);
+    let size = seeds.iter().map(|p| dot6(p, p)).fold(0.0f32, f32::max);
     let margin = GjkConfig::DEFAULT.inside_tolerance * crate::math::scalar::sqrt(size);
     // Whatever the search concludes (its f32 verdicts can be too
     // cautious), the verified solve judges the simplex it ends on.
-    let (_, points) = search_with_simplex(&f32_disks, &seeds, margin, gjk::SEARCH_PIVOTS);
+    let (_, points) = search_with_simplex(&f32_disks, &seeds, margin, SEARCH_PIVOTS);
     proved(points)
 }
 
