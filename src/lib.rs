@@ -19,6 +19,36 @@
 //! The kernel is `no_std`, allocation-free, panic-free, uses `f32` and no
 //! trigonometry.
 //!
+//! The complete test [`force_closure`] answers with a proof either way: a
+//! [`WrenchCertificate`] for "not force closure", a [`ClosureWitness`]
+//! (seven contact forces whose wrenches positively span R^6,
+//! [`verify_closure_witness`]) for "force closure", or
+//! [`Closure::Undecided`] where neither can be proven.
+//!
+//! # Features
+//!
+//! - `libm` (default): square roots from the `libm` crate, correctly
+//!   rounded.
+//! - `micromath`: square roots from `micromath`, refined by Newton steps
+//!   (smaller code on small MCUs; soundness unchanged).
+//! - `exact-search` (default): the f64 interior search after undecided GJK
+//!   runs of the exact test (about 7 KiB of code on Cortex-M4F).
+//! - `std`: `std::error::Error` for [`Error`] and [`QualityError`], and
+//!   `filter_batch_parallel` on threads.
+//! - `capi`: the C ABI (module `capi`, header `include/graspspan.h`).
+//! - `panic-handler`: the library's own `#[panic_handler]` for C programs
+//!   that link no other Rust code (never reached).
+//!
+//! # Minimum supported Rust version
+//!
+//! Rust 1.88 (`rust-version` in `Cargo.toml`).
+//!
+//! # Thread safety
+//!
+//! Every function is re-entrant: the library has no global or thread-local
+//! state, every type is `Send` and `Sync`, and any function may run on any
+//! number of threads at once.
+//!
 //! ```
 //! use graspspan::{filter_report, Contact, Grasp, Vec3};
 //! let p = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
@@ -48,23 +78,40 @@
 // which must land on the conservative branch.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+// The curated API is the `pub use` list below (and the C layer, `capi`).
+// The modules stay reachable for the library's own tests, fuzzing and
+// firmware checks, hidden from the documentation and outside the semver
+// promise: their items can change in any release.
 #[cfg(feature = "capi")]
 #[allow(unsafe_code)]
 pub mod capi;
+#[doc(hidden)]
 pub mod certificate;
+#[doc(hidden)]
 pub mod closure;
+#[doc(hidden)]
 pub mod cone;
+#[doc(hidden)]
 pub mod contact;
+#[doc(hidden)]
 pub mod error;
+#[doc(hidden)]
 pub mod filter;
+#[doc(hidden)]
 pub mod force;
+#[doc(hidden)]
 pub mod math;
 #[cfg(feature = "std")]
+#[doc(hidden)]
 pub mod parallel;
+#[doc(hidden)]
 pub mod quality;
 mod screen;
+#[doc(hidden)]
 pub mod separation;
+#[doc(hidden)]
 pub mod torque;
+#[doc(hidden)]
 pub mod witness;
 
 pub use certificate::{
