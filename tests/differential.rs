@@ -354,12 +354,10 @@ impl Tally {
                 self.magnitude_band += 1;
                 excused = true;
             } else if within_sigma {
-                // The independent search found none, but the kernel's own
-                // certificate, re-checked exactly here, is within σ: an
-                // exact certificate with slack σ exists. Excused, and
-                // counted apart so the search's misses stay visible.
+                // The kernel's own certificate is within σ, but the
+                // independent search found none: not excused (the search
+                // decides).
                 self.witness_only += 1;
-                excused = true;
             } else {
                 self.outside_both += 1;
             }

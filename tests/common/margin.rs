@@ -220,6 +220,9 @@ fn search<const D: usize>(
     violation: impl Fn(&[f64; D]) -> Option<f64>,
 ) -> Magnitude {
     let mut all_outside = true;
+    // The best direction the cutting planes proposed, for the local
+    // refinement after them.
+    let mut best: Option<([f64; D], f64)> = None;
     for k in 0..D {
         for sign in [1.0, -1.0] {
             let mut cuts: Vec<[f64; D]> = rows
@@ -229,8 +232,13 @@ fn search<const D: usize>(
             let mut outside = false;
             for _ in 0..40 {
                 let (d, t) = max_margin(&cuts, k, sign);
-                if let Some(v) = violation(&d).filter(|&v| v <= sigma) {
-                    return Magnitude::Within(v);
+                if let Some(v) = violation(&d) {
+                    if v <= sigma {
+                        return Magnitude::Within(v);
+                    }
+                    if best.is_none_or(|(_, b)| v < b) {
+                        best = Some((d, v));
+                    }
                 }
                 if t < -2.0 * (D as f64).sqrt() * sigma {
                     outside = true;
@@ -254,10 +262,50 @@ fn search<const D: usize>(
         }
     }
     if all_outside {
-        Magnitude::Outside
-    } else {
-        Magnitude::Undecided
+        return Magnitude::Outside;
     }
+    // The cutting planes optimise a first-order copy of the violation; a
+    // pattern search on the exact violation itself, from their best
+    // direction, settles what second-order terms left just above σ.
+    match best.and_then(|(d, v)| refine(d, v, &violation)) {
+        Some(v) if v <= sigma => Magnitude::Within(v),
+        _ => Magnitude::Undecided,
+    }
+}
+
+/// Compass search on the exact violation: each coordinate moved by ±step,
+/// a move kept when it lowers the violation, the step halved when none
+/// does; at most 40 halvings and 4,000 evaluations. Returns the lowest
+/// violation found (each one computed by the exact published check).
+fn refine<const D: usize>(
+    mut d: [f64; D],
+    mut v: f64,
+    violation: &impl Fn(&[f64; D]) -> Option<f64>,
+) -> Option<f64> {
+    let mut step = 1e-2 * d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let mut evaluations = 0;
+    for _ in 0..40 {
+        let mut moved = false;
+        for i in 0..D {
+            for delta in [step, -step] {
+                let mut trial = d;
+                trial[i] += delta;
+                evaluations += 1;
+                if let Some(w) = violation(&trial).filter(|&w| w < v) {
+                    d = trial;
+                    v = w;
+                    moved = true;
+                }
+            }
+        }
+        if evaluations > 4_000 {
+            break;
+        }
+        if !moved {
+            step *= 0.5;
+        }
+    }
+    Some(v)
 }
 
 /// Force question: `g_i = d`, scale `|d|`.
