@@ -5,6 +5,7 @@ these bindings."""
 
 from __future__ import annotations
 
+import functools
 import os
 import shutil
 import subprocess
@@ -116,12 +117,25 @@ def rust_answers(path: Path) -> RustAnswers:
     return a
 
 
-@pytest.fixture(scope="session")
+# Each data set is read (or answered by the Rust program) once per test run:
+# the fixtures hand out cached values.
+@functools.cache
+def _once(what: str):
+    loaders = {
+        "grasps": lambda: load_grasps(DATA / "grasps.txt"),
+        "rust_reference": lambda: rust_answers(DATA / "grasps.txt"),
+        "bad": lambda: load_grasps(DATA / "bad.txt"),
+        "rust_bad": lambda: rust_answers(DATA / "bad.txt"),
+    }
+    return loaders[what]()
+
+
+@pytest.fixture
 def reference_grasps() -> np.ndarray:
-    return load_grasps(DATA / "grasps.txt")
+    return _once("grasps")
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture
 def reference_labels():
     """(families, labels): labels (N, 6) int of `force t0 t1 t2 t3 closure`,
     each 1 (yes), 0 (no) or 2 (inside the tolerance band)."""
@@ -133,16 +147,16 @@ def reference_labels():
     return np.array(families), np.array(labels)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture
 def rust_reference() -> RustAnswers:
-    return rust_answers(DATA / "grasps.txt")
+    return _once("rust_reference")
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture
 def bad_grasps() -> np.ndarray:
-    return load_grasps(DATA / "bad.txt")
+    return _once("bad")
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture
 def rust_bad() -> RustAnswers:
-    return rust_answers(DATA / "bad.txt")
+    return _once("rust_bad")
