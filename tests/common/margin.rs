@@ -220,9 +220,9 @@ fn search<const D: usize>(
     violation: impl Fn(&[f64; D]) -> Option<f64>,
 ) -> Magnitude {
     let mut all_outside = true;
-    // The best direction the cutting planes proposed, for the local
+    // Every direction the cutting planes proposed, for the local
     // refinement after them.
-    let mut best: Option<([f64; D], f64)> = None;
+    let mut proposed: Vec<([f64; D], f64)> = Vec::new();
     for k in 0..D {
         for sign in [1.0, -1.0] {
             let mut cuts: Vec<[f64; D]> = rows
@@ -236,9 +236,7 @@ fn search<const D: usize>(
                     if v <= sigma {
                         return Magnitude::Within(v);
                     }
-                    if best.is_none_or(|(_, b)| v < b) {
-                        best = Some((d, v));
-                    }
+                    proposed.push((d, v));
                 }
                 if t < -2.0 * (D as f64).sqrt() * sigma {
                     outside = true;
@@ -265,17 +263,20 @@ fn search<const D: usize>(
         return Magnitude::Outside;
     }
     // The cutting planes optimise a first-order copy of the violation; a
-    // pattern search on the exact violation itself, from their best
-    // direction, settles what second-order terms left just above σ.
-    match best.and_then(|(d, v)| refine(d, v, &violation)) {
-        Some(v) if v <= sigma => Magnitude::Within(v),
-        _ => Magnitude::Undecided,
+    // pattern search on the exact violation itself, from their eight best
+    // directions, settles what second-order terms left just above σ.
+    proposed.sort_by(|a, b| a.1.total_cmp(&b.1));
+    for &(d, v) in proposed.iter().take(8) {
+        if let Some(w) = refine(d, v, &violation).filter(|&w| w <= sigma) {
+            return Magnitude::Within(w);
+        }
     }
+    Magnitude::Undecided
 }
 
 /// Compass search on the exact violation: each coordinate moved by ±step,
 /// a move kept when it lowers the violation, the step halved when none
-/// does; at most 40 halvings and 4,000 evaluations. Returns the lowest
+/// does; at most 60 halvings and 8,000 evaluations. Returns the lowest
 /// violation found (each one computed by the exact published check).
 fn refine<const D: usize>(
     mut d: [f64; D],
@@ -284,7 +285,7 @@ fn refine<const D: usize>(
 ) -> Option<f64> {
     let mut step = 1e-2 * d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let mut evaluations = 0;
-    for _ in 0..40 {
+    for _ in 0..60 {
         let mut moved = false;
         for i in 0..D {
             for delta in [step, -step] {
@@ -298,7 +299,7 @@ fn refine<const D: usize>(
                 }
             }
         }
-        if evaluations > 4_000 {
+        if evaluations > 8_000 {
             break;
         }
         if !moved {
