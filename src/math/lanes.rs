@@ -3,7 +3,7 @@
 //! (`L = 1`) and the batch runs on blocks of grasps (`L = 8`).
 //!
 //! Every operation is a plain loop over the `L` lanes with the same IEEE f32
-//! operations, in the same order, as [`crate::Vec3`]'s scalar code, so a lane
+//! operations, in the same order, as [`super::Vec3`]'s scalar code, so a lane
 //! computes bit for bit what `L = 1` computes: the batch and the single call
 //! give identical answers by construction. The loops have no branches and no
 //! calls, which is what lets the compiler turn them into vector instructions
@@ -149,7 +149,7 @@ impl<const L: usize> V3s<L> {
         }
     }
 
-    /// Lane-wise dot product, in [`crate::Vec3::dot`]'s order.
+    /// Lane-wise dot product, in [`super::Vec3::dot`]'s order.
     #[inline(always)]
     pub fn dot(&self, o: &V3s<L>) -> Lanes<L> {
         let xy = map2(
@@ -166,7 +166,7 @@ impl<const L: usize> V3s<L> {
         self.dot(self)
     }
 
-    /// Lane-wise cross product `self × o`, in [`crate::Vec3::cross`]'s order.
+    /// Lane-wise cross product `self × o`, in [`super::Vec3::cross`]'s order.
     #[inline(always)]
     pub fn cross(&self, o: &V3s<L>) -> V3s<L> {
         let c = |a: &Lanes<L>, b: &Lanes<L>, c: &Lanes<L>, d: &Lanes<L>| {
@@ -200,16 +200,16 @@ impl<const L: usize> V3s<L> {
         }
     }
 
-    /// Lane `l` as a [`crate::Vec3`] (zero past the last lane).
+    /// Lane `l` as a [`super::Vec3`] (zero past the last lane).
     #[inline(always)]
-    pub fn lane(&self, l: usize) -> crate::Vec3 {
+    pub fn lane(&self, l: usize) -> super::Vec3 {
         let get = |a: &Lanes<L>| a.get(l).copied().unwrap_or(0.0);
-        crate::Vec3::new(get(&self.x), get(&self.y), get(&self.z))
+        super::Vec3::new(get(&self.x), get(&self.y), get(&self.z))
     }
 
     /// Writes `v` into lane `l` (no-op past the last lane).
     #[inline(always)]
-    pub fn set_lane(&mut self, l: usize, v: crate::Vec3) {
+    pub fn set_lane(&mut self, l: usize, v: super::Vec3) {
         if let (Some(x), Some(y), Some(z)) =
             (self.x.get_mut(l), self.y.get_mut(l), self.z.get_mut(l))
         {
@@ -220,8 +220,8 @@ impl<const L: usize> V3s<L> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::Vec3;
     use super::*;
-    use crate::Vec3;
 
     #[test]
     fn lanes_match_the_scalar_vector_bit_for_bit() {

@@ -8,7 +8,7 @@
 //!   compiler.
 //!   With the `micromath` backend, micromath's approximation (a few percent)
 //!   is refined by three Newton steps, which brings it to within 2 ulp; the
-//!   kernel's certificate margin (half of [`crate::CERTIFICATE_SLACK`], about
+//!   kernel's certificate margin (half of the published certificate slack, about
 //!   80 ulp of a unit quantity) covers that, so soundness is unchanged and
 //!   only the width of the rounding band differs.
 //! - [`pow2_scale_for`] is exact: it returns a power of two, so multiplying by
