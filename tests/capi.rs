@@ -58,61 +58,39 @@ fn same_direction_grasp() -> graspspan_grasp {
     }
 }
 
-fn sin_half_angle(mu: f32) -> f64 {
-    let mu = mu as f64;
-    mu / (1.0 + mu * mu).sqrt()
-}
+use common::check::sin_half_angle;
+use common::oracle::{cross3 as cross, dot3 as dot, norm3 as norm};
 
+/// A C vector in f64 (exact).
 fn f64s(a: graspspan_vec3) -> [f64; 3] {
     [a.x as f64, a.y as f64, a.z as f64]
 }
 
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+/// A C vector as a kernel vector.
+fn vec3(a: graspspan_vec3) -> graspspan::Vec3 {
+    graspspan::Vec3::new(a.x, a.y, a.z)
 }
 
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+/// C contacts as kernel contacts.
+fn kernel_contacts(contacts: &[graspspan_contact]) -> Vec<graspspan::Contact> {
+    contacts
+        .iter()
+        .map(|c| graspspan::Contact::new(vec3(c.position), vec3(c.normal), c.mu))
+        .collect()
 }
 
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-
-/// The published force certificate check, in f64 from the f32 values (products of two
-/// f32 are exact in f64): `v·n̂ >= |v| sin θ − 1e-5|v|` for every contact.
+/// The published force certificate check (`tests/common/check.rs`).
 fn force_certificate_ok(contacts: &[graspspan_contact], cert: graspspan_vec3) -> bool {
-    let c = f64s(cert);
-    let cn = norm(c);
-    cn > 0.0
-        && contacts.iter().all(|k| {
-            let n = f64s(k.normal);
-            dot(c, n) >= norm(n) * cn * (sin_half_angle(k.mu) - 1e-5)
-        })
+    common::force_certificate_ok(&kernel_contacts(contacts), vec3(cert))
 }
 
-/// The published torque certificate check about `o`: with `u = v × (p_i − o)`,
-/// `u·n̂ >= |u| sin θ − 1e-5|v||p_i − o|` for every contact.
+/// The published torque certificate check about `o` (`tests/common/check.rs`).
 fn torque_certificate_ok(
     contacts: &[graspspan_contact],
     o: graspspan_vec3,
     cert: graspspan_vec3,
 ) -> bool {
-    let c = f64s(cert);
-    let cn = norm(c);
-    let o = f64s(o);
-    cn > 0.0
-        && contacts.iter().all(|k| {
-            let p = f64s(k.position);
-            let r = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
-            let u = cross(c, r);
-            let n = f64s(k.normal);
-            dot(u, n) >= norm(n) * (norm(u) * sin_half_angle(k.mu) - 1e-5 * cn * norm(r))
-        })
+    common::torque_certificate_ok(&kernel_contacts(contacts), vec3(o), vec3(cert))
 }
 
 fn filter(g: &graspspan_grasp) -> (graspspan_status, bool) {
@@ -157,24 +135,15 @@ fn closure_gjk(g: &graspspan_grasp, facets: u32) -> (graspspan_status, graspspan
     (s, r)
 }
 
-/// The published wrench certificate check: with `g_i = force + torque × (p_i − o)`,
-/// `g_i·n̂ >= |g_i| sin θ_i − 1e-5·(|force| + |torque|·|p_i − o|)`.
+/// The published wrench certificate check (`tests/common/check.rs`) on the
+/// certificate fields of a C answer.
 fn wrench_certificate_ok(g: &graspspan_grasp, c: &graspspan_closure) -> bool {
-    let (f, t, o) = (
-        f64s(c.certificate_force),
-        f64s(c.certificate_torque),
-        f64s(c.certificate_origin),
-    );
-    (norm(f) > 0.0 || norm(t) > 0.0)
-        && g.contacts.iter().all(|k| {
-            let p = f64s(k.position);
-            let r = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
-            let tr = cross(t, r);
-            let gi = [f[0] + tr[0], f[1] + tr[1], f[2] + tr[2]];
-            let n = f64s(k.normal);
-            let slack = 1e-5 * (norm(f) + norm(t) * norm(r));
-            dot(gi, n) >= norm(n) * (norm(gi) * sin_half_angle(k.mu) - slack)
-        })
+    common::wrench_certificate_ok(
+        &kernel_contacts(&g.contacts),
+        vec3(c.certificate_origin),
+        vec3(c.certificate_force),
+        vec3(c.certificate_torque),
+    )
 }
 
 fn status_text(code: u32) -> &'static str {
@@ -256,13 +225,10 @@ fn verdict_codes_are_the_kernels() {
 
 /// The kernel grasp of a C grasp.
 fn kernel_grasp(g: &graspspan_grasp) -> graspspan::Grasp {
-    graspspan::Grasp::new(g.contacts.map(|c| {
-        graspspan::Contact::new(
-            graspspan::Vec3::new(c.position.x, c.position.y, c.position.z),
-            graspspan::Vec3::new(c.normal.x, c.normal.y, c.normal.z),
-            c.mu,
-        )
-    }))
+    graspspan::Grasp::new(
+        g.contacts
+            .map(|c| graspspan::Contact::new(vec3(c.position), vec3(c.normal), c.mu)),
+    )
 }
 
 /// The witness fields of a C answer pass the independent exact check and
