@@ -127,6 +127,7 @@ fn wide(v: Vec3) -> [f64; 3] {
 /// Condition (2): the columns `(w_j, 1)`, torques about the f32 centroid
 /// `c` of the grasp (an exact linear change of wrench coordinates), with
 /// the proven rounding of `(p − c) × f` as the error allowance.
+#[inline(never)]
 fn wrenches_span(all: &[Contact; 4], chosen: &[Contact; N], forces: &[Vec3; N]) -> bool {
     let c = all.iter().fold(Vec3::ZERO, |s, k| s + k.position * 0.25);
     let c = wide(c);

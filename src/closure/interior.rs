@@ -343,6 +343,7 @@ pub fn search<S: SupportMap>(set: &S, seeds: &[Vec6], margin: f32, pivots: usize
 
 /// [`search`], also returning the simplex it ended on (the quality
 /// measure starts its polytope from an [`Interior::Inside`] one).
+#[inline(never)]
 pub(crate) fn search_with_simplex<S: SupportMap>(
     set: &S,
     seeds: &[Vec6],
@@ -387,6 +388,7 @@ fn origin_depth2(points: &[Vec6; MAX_SIMPLEX]) -> Option<f64> {
 /// hull thin in one direction needs. At most `pivots` swaps of seven trial
 /// frames each; returns the deepest simplex found (the input if none is
 /// deeper).
+#[inline(never)]
 pub(crate) fn deepen<S: SupportMap>(
     set: &S,
     mut points: [Vec6; MAX_SIMPLEX],

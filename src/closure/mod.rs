@@ -336,6 +336,7 @@ pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun<Closure>, E
 /// "Force closure" with the witness of `points` (a simplex of disk points
 /// around the origin), if [`verify_closure_witness`] accepts it with one of
 /// the [`WITNESS_PULLS`]; otherwise undecided.
+#[inline(never)]
 fn proven_inside(grasp: &Grasp, disks: &wrench::WrenchDisks, points: &[gjk::Vec6; 7]) -> Closure {
     for pull in WITNESS_PULLS {
         if let Some(witness) = disks.witness_of(grasp, points, pull) {
@@ -368,31 +369,37 @@ const DEEPEN_PIVOTS: usize = 64;
 /// contacts make one torque direction small) can still be proven. At most
 /// twelve searches of [`engine::SEARCH_PIVOTS`] pivots each, each inside one
 /// followed by at most [`DEEPEN_PIVOTS`] greedy swaps.
+// Never inlined (here and in the other f64 steps of the witness): a call's
+// frame is then reused by its siblings instead of adding to its caller's,
+// which keeps the stack of the complete test small on MCUs.
+#[inline(never)]
 fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
     use gjk::SupportMap;
     let size = scalar::sqrt(largest_extent2(disks));
     let start = [disks.start_point()];
     for fraction in DEEPER_MARGINS {
         let margin = fraction * size;
-        let plain = interior::search_with_simplex(disks, &start, margin, engine::SEARCH_PIVOTS);
-        let tilted = |tilt| {
-            let tilted = interior::Tilted(disks, tilt);
-            interior::search_with_simplex(&tilted, &[], margin, engine::SEARCH_PIVOTS)
-        };
-        let [small, large] = interior::TILTS;
-        for (found, points) in [plain, tilted(small), tilted(large)] {
+        // Plain, then with each tilt; each search only when the one
+        // before proved nothing.
+        for tilt in [None, Some(interior::TILTS[0]), Some(interior::TILTS[1])] {
+            let (found, points) = match tilt {
+                None => interior::search_with_simplex(disks, &start, margin, engine::SEARCH_PIVOTS),
+                Some(t) => {
+                    let tilted = interior::Tilted(disks, t);
+                    interior::search_with_simplex(&tilted, &[], margin, engine::SEARCH_PIVOTS)
+                }
+            };
             if found != interior::Interior::Inside {
                 continue;
             }
             // Inside by the margin, but possibly too shallow for the
             // witness's pull: as found, then deepened greedily.
-            let deeper = || interior::deepen(disks, points, DEEPEN_PIVOTS);
-            for candidate in [points, deeper()] {
-                if let proven @ Closure::ForceClosure { .. } =
-                    proven_inside(grasp, disks, &candidate)
-                {
-                    return proven;
-                }
+            if let proven @ Closure::ForceClosure { .. } = proven_inside(grasp, disks, &points) {
+                return proven;
+            }
+            let deeper = interior::deepen(disks, points, DEEPEN_PIVOTS);
+            if let proven @ Closure::ForceClosure { .. } = proven_inside(grasp, disks, &deeper) {
+                return proven;
             }
         }
     }

@@ -24,6 +24,10 @@ pub fn entry(m: &Matrix, r: usize, c: usize) -> f64 {
 /// a pivot is not larger than `flat` times the largest entry of `A` (the
 /// matrix is numerically singular) or not finite. At most `N` eliminations
 /// of `N` rows each.
+// Never inlined (here and in the other f64 steps of the witness): a call's
+// frame is then reused by its siblings instead of adding to its caller's,
+// which keeps the stack of the complete test small on MCUs.
+#[inline(never)]
 pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
     let largest = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
     let mut m = [[0.0f64; 2 * N]; N];
@@ -119,6 +123,7 @@ const UNDERFLOW: f64 = 1e-290;
 /// False whenever any quantity is not finite or the bound fails: "not
 /// proven", never a wrong "yes". Entries of `a` should be near unit size
 /// (scale rows and columns by powers of two first).
+#[inline(never)]
 pub fn enclosed_positive_solution(a: &Matrix, err: &Matrix) -> bool {
     let Some(r) = inverse(a, 1e-14) else {
         return false;

@@ -8,7 +8,7 @@
 
 /// Bytes painted below the stack pointer (within every machine's RAM; a
 /// measurement that reaches it reports `PAINTED`, i.e. "at least this much").
-pub const PAINTED: usize = 8 * 1024;
+pub const PAINTED: usize = 12 * 1024;
 
 const PATTERN: u32 = 0xC0DE_57AC;
 
