@@ -66,8 +66,9 @@ const U: f64 = 1.0 / 9_007_199_254_740_992.0;
 /// let p = [Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, -1.0, -1.0),
 ///          Vec3::new(-1.0, 1.0, -1.0), Vec3::new(-1.0, -1.0, 1.0)];
 /// let grasp = Grasp::new(p.map(|p| Contact::new(p, -p, 0.5)));
-/// let witness = force_closure(&grasp)?.witness().expect("force closure");
-/// assert_eq!(verify_closure_witness(&grasp, &witness), Ok(true));
+/// let answer = force_closure(&grasp)?;
+/// let proved = answer.witness().map(|w| verify_closure_witness(&grasp, &w));
+/// assert_eq!(proved, Some(Ok(true)));
 /// # Ok::<(), graspspan::Error>(())
 /// ```
 pub fn verify_closure_witness(grasp: &Grasp, witness: &ClosureWitness) -> Result<bool, Error> {

@@ -213,8 +213,9 @@ mod tests {
         // Hand-derived: Σ_{j<6} λ_j e_j + λ_6·(−1,…,1) = 0 and Σ λ = 1 give
         // λ_j = λ_6 = 1/7.
         let a = simplex(0.0);
-        let r = inverse(&a, 1e-14).unwrap();
-        for row in &r {
+        let r = inverse(&a, 1e-14);
+        assert!(r.is_some());
+        for row in &r.unwrap_or_default() {
             assert!((row[6] - 1.0 / 7.0).abs() < 1e-15);
         }
         assert!(enclosed_positive_solution(&a, &[[0.0; N]; N]));
