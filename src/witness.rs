@@ -89,7 +89,7 @@ pub fn verify_closure_witness(grasp: &Grasp, witness: &ClosureWitness) -> Result
 
 /// Condition (1) for one force, decided soundly (see the module docs).
 fn force_in_cone(f: Vec3, contact: &Contact) -> bool {
-    let (f, n) = (wide(f), wide(contact.normal));
+    let (f, n) = (f.to_f64(), contact.normal.to_f64());
     if !f.iter().all(|v| v.is_finite()) || f.iter().all(|&v| v == 0.0) {
         return false;
     }
@@ -120,20 +120,15 @@ fn on_axis(f: &[f64; 3], n: &[f64; 3]) -> bool {
     f[0] * n[1] == f[1] * n[0] && f[1] * n[2] == f[2] * n[1] && f[0] * n[2] == f[2] * n[0]
 }
 
-#[inline]
-fn wide(v: Vec3) -> [f64; 3] {
-    [f64::from(v.x), f64::from(v.y), f64::from(v.z)]
-}
-
 /// Condition (2): the columns `(w_j, 1)`, torques about the f32 centroid
 /// `c` of the grasp (an exact linear change of wrench coordinates), with
 /// the proven rounding of `(p − c) × f` as the error allowance.
 #[inline(never)]
 fn wrenches_span(all: &[Contact; 4], chosen: &[Contact; N], forces: &[Vec3; N]) -> bool {
     let c = all.iter().fold(Vec3::ZERO, |s, k| s + k.position * 0.25);
-    let c = wide(c);
+    let c = c.to_f64();
     let levers: [[f64; 3]; N] = core::array::from_fn(|j| {
-        let p = wide(chosen.get(j).map_or(Vec3::ZERO, |k| k.position));
+        let p = chosen.get(j).map_or(Vec3::ZERO, |k| k.position).to_f64();
         [p[0] - c[0], p[1] - c[1], p[2] - c[2]]
     });
     let lever_size = levers.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -145,7 +140,7 @@ fn wrenches_span(all: &[Contact; 4], chosen: &[Contact; N], forces: &[Vec3; N]) 
     let mut a: Matrix = [[0.0; N]; N];
     let mut err: Matrix = [[0.0; N]; N];
     for (j, (q, &f)) in levers.iter().zip(forces.iter()).enumerate() {
-        let f = wide(f);
+        let f = f.to_f64();
         let (torque, rounding) = cross_with_rounding(q, &f);
         let column: [f64; 6] = [
             f[0],

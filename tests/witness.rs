@@ -181,14 +181,27 @@ fn judge(t: &mut Tally, g: &Grasp, w: &ClosureWitness, demand: Option<bool>, kin
     ok
 }
 
+/// An orthonormal frame (axis first).
+type Frame = ([f64; 3], [f64; 3], [f64; 3]);
+
+/// Entry `j`'s contact, a frame about its normal through its force, the
+/// force's length and the cone's half-angle.
+fn cone_of<R: Rng>(
+    rng: &mut R,
+    g: &Grasp,
+    w: &ClosureWitness,
+    j: usize,
+) -> (graspspan::Contact, Frame, f64, f64) {
+    let c = g.contacts[w.contacts[j]];
+    let f = w.forces[j];
+    let fr = frame(rng, c.normal, f);
+    (c, fr, dot(wide(f), wide(f)).sqrt(), f64::from(c.mu).atan())
+}
+
 /// A force rotated just past its cone's boundary, confirmed outside.
 fn rotate_out<R: Rng>(t: &mut Tally, rng: &mut R, g: &Grasp, w: &ClosureWitness) {
     for j in 0..WITNESS_FORCES {
-        let c = g.contacts[w.contacts[j]];
-        let f = w.forces[j];
-        let fr = frame(rng, c.normal, f);
-        let len = dot(wide(f), wide(f)).sqrt();
-        let boundary = f64::from(c.mu).atan();
+        let (c, fr, len, boundary) = cone_of(rng, g, w, j);
         for past in PAST {
             let mut m = *w;
             m.forces[j] = at_angle(fr, len, boundary + past, rng.gen_range(-0.1..0.1));
@@ -245,11 +258,7 @@ fn move_force(t: &mut Tally, g: &Grasp, w: &ClosureWitness) {
 /// combination lost, for soundness only where it holds.
 fn same_cone_replacements<R: Rng>(t: &mut Tally, rng: &mut R, g: &Grasp, w: &ClosureWitness) {
     for j in 0..WITNESS_FORCES {
-        let c = g.contacts[w.contacts[j]];
-        let f = w.forces[j];
-        let fr = frame(rng, c.normal, f);
-        let len = dot(wide(f), wide(f)).sqrt();
-        let boundary = f64::from(c.mu).atan();
+        let (c, fr, len, boundary) = cone_of(rng, g, w, j);
         for (beta, phi) in [
             (0.0, 0.0),
             (0.5, 0.0),
@@ -260,7 +269,7 @@ fn same_cone_replacements<R: Rng>(t: &mut Tally, rng: &mut R, g: &Grasp, w: &Clo
         ] {
             let mut m = *w;
             m.forces[j] = at_angle(fr, len, beta * boundary, phi);
-            if !force_in_cone(m.forces[j], c.normal, c.mu) || m.forces[j] == f {
+            if !force_in_cone(m.forces[j], c.normal, c.mu) || m.forces[j] == w.forces[j] {
                 continue;
             }
             if witness_proves_closure(g, &m) {

@@ -91,6 +91,12 @@ impl Vec3 {
         v * scalar::pow2_scale_for(v.max_abs())
     }
 
+    /// The components in f64 (exact: every f32 is an f64).
+    #[inline]
+    pub fn to_f64(self) -> [f64; 3] {
+        [f64::from(self.x), f64::from(self.y), f64::from(self.z)]
+    }
+
     /// The unit vector in this direction, or `None` for the zero vector and
     /// non-finite input. Exact power-of-two rescaling first, so tiny
     /// (subnormal) and huge vectors normalise without under- or overflow.

@@ -63,10 +63,6 @@ fn norm3(a: [f64; 3]) -> f64 {
     round::sqrt(dot3(a, a))
 }
 
-fn vec64(v: Vec3) -> [f64; 3] {
-    [f64::from(v.x), f64::from(v.y), f64::from(v.z)]
-}
-
 impl Disk {
     /// `g = a + b × r` for `u = (a, b)`.
     #[inline]
@@ -118,16 +114,16 @@ impl Disks {
     /// The disks of a validated grasp about `center` with torque scale
     /// `torque_scale` (> 0, finite).
     pub(crate) fn new(grasp: &Grasp, center: Vec3, torque_scale: f32) -> Disks {
-        let c = vec64(center);
+        let c = center.to_f64();
         let inv_l = 1.0 / f64::from(torque_scale);
         let mut worst = 0.0f64;
         let disks = grasp.contacts.map(|contact| {
-            let raw = vec64(contact.normal);
+            let raw = contact.normal.to_f64();
             let normal = {
                 let n = norm3(raw);
                 [raw[0] / n, raw[1] / n, raw[2] / n]
             };
-            let p = vec64(contact.position);
+            let p = contact.position.to_f64();
             let lever = [
                 (p[0] - c[0]) * inv_l,
                 (p[1] - c[1]) * inv_l,
