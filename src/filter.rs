@@ -188,10 +188,17 @@ impl Prepared {
         if torque::three_span_quickly(others) {
             return Ok(Span::Spans);
         }
+        // The quick proofs are homogeneous in each lever: on levers well
+        // inside f32's range, rescaling them by powers of two (below)
+        // changes no bit of their decision, so they are not repeated.
+        let unscaled_in_range = others.iter().all(|(r, _)| {
+            let rr = r.norm_squared();
+            (1e-12..=1e12).contains(&rr)
+        });
         let mut levers: [LeverCone; 4] = [placeholder_lever(); 4];
         let n = levers_about(&self.cones, &self.positions, origin, &mut levers)?;
         let levers = levers.get(..n).unwrap_or(&[]);
-        if torque::spans_quickly(levers) {
+        if !unscaled_in_range && torque::spans_quickly(levers) {
             return Ok(Span::Spans);
         }
         Ok(

@@ -168,8 +168,11 @@ pub(crate) fn search(levers: &[LeverCone]) -> Span {
 /// Only sets well clear of every boundary between the shapes take part
 /// (fans with `|m| >= |r|/10` and `h >= |m|/2`, planes with `h² <=
 /// −sin²θ·|r|²/25` and `sin θ >= 1e-3`), whose unit edges are within `1e-5`
-/// of the exact ones; thresholds of `1e-4` on products of unit vectors keep
-/// that rounding from deciding. Anything else (half-planes,
+/// of the exact ones, and, for the sets between (`|m| >= |r|/10`, `h² <=
+/// 0.24·|m|²`: wide fans, half-planes, planes near the boundary), an inner
+/// fan of half-angle `atan 1.7` about `m` that the exact set contains;
+/// thresholds of `1e-4` on products of vectors of norm at most 1 keep that
+/// rounding from deciding. Anything else (half-planes,
 /// `{0}`, near-boundary sets, four sets) answers false: the search decides.
 pub(crate) fn spans_quickly(levers: &[LeverCone]) -> bool {
     // A contact at the origin has the set {0}, which adds nothing.
@@ -201,14 +204,39 @@ fn shapes_span(sets: &[Shape; 3]) -> bool {
     let [Shape::Fan(a), Shape::Fan(b), Shape::Fan(c)] = *sets else {
         return false;
     };
-    [(a, b, c), (b, a, c), (c, a, b)]
-        .into_iter()
-        .any(|((p, q), (x1, x2), (y1, y2))| {
-            let pq = p.cross(q);
-            [(x1, y1), (x1, y2), (x2, y1), (x2, y2)]
-                .into_iter()
-                .any(|(x, y)| four_span(p, q, pq, x, y))
-        })
+    fan_pair_spans(a, b, c) || fan_pair_spans(b, a, c) || fan_pair_spans(c, a, b)
+}
+
+/// Lemma 3.1 with both unit edges `p, q` of one fan, one edge `x` of the
+/// second and one edge `y` of the third, for the four choices of `x, y`:
+/// the Cramer coefficients of `λ_p p + λ_q q + λ_x x + λ_y y = 0`, `(q·(x ×
+/// y), −p·(x × y), (p × q)·y, −(p × q)·x)`, share a strict sign beyond
+/// [`QUICK_MARGIN`]. The last two are formed once per edge, and a choice
+/// whose edges are not clearly on opposite sides of the plane of `p, q`
+/// is dropped before its cross product is formed.
+#[inline]
+fn fan_pair_spans((p, q): (Vec3, Vec3), (x1, x2): (Vec3, Vec3), (y1, y2): (Vec3, Vec3)) -> bool {
+    let pq = p.cross(q);
+    let (dx1, dx2) = (-pq.dot(x1), -pq.dot(x2));
+    let (dy1, dy2) = (pq.dot(y1), pq.dot(y2));
+    [
+        (x1, dx1, y1, dy1),
+        (x1, dx1, y2, dy2),
+        (x2, dx2, y1, dy1),
+        (x2, dx2, y2, dy2),
+    ]
+    .into_iter()
+    .any(|(x, dx, y, dy)| {
+        let sign = if dx > QUICK_MARGIN && dy > QUICK_MARGIN {
+            1.0
+        } else if dx < -QUICK_MARGIN && dy < -QUICK_MARGIN {
+            -1.0
+        } else {
+            return false;
+        };
+        let xy = x.cross(y);
+        sign * q.dot(xy) > QUICK_MARGIN && sign * -p.dot(xy) > QUICK_MARGIN
+    })
 }
 
 /// Threshold of the quick proofs on products of unit vectors.
@@ -252,14 +280,30 @@ impl Shape {
         // direction is within 2e-6 of the exact one) and clearly off the
         // half-plane case (h >= |m|/2), so the unit edges are within 1e-5 of
         // the exact ones. Anything nearer a boundary is left to the search.
-        if !(m2 >= 0.01 * r2) || !(h2 >= 0.25 * m2) {
+        if !(m2 >= 0.01 * r2) {
             return Shape::Unclear;
         }
-        // Unit edges t±/|m|² (both edges have norm |m|², module docs).
-        let inv = 1.0 / m2;
-        let hm = m * (scalar::sqrt(h2) * inv);
-        let side = r.cross(m) * (s * inv);
-        Shape::Fan((hm + side, hm - side))
+        if h2 >= 0.25 * m2 {
+            // Unit edges t±/|m|² (both edges have norm |m|², module docs).
+            let inv = 1.0 / m2;
+            let hm = m * (scalar::sqrt(h2) * inv);
+            let side = r.cross(m) * (s * inv);
+            return Shape::Fan((hm + side, hm - side));
+        }
+        // A wide fan, a half-plane or a plane the test above could not
+        // call: h² <= 0.24·|m|² (within 5e-7·|m|² of the exact value, as
+        // sin²θ·|r|² <= 1.05·|m|² here) makes the exact set contain the
+        // fan about m of half-angle atan(√(0.76/0.24)) >= atan 1.78. Its
+        // inner fan of half-angle atan 1.7 (0.47° narrower), edges
+        // 0.5·m̂ ± 0.85·(r̂ × m̂) of norm below 1, lies inside it, and the
+        // computed edges are within 1e-5 of the exact ones.
+        if h2 <= 0.24 * m2 {
+            let inv_m = 1.0 / scalar::sqrt(m2);
+            let hm = m * (0.5 * inv_m);
+            let side = r.cross(m) * (0.85 * inv_m * (1.0 / scalar::sqrt(r2)));
+            return Shape::Fan((hm + side, hm - side));
+        }
+        Shape::Unclear
     }
 }
 
@@ -290,15 +334,6 @@ fn plane_is_crossed(sets: &[Shape; 3], plane: usize) -> bool {
         }
     }
     above && below
-}
-
-/// Lemma 3.1 on `p, q, x, y` (unit vectors, `pq = p × q`): the Cramer
-/// coefficients of `λ_p p + λ_q q + λ_x x + λ_y y = 0` share a strict sign.
-#[inline]
-fn four_span(p: Vec3, q: Vec3, pq: Vec3, x: Vec3, y: Vec3) -> bool {
-    let xy = x.cross(y);
-    let l = [q.dot(xy), -p.dot(xy), pq.dot(y), -pq.dot(x)];
-    l.iter().all(|&l| l > QUICK_MARGIN) || l.iter().all(|&l| l < -QUICK_MARGIN)
 }
 
 /// Does the axis line of the lever cone pass within `1e-4·|r|` of the
