@@ -208,7 +208,7 @@ impl<const L: usize> Block<L> {
         }
         for [a, b, c] in TRIPLES {
             let (a, b, c) = (pick(&units, a), pick(&units, b), pick(&units, c));
-            let v = a.cross(b).add(&b.cross(c)).add(&c.cross(a));
+            let v = a.sub(c).cross(&b.sub(c));
             let toward = v.dot(a).map(|d| if d < 0.0 { -1.0 } else { 1.0 });
             let v = v.scale(&toward);
             found = first_of(found, (v, self.force_admits(&v)));
@@ -235,7 +235,8 @@ impl<const L: usize> Block<L> {
             *unit = m.scale(&rsqrt_estimate(&m.norm_squared()));
         }
         let [a, b, c] = units;
-        let v = a.cross(&b).add(&b.cross(&c)).add(&c.cross(&a));
+        // a × b + b × c + c × a, as one cross product.
+        let v = a.sub(&c).cross(&b.sub(&c));
         let toward = v.dot(&a).map(|d| if d < 0.0 { -1.0 } else { 1.0 });
         let v = v.scale(&toward);
         let ok = self.torque_admits(levers, &v);

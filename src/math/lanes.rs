@@ -71,8 +71,8 @@ pub fn within<const L: usize>(x: &Lanes<L>, lo: f32, hi: f32) -> Mask<L> {
     out
 }
 
-/// An estimate of `1/√x` for normal positive `x`, within 5e-6 relative
-/// (an exponent-halving first guess, then two Newton steps; no square root,
+/// An estimate of `1/√x` for normal positive `x`, within 2e-3 relative
+/// (an exponent-halving first guess, then one Newton step; no square root,
 /// no division). Only ever used to weight a candidate direction, never in a
 /// check, so its error changes which candidate is tried, not what is
 /// accepted. Garbage (but no trap) for other inputs.
@@ -81,11 +81,9 @@ pub fn rsqrt_estimate<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
     let mut out = [0.0; L];
     for (o, &x) in out.iter_mut().zip(x) {
         // Halving the biased exponent (and the mantissa with it) gives a
-        // first guess within 4 %; each Newton step squares the error.
-        let mut y = f32::from_bits(0x5f37_5a86_u32.wrapping_sub(x.to_bits() >> 1));
-        y *= 1.5 - 0.5 * x * y * y;
-        y *= 1.5 - 0.5 * x * y * y;
-        *o = y;
+        // first guess within 3.5 %; the Newton step leaves 1.5·e².
+        let y = f32::from_bits(0x5f37_5a86_u32.wrapping_sub(x.to_bits() >> 1));
+        *o = y * (1.5 - 0.5 * x * y * y);
     }
     out
 }
@@ -246,7 +244,7 @@ mod tests {
         for &x in &[1e-30f32, 1e-6, 0.25, 1.0, 2.0, 3.0, 1e6, 1e30] {
             let y = rsqrt_estimate(&[x])[0];
             let exact = 1.0 / (x as f64).sqrt();
-            assert!(((y as f64 - exact) / exact).abs() < 5e-6, "{x}: {y}");
+            assert!(((y as f64 - exact) / exact).abs() < 2e-3, "{x}: {y}");
         }
     }
 }
