@@ -94,6 +94,9 @@ struct Pairing {
 /// The complex itself: vertices, facets and the pairing table.
 struct Complex {
     points: Vec<Point, MAX_VERTICES>,
+    /// `|v|` of each point, as computed (within an ulp or two): the
+    /// magnitude the rounding of `ν·v` is bounded by (`Σ|ν_k v_k| <= |ν||v|`).
+    norms: Vec<f64, MAX_VERTICES>,
     facets: Vec<Facet, MAX_FACETS>,
     /// Certified bound of each facet slot (`+∞` for a recycled slot): the
     /// nearest facet is found by one scan of this array.
@@ -190,6 +193,7 @@ impl Complex {
     fn new() -> Complex {
         Complex {
             points: Vec::new(),
+            norms: Vec::new(),
             facets: Vec::new(),
             lowers: Vec::new(),
             free: Vec::new(),
@@ -207,11 +211,12 @@ impl Complex {
     /// See [`Polytope::start`].
     fn start(&mut self, simplex: &[Point; 7]) -> bool {
         self.points.clear();
+        self.norms.clear();
         self.facets.clear();
         self.lowers.clear();
         self.free.clear();
         for p in simplex {
-            if self.points.push(*p).is_err() {
+            if !self.push_point(p) {
                 return false;
             }
         }
@@ -270,20 +275,38 @@ impl Complex {
         Some((i as u16, facet.plane))
     }
 
-    /// The six vertices of a facet.
-    fn corners(&self, vertices: &[u16; 6]) -> Option<[Point; 6]> {
-        let mut p = [[0.0f64; 6]; 6];
-        for (slot, &v) in p.iter_mut().zip(vertices.iter()) {
-            *slot = *self.points.get(usize::from(v))?;
+    /// Appends a vertex and its norm; false when full.
+    fn push_point(&mut self, p: &Point) -> bool {
+        if self.points.is_full() || self.norms.is_full() {
+            return false;
         }
-        Some(p)
+        let _ = self.points.push(*p);
+        let _ = self.norms.push(sqrt(dot(p, p)));
+        true
+    }
+
+    /// Removes the last vertex.
+    fn pop_point(&mut self) {
+        self.points.pop();
+        self.norms.pop();
+    }
+
+    /// The six vertices of a facet and their norms.
+    fn corners(&self, vertices: &[u16; 6]) -> Option<Corners<'_>> {
+        let mut p = [&ORIGIN; 6];
+        let mut norms = [0.0f64; 6];
+        for ((slot, norm), &v) in p.iter_mut().zip(norms.iter_mut()).zip(vertices.iter()) {
+            *slot = self.points.get(usize::from(v))?;
+            *norm = *self.norms.get(usize::from(v))?;
+        }
+        Some(Corners { p, norms })
     }
 
     /// The certified plane of the facet with these vertices, its normal by
     /// elimination.
     fn plane_of(&self, vertices: &[u16; 6]) -> Option<FacetPlane> {
-        let p = self.corners(vertices)?;
-        certify(null_vector(&p)?, &p).map(|(plane, _)| plane)
+        let c = self.corners(vertices)?;
+        certify(null_vector(&c.p)?, &c).map(|(plane, _)| plane)
     }
 
     /// The certified plane of the new facet over horizon ridge `ridge`
@@ -295,7 +318,7 @@ impl Complex {
         let inside = self.facets.get(usize::from(ridge.facet))?;
         let outside = self.facets.get(usize::from(ridge.outside))?;
         let corners = self.corners(vertices)?;
-        let v = corners.get((usize::from(ridge.slot) + 1) % 6)?;
+        let v = *corners.p.get((usize::from(ridge.slot) + 1) % 6)?;
         let mut along = *p;
         for (x, y) in along.iter_mut().zip(v.iter()) {
             *x -= y;
@@ -308,13 +331,14 @@ impl Complex {
         }
         let length = sqrt(dot(&combined, &combined));
         if length > 0.0 && length.is_finite() {
-            if let Some((plane, flat)) = certify(combined.map(|x| x / length), &corners) {
+            let inverse = 1.0 / length;
+            if let Some((plane, flat)) = certify(combined.map(|x| x * inverse), &corners) {
                 if flat {
                     return Some(plane);
                 }
             }
         }
-        certify(null_vector(&corners)?, &corners).map(|(plane, _)| plane)
+        certify(null_vector(&corners.p)?, &corners).map(|(plane, _)| plane)
     }
 
     /// One attempt of [`Polytope::grow`] at a given visibility strictness.
@@ -407,7 +431,7 @@ impl Complex {
         let fresh_needed = horizon
             .len()
             .saturating_sub(visible.len() + self.free.len());
-        if self.facets.len() + fresh_needed > MAX_FACETS || self.points.push(p).is_err() {
+        if self.facets.len() + fresh_needed > MAX_FACETS || !self.push_point(&p) {
             return Step::Capacity;
         }
         slots.clear();
@@ -423,12 +447,12 @@ impl Complex {
                 }
             };
             if slots.push(slot).is_err() {
-                self.points.pop();
+                self.pop_point();
                 return Step::Capacity;
             }
         }
         if let Err(step) = self.build_cone(horizon, slots, new_index, &p) {
-            self.points.pop();
+            self.pop_point();
             return step;
         }
         self.commit(visible, horizon, slots);
@@ -540,24 +564,29 @@ fn link_cone(
         let Some(vertices) = made.get(a).map(|f| f.vertices) else {
             return false;
         };
-        // The ridge's five vertices, sorted once: each key leaves out the
-        // one in slot j.
-        let mut five = [(0u16, 0u8); 5];
+        // The ridge's five vertices (each packed with its slot below it),
+        // sorted once: each key leaves out the one in slot j.
+        let mut five = [0u32; 5];
         let mut n = 0;
         for (k, &v) in vertices.iter().enumerate() {
             if k as u8 != ridge.slot {
                 if let Some(slot) = five.get_mut(n) {
-                    *slot = (v, k as u8);
+                    *slot = (u32::from(v) << 8) | k as u32;
                 }
                 n += 1;
             }
         }
-        five.sort_unstable();
-        for &(_, j) in &five {
-            let key = five
-                .iter()
-                .filter(|&&(_, k)| k != j)
-                .fold(0u64, |acc, &(v, _)| (acc << 16) | u64::from(v));
+        let five = sort5(five);
+        let [v0, v1, v2, v3, v4] = five.map(|x| u64::from(x >> 8));
+        let keys = [
+            (v1 << 48) | (v2 << 32) | (v3 << 16) | v4,
+            (v0 << 48) | (v2 << 32) | (v3 << 16) | v4,
+            (v0 << 48) | (v1 << 32) | (v3 << 16) | v4,
+            (v0 << 48) | (v1 << 32) | (v2 << 16) | v4,
+            (v0 << 48) | (v1 << 32) | (v2 << 16) | v3,
+        ];
+        for (&key, &packed) in keys.iter().zip(five.iter()) {
+            let j = (packed & 0xff) as u8;
             let Some(partner) = pair(table, key, stamp, a as u16, j) else {
                 continue;
             };
@@ -582,6 +611,28 @@ fn link_cone(
         }
     }
     made.iter().all(|f| f.neighbours.iter().all(|&n| n != NONE))
+}
+
+/// The five values in increasing order (a sorting network of nine
+/// compare-exchanges).
+#[inline]
+fn sort5(x: [u32; 5]) -> [u32; 5] {
+    let [mut a, mut b, mut c, mut d, mut e] = x;
+    #[inline]
+    fn exchange(x: &mut u32, y: &mut u32) {
+        let (lo, hi) = ((*x).min(*y), (*x).max(*y));
+        (*x, *y) = (lo, hi);
+    }
+    exchange(&mut a, &mut b);
+    exchange(&mut d, &mut e);
+    exchange(&mut c, &mut e);
+    exchange(&mut c, &mut d);
+    exchange(&mut a, &mut d);
+    exchange(&mut a, &mut c);
+    exchange(&mut b, &mut e);
+    exchange(&mut b, &mut d);
+    exchange(&mut b, &mut c);
+    [a, b, c, d, e]
 }
 
 /// Enters `(key, facet, slot)` in the pairing table: `None` when the key
@@ -619,15 +670,36 @@ fn pair(
     Some(None)
 }
 
+/// A facet's six vertices (borrowed) and their computed norms.
+struct Corners<'a> {
+    p: [&'a Point; 6],
+    norms: [f64; 6],
+}
+
+/// Placeholder vertex of [`Corners`] before it is filled.
+const ORIGIN: Point = [0.0; 6];
+
 /// The certified plane for the approximately unit `normal` of a facet
-/// with vertices `p` (flipped to point away from the origin), and whether
+/// with vertices `c` (flipped to point away from the origin), and whether
 /// its vertices lie within 1e-9 of its offset on one plane.
-fn certify(normal: Point, p: &[Point; 6]) -> Option<(FacetPlane, bool)> {
+///
+/// The rounding of each computed `ν·v` is bounded by [`MARGIN`] times
+/// `|ν||v|` (with the computed norms: by Cauchy–Schwarz at least
+/// `Σ|ν_k v_k|`, the magnitude the module docs of `round` speak of, up to
+/// the ulps of the two square roots, which the thousandfold headroom of
+/// [`MARGIN`] covers).
+fn certify(normal: Point, c: &Corners<'_>) -> Option<(FacetPlane, bool)> {
+    let length = sqrt(dot(&normal, &normal));
     let mut values = [0.0f64; 6];
     let mut sizes = [0.0f64; 6];
-    for ((value, size), v) in values.iter_mut().zip(sizes.iter_mut()).zip(p.iter()) {
+    for (((value, size), v), &norm) in values
+        .iter_mut()
+        .zip(sizes.iter_mut())
+        .zip(c.p.iter())
+        .zip(c.norms.iter())
+    {
         *value = dot(&normal, v);
-        *size = abs_dot(&normal, v);
+        *size = length * norm;
     }
     // Orientation: the sign that puts the vertices on the positive side.
     let sign = if values.iter().sum::<f64>() < 0.0 {
@@ -644,7 +716,6 @@ fn certify(normal: Point, p: &[Point; 6]) -> Option<(FacetPlane, bool)> {
         least = least.min(value);
         lowest = lowest.min(value - MARGIN * size);
     }
-    let length = sqrt(dot(&normal, &normal));
     let lower = if lowest > 0.0 {
         lowest / (length * (1.0 + MARGIN))
     } else {
@@ -665,8 +736,8 @@ fn certify(normal: Point, p: &[Point; 6]) -> Option<(FacetPlane, bool)> {
 /// Gaussian elimination with complete pivoting, scaled to unit length
 /// (approximately: the certified bounds never rely on it); `None` when the
 /// points are affinely dependent to working precision.
-fn null_vector(p: &[Point; 6]) -> Option<Point> {
-    let origin = p[0];
+fn null_vector(p: &[&Point; 6]) -> Option<Point> {
+    let origin = *p[0];
     let mut m = [[0.0f64; 6]; 5];
     let mut scale = 0.0f64;
     for (row, q) in m.iter_mut().zip(p.iter().skip(1)) {
@@ -820,11 +891,35 @@ mod tests {
     }
 
     #[test]
+    fn sort5_sorts_every_permutation() {
+        let mut x = [0u32, 1, 2, 3, 4];
+        // Heap's algorithm over all 120 orders.
+        let mut c = [0usize; 5];
+        assert_eq!(sort5(x), [0, 1, 2, 3, 4]);
+        let mut i = 0;
+        while i < 5 {
+            if c[i] < i {
+                if i % 2 == 0 {
+                    x.swap(0, i);
+                } else {
+                    x.swap(c[i], i);
+                }
+                assert_eq!(sort5(x), [0, 1, 2, 3, 4], "{x:?}");
+                c[i] += 1;
+                i = 0;
+            } else {
+                c[i] = 0;
+                i += 1;
+            }
+        }
+    }
+
+    #[test]
     fn null_vector_is_orthogonal() {
         let p: [Point; 6] = core::array::from_fn(|k| {
             core::array::from_fn(|j| ((k * 7 + j * 3) % 5) as f64 + if j == k { 2.0 } else { 0.0 })
         });
-        let n = null_vector(&p);
+        let n = null_vector(&p.each_ref());
         assert!(n.is_some(), "independent points");
         for (n, q) in n.iter().flat_map(|n| p.iter().skip(1).map(move |q| (n, q))) {
             let d: Point = core::array::from_fn(|j| q[j] - p[0][j]);
