@@ -148,6 +148,13 @@ impl Disks {
     /// The support point of the union of the disks in direction `u` (a
     /// point of some disk maximising `u·w`), in f64.
     pub(crate) fn farthest(&self, u: &Point) -> Point {
+        self.support(u).1
+    }
+
+    /// `h_W(u)` as computed (no bound: a guide for the search of
+    /// directions, never reported) and the support point of
+    /// [`Disks::farthest`].
+    pub(crate) fn support(&self, u: &Point) -> (f64, Point) {
         let mut best = (f64::NEG_INFINITY, [0.0; 6]);
         for d in &self.disks {
             let (value, point, _) = d.support(u);
@@ -155,7 +162,7 @@ impl Disks {
                 best = (value, point);
             }
         }
-        best.1
+        best
     }
 
     /// A certified upper bound of `h_W(u)/|u|` (so of ε) for `u ≠ 0`:

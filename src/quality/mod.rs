@@ -26,7 +26,11 @@
 //! The polytope starts from a simplex that provably contains the origin
 //! (`start`: the complete test's engine finds it, a verified linear
 //! solve proves it) and grows by expanding-polytope steps towards the
-//! nearest facet, until `upper − lower <= tolerance·upper`.
+//! nearest facet, until `upper − lower <= tolerance·upper`. The witness
+//! of `upper` is sought among the nearest facets' normals and a few
+//! subgradient steps of `h_W` from the best of them per step
+//! (`Interval::polish`); whatever the search, each candidate's bound is
+//! the certified `h_W(u)/|u|` above, so the search can only tighten it.
 //!
 //! A grasp that [`crate::closure::force_closure`] proves not force closure gets
 //! `lower = upper = 0` and its certificate. Because the complete test
@@ -277,6 +281,10 @@ pub fn quality_in(
     Ok(refine(&disks, polytope, config, interval))
 }
 
+/// Subgradient steps of [`Interval::polish`] per refinement step (each a
+/// few support evaluations: little next to a step's facets).
+const POLISH_STEPS: usize = 4;
+
 /// The best certified bounds so far and the upper bound's witness.
 struct Interval {
     lower: f64,
@@ -302,6 +310,51 @@ impl Interval {
         if bound < self.upper {
             self.upper = bound;
             self.direction = witness;
+        }
+    }
+
+    /// Tries to lower `upper` by subgradient steps on the sphere from the
+    /// best witness so far: at a unit `u` with support point `s`, `s − h u`
+    /// (`h = s·u`) is a subgradient of `h_W` along the sphere, and the step
+    /// length is Polyak's, `(h − lower)/|s − h u|²`, with the certified
+    /// `lower <= ε` as the target (a step suited to the kinked minimum of
+    /// `h_W` on the sphere, where several disks are active). A step that
+    /// does not lower the computed `h_W` is retried at a quarter of its
+    /// length. A heuristic for the witness only: every candidate goes
+    /// through [`Interval::offer_direction`]: only certified bounds are
+    /// kept, so the search can only tighten the interval.
+    fn polish(&mut self, disks: &Disks) {
+        let mut u = self.direction.map(f64::from);
+        let (mut h, mut s) = disks.support(&u);
+        let mut scale = 1.0f64;
+        for _ in 0..POLISH_STEPS {
+            let mut g = s;
+            for (x, y) in g.iter_mut().zip(u.iter()) {
+                *x -= h * y;
+            }
+            let gg = round::dot(&g, &g);
+            let gap = h - self.lower.max(0.0);
+            if !(gg > 0.0 && gap > 0.0) {
+                return;
+            }
+            let alpha = scale * gap / gg;
+            let mut v = u;
+            for (x, y) in v.iter_mut().zip(g.iter()) {
+                *x -= alpha * y;
+            }
+            let length = round::norm(&v);
+            if !(length > 0.0 && length.is_finite()) {
+                return;
+            }
+            let v = v.map(|x| x / length);
+            let (hv, sv) = disks.support(&v);
+            if hv < h {
+                self.offer_direction(disks, &v);
+                (u, h, s) = (v, hv, sv);
+                scale = 1.0;
+            } else {
+                scale *= 0.25;
+            }
         }
     }
 
@@ -356,6 +409,7 @@ fn refine(
         };
         interval.lower = interval.lower.max(plane.lower - disks.vertex_error);
         interval.offer_direction(disks, &plane.normal);
+        interval.polish(disks);
         if interval.converged(tolerance) {
             return interval.finish(QualityExit::Converged, iterations);
         }
