@@ -303,7 +303,7 @@ impl<const L: usize> Block<L> {
 
     /// Lanes where `e² >= sin²θ_j·|u|²·|n_j|² + M·|v|²·|r_j|²·|n_j|²` (the
     /// squared half of the torque acceptance, sign not included); the
-    /// levers' guard is the caller's.
+    /// guards of the levers and of `|v|²` are the caller's.
     #[inline]
     fn squared_torque_bound(
         &self,
@@ -325,9 +325,9 @@ impl<const L: usize> Block<L> {
             |a, nn| a * nn,
         );
         let bound = map2(&cone, &margin, |a, b| a + b);
-        let mut ok = within(vv, 1e-12, 1e12);
+        let mut ok = [0; L];
         for ((o, &e), &b) in ok.iter_mut().zip(e).zip(&bound) {
-            *o &= mask(e * e >= b);
+            *o = mask(e * e >= b);
         }
         ok
     }
@@ -386,7 +386,7 @@ fn strictly_inside<const L: usize>(d: &Lanes<L>, bound: &Lanes<L>) -> Mask<L> {
 /// check (and no panic path) is left.
 #[inline(always)]
 #[allow(clippy::indexing_slicing)]
-fn pick<T, const N: usize>(a: &[T; N], i: usize) -> &T {
+pub(crate) fn pick<T, const N: usize>(a: &[T; N], i: usize) -> &T {
     &a[i % N]
 }
 
