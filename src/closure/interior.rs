@@ -379,15 +379,19 @@ fn origin_depth2(points: &[Vec6; MAX_SIMPLEX]) -> Option<f64> {
     reading.facets.first().map(|&(_, depth2)| depth2)
 }
 
-/// Deepens a simplex of hull points around the origin greedily: the hull
-/// point farthest beyond the nearest facet replaces whichever vertex leaves
-/// the origin deepest, while that gains depth. Unlike the ratio test of
+/// Deepens a simplex of hull points greedily (the origin inside it or not):
+/// of the hull points farthest beyond each facet, the one whose swap for
+/// some vertex leaves the origin deepest (signed: outside counts negative)
+/// takes that vertex's place, while that gains depth. Unlike the ratio test of
 /// [`search`] (which keeps the origin inside but, with the origin on a
 /// facet, can swap the same two points forever), this keeps both points of
 /// a pair that straddles a hyperplane through the origin, which is what a
-/// hull thin in one direction needs. At most `pivots` swaps of seven trial
-/// frames each; returns the deepest simplex found (the input if none is
-/// deeper).
+/// hull thin in one direction needs; the farther facets' points let it
+/// leave a simplex whose nearest facet's point is already a vertex (two
+/// opposed contacts, frictionless contacts: every direction near the
+/// facet's normal has that vertex as its farthest point). At most `pivots`
+/// swaps, each of at most 49 trial frames (seven facets, seven vertices);
+/// returns the deepest simplex found (the input if none is deeper).
 #[inline(never)]
 pub(crate) fn deepen<S: SupportMap>(
     set: &S,
@@ -401,22 +405,13 @@ pub(crate) fn deepen<S: SupportMap>(
         let Some(frame) = Frame::of(&points) else {
             break;
         };
-        let weights = frame.weights_of(&[0.0; 6]);
-        let nearest = facets_by_depth(&frame, &weights).first().map(|&(j, _)| j);
-        let Some(j) = nearest else {
-            break;
-        };
-        let candidate = set.lowest_point(&frame.gradient(j));
+        // The deepest swap of any facet's farthest point.
         let mut best: Option<([Vec6; MAX_SIMPLEX], f64)> = None;
-        for k in 0..MAX_SIMPLEX {
-            let mut trial = points;
-            if let Some(slot) = trial.get_mut(k) {
-                *slot = candidate;
-            }
-            if let Some(d2) = origin_depth2(&trial) {
-                if d2 > best.map_or(depth2, |(_, b)| b) {
-                    best = Some((trial, d2));
-                }
+        for j in 0..MAX_SIMPLEX {
+            let candidate = set.lowest_point(&frame.gradient(j));
+            let floor = best.map_or(depth2, |(_, b)| b);
+            if let Some(found) = deeper_swap(&points, &candidate, floor) {
+                best = Some(found);
             }
         }
         match best {
@@ -428,6 +423,28 @@ pub(crate) fn deepen<S: SupportMap>(
         }
     }
     points
+}
+
+/// The swap of `candidate` for one vertex of `points` that leaves the
+/// origin deepest, if it is deeper than `depth2` (seven trial frames).
+fn deeper_swap(
+    points: &[Vec6; MAX_SIMPLEX],
+    candidate: &Vec6,
+    depth2: f64,
+) -> Option<([Vec6; MAX_SIMPLEX], f64)> {
+    let mut best: Option<([Vec6; MAX_SIMPLEX], f64)> = None;
+    for k in 0..MAX_SIMPLEX {
+        let mut trial = *points;
+        if let Some(slot) = trial.get_mut(k) {
+            *slot = *candidate;
+        }
+        if let Some(d2) = origin_depth2(&trial) {
+            if d2 > best.map_or(depth2, |(_, b)| b) {
+                best = Some((trial, d2));
+            }
+        }
+    }
+    best
 }
 
 /// A set whose support map answers each direction `x` with the set's

@@ -304,7 +304,8 @@ fn filter_rejection(grasp: &Grasp) -> Result<Option<WrenchCertificate>, Error> {
 /// that much). [`GjkExit::Separated`] answers [`Closure::NotForceClosure`]
 /// with the verified certificate; [`GjkExit::Inside`] answers
 /// [`Closure::ForceClosure`] when the witness of its simplex verifies; every
-/// other case answers [`Closure::Undecided`].
+/// other case goes to the deeper searches, which answer with a verified
+/// witness or certificate or [`Closure::Undecided`].
 pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun<Closure>, Error> {
     let disks = wrench::WrenchDisks::of_grasp(grasp)?;
     // Outside the workable range no f32 separation is trusted; an "inside"
@@ -366,17 +367,31 @@ const DEEPEN_PIVOTS: usize = 64;
 /// with both tilts ([`interior::Tilted`]), with the smaller [`DEEPER_MARGINS`]. The
 /// search's margin only guards its f32 points against rounding; the
 /// witness is checked on its own, so a thin hull (nearly collinear
-/// contacts make one torque direction small) can still be proven. At most
-/// twelve searches of [`engine::SEARCH_PIVOTS`] pivots each, each inside one
-/// followed by at most [`DEEPEN_PIVOTS`] greedy swaps.
+/// contacts make one torque direction small) can still be proven. When no
+/// search proves it, the first separating direction that a plain search
+/// proposed and the kernel accepted answers "not force closure" (nearly
+/// collinear contacts, whose hull the engine's own run could not start,
+/// or hulls thinner than the kernel's slack). Every
+/// search's last simplex is deepened greedily ([`interior::deepen`]) and
+/// tried as a witness: where the ratio test ties or cycles (two opposed
+/// contacts on one line, frictionless contacts, coplanar contacts) the
+/// greedy swaps still reach a simplex around the origin. At most twelve
+/// searches of [`engine::SEARCH_PIVOTS`] pivots each, each followed by at
+/// most [`DEEPEN_PIVOTS`] greedy swaps.
 // Never inlined (here and in the other f64 steps of the witness): a call's
 // frame is then reused by its siblings instead of adding to its caller's,
 // which keeps the stack of the complete test small on MCUs.
 #[inline(never)]
 fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
     use gjk::SupportMap;
+    let certify = |x: &gjk::Vec6| {
+        disks.workable_scale && wrench::kernel_admits(grasp, &disks.certificate_of(x))
+    };
     let size = scalar::sqrt(largest_extent2(disks));
     let start = [disks.start_point()];
+    // A proven "inside" wins over a rejection within the slack: the
+    // first certified separation is kept while the searches go on.
+    let mut rejection = None;
     for fraction in DEEPER_MARGINS {
         let margin = fraction * size;
         // Plain, then with each tilt; each search only when the one
@@ -389,13 +404,25 @@ fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
                     interior::search_with_simplex(&tilted, &[], margin, engine::SEARCH_PIVOTS)
                 }
             };
-            if found != interior::Interior::Inside {
-                continue;
-            }
-            // Inside by the margin, but possibly too shallow for the
-            // witness's pull: as found, then deepened greedily.
-            if let proven @ Closure::ForceClosure { .. } = proven_inside(grasp, disks, &points) {
-                return proven;
+            match found {
+                interior::Interior::Inside => {
+                    // Inside by the margin, but possibly too shallow for
+                    // the witness's pull: as found, then deepened.
+                    if let proven @ Closure::ForceClosure { .. } =
+                        proven_inside(grasp, disks, &points)
+                    {
+                        return proven;
+                    }
+                }
+                // Only the plain search's facet normals are support-exact.
+                interior::Interior::Separated(d)
+                    if rejection.is_none() && tilt.is_none() && certify(&d) =>
+                {
+                    rejection = Some(disks.certificate_of(&d));
+                }
+                // The search's last simplex, deepened, can still prove
+                // "inside" where the ratio test tied or cycled.
+                _ => {}
             }
             let deeper = interior::deepen(disks, points, DEEPEN_PIVOTS);
             if let proven @ Closure::ForceClosure { .. } = proven_inside(grasp, disks, &deeper) {
@@ -403,7 +430,9 @@ fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
             }
         }
     }
-    Closure::Undecided
+    rejection.map_or(Closure::Undecided, |certificate| Closure::NotForceClosure {
+        certificate,
+    })
 }
 
 /// The paper's linearized complete test: GJK on the `4 × facets` primitive

@@ -15,7 +15,9 @@
 //! boundary of the true cones (first the 16 generators of each inscribed
 //! pyramid, then at each step the worst point `f = cos θ n̂ − sin θ ĝ_⊥` of
 //! every cone for the current `d`), each LP solved by a small dense simplex
-//! ([`max_margin`]). The weight `w_i = cos θ_i / ρ_i` (with `ρ_i` the
+//! ([`max_margin`]), then a compass search on the exact violation from
+//! the best directions; the torque question also tries the levers'
+//! directions (where one torque set vanishes). The weight `w_i = cos θ_i / ρ_i` (with `ρ_i` the
 //! nominal scale of contact `i`: 1, `|r_i|`, `1 + |r_i|`) makes the cut
 //! margin a first-order copy of the published check's margin. Every
 //! candidate is then checked against the published condition on the true
@@ -216,13 +218,22 @@ pub fn max_margin<const D: usize>(cuts: &[[f64; D]], k: usize, sign: f64) -> ([f
 /// check's relative violation of a direction.
 fn search<const D: usize>(
     rows: &[Row<D>],
+    seeds: &[[f64; D]],
     sigma: f64,
     violation: impl Fn(&[f64; D]) -> Option<f64>,
 ) -> Magnitude {
     let mut all_outside = true;
-    // Every direction the cutting planes proposed, for the local
-    // refinement after them.
+    // Every direction the cutting planes proposed (and the seeds), for
+    // the local refinement after them.
     let mut proposed: Vec<([f64; D], f64)> = Vec::new();
+    for seed in seeds {
+        if let Some(v) = violation(seed) {
+            if v <= sigma {
+                return Magnitude::Within(v);
+            }
+            proposed.push((*seed, v));
+        }
+    }
     for k in 0..D {
         for sign in [1.0, -1.0] {
             let mut cuts: Vec<[f64; D]> = rows
@@ -316,7 +327,7 @@ pub fn force_magnitude(contacts: &[Contact], sigma: f64) -> Magnitude {
         .iter()
         .map(|c| Row::new(c, id, 3, 1.0, 0.0))
         .collect();
-    search(&rows, sigma, |d| force_violation(contacts, *d))
+    search(&rows, &[], sigma, |d| force_violation(contacts, *d))
 }
 
 /// Torque question about `origin`: `g_i = d × r_i`, scale `|d||r_i|`.
@@ -330,7 +341,23 @@ pub fn torque_magnitude(contacts: &[Contact], origin: [f64; 3], sigma: f64) -> M
             (l > 0.0).then(|| Row::new(c, cross_matrix(r), 3, l, 0.0))
         })
         .collect();
-    search(&rows, sigma, |d| torque_violation(contacts, origin, *d))
+    // Seeds: the levers' directions. Along `±r_j` contact j's torque set
+    // vanishes and, for nearly collinear contacts, every other one nearly
+    // does: the slack-limited certificates sit there, on a ridge of the
+    // violation that neither the first-order cuts nor the local moves
+    // climb onto from afar.
+    let seeds: Vec<[f64; 3]> = contacts
+        .iter()
+        .map(|c| sub3(v64(c.position), origin))
+        .filter(|r| norm3(*r) > 0.0)
+        .flat_map(|r| {
+            let u = unit3(r);
+            [u, u.map(|x| -x)]
+        })
+        .collect();
+    search(&rows, &seeds, sigma, |d| {
+        torque_violation(contacts, origin, *d)
+    })
 }
 
 /// Wrench question about the centroid `c` (levers `r_i = p_i − c` divided by
@@ -360,7 +387,7 @@ pub fn wrench_magnitude(grasp: &Grasp, sigma: f64) -> Magnitude {
             Row::new(c, m, 3, 1.0, norm3(r))
         })
         .collect();
-    search(&rows, sigma, |d| {
+    search(&rows, &[], sigma, |d| {
         let f = [d[0], d[1], d[2]];
         let t = [d[3] / l, d[4] / l, d[5] / l];
         wrench_violation(cs, centroid, f, t)
