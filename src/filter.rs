@@ -163,22 +163,19 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
 }
 
 /// A validated grasp with its cones built once.
-struct Prepared {
-    positions: [Vec3; 4],
+struct Prepared<'a> {
+    grasp: &'a Grasp,
     cones: [FrictionCone; 4],
 }
 
-impl Prepared {
+impl<'a> Prepared<'a> {
     /// The cones of a grasp that passed [`Grasp::validate`].
-    fn new(grasp: &Grasp) -> Result<Prepared, Error> {
+    fn new(grasp: &'a Grasp) -> Result<Prepared<'a>, Error> {
         let mut cones = [FrictionCone::PLACEHOLDER; 4];
         for (i, (cone, c)) in cones.iter_mut().zip(grasp.contacts.iter()).enumerate() {
             *cone = FrictionCone::of_valid_contact(c, i)?;
         }
-        Ok(Prepared {
-            positions: grasp.contacts.map(|c| c.position),
-            cones,
-        })
+        Ok(Prepared { grasp, cones })
     }
 
     /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the
@@ -197,9 +194,9 @@ impl Prepared {
     /// own set is `{0}` and drops out): Lemma 3.1 on the fans, the further
     /// cheap candidates, then the exhaustive search.
     fn torques(&self, block: &Block<1>, k: usize) -> Result<Span, Error> {
-        let origin = *pick(&self.positions, k);
-        let others =
-            pick(&OTHERS, k).map(|j| (*pick(&self.positions, j) - origin, pick(&self.cones, j)));
+        let position = |j| pick(&self.grasp.contacts, j).position;
+        let origin = position(k);
+        let others = pick(&OTHERS, k).map(|j| (position(j) - origin, pick(&self.cones, j)));
         if torque::three_span_quickly(others) {
             return Ok(Span::Spans);
         }
@@ -211,7 +208,8 @@ impl Prepared {
             (1e-12..=1e12).contains(&rr)
         });
         let mut levers: [LeverCone; 4] = [placeholder_lever(); 4];
-        let n = levers_about(&self.cones, &self.positions, origin, &mut levers)?;
+        let positions = self.grasp.contacts.map(|c| c.position);
+        let n = levers_about(&self.cones, &positions, origin, &mut levers)?;
         let levers = levers.get(..n).unwrap_or(&[]);
         if !unscaled_in_range && torque::spans_quickly(levers) {
             return Ok(Span::Spans);
