@@ -96,13 +96,7 @@ fn torque_case(name: &str, contacts: &[Contact], origin: Vec3, expected: bool) {
 /// with every certificate verified.
 fn grasp_case(name: &str, g: &Grasp, expected: [bool; 5]) {
     let r = filter_report(g).unwrap_or_else(|e| panic!("{name}: refused: {e:?}"));
-    let answers = [
-        r.forces,
-        r.torques[0],
-        r.torques[1],
-        r.torques[2],
-        r.torques[3],
-    ];
+    let answers = answers(r.forces, r.torques);
     for (k, (a, e)) in answers.iter().zip(expected).enumerate() {
         assert_eq!(a.spans(), e, "{name}: question {k} = {a:?}");
         if let Some(cert) = a.certificate() {

@@ -165,13 +165,7 @@ fn filter_report_matches_every_label_with_verified_certificates() {
         let c = &g.grasp.contacts;
         let r = filter_report(&g.grasp).unwrap();
         let labels = g.filter_labels();
-        let answers = [
-            r.forces,
-            r.torques[0],
-            r.torques[1],
-            r.torques[2],
-            r.torques[3],
-        ];
+        let answers = answers(r.forces, r.torques);
         for (q, (&label, &span)) in labels.iter().zip(&answers).enumerate() {
             checked += 1;
             rejections += usize::from(!span.spans());
@@ -271,16 +265,7 @@ fn every_bad_grasp_is_refused_by_every_entry_point() {
             .contacts
             .iter()
             .position(|c| {
-                let v = [
-                    c.position.x,
-                    c.position.y,
-                    c.position.z,
-                    c.normal.x,
-                    c.normal.y,
-                    c.normal.z,
-                    c.mu,
-                ];
-                v.iter().any(|x| !x.is_finite())
+                fields(c).iter().any(|x| !x.is_finite())
                     || (c.normal.x == 0.0 && c.normal.y == 0.0 && c.normal.z == 0.0)
                     || c.mu < 0.0
             })

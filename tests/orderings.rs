@@ -226,20 +226,10 @@ fn random_rigid_motions_keep_every_robust_answer() {
                 }
             };
             let labels = item.filter_labels();
-            let answers = [
-                v.force,
-                v.torques[0],
-                v.torques[1],
-                v.torques[2],
-                v.torques[3],
-            ];
-            let before = [
-                base.force,
-                base.torques[0],
-                base.torques[1],
-                base.torques[2],
-                base.torques[3],
-            ];
+            let (answers, before) = (
+                answers(v.force, v.torques),
+                answers(base.force, base.torques),
+            );
             let pairs = labels
                 .iter()
                 .zip(answers.iter().zip(&before))

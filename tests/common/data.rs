@@ -122,20 +122,25 @@ pub fn load_reference() -> Vec<Labeled> {
         .collect()
 }
 
+/// A contact's seven numbers: position, normal, friction.
+pub fn fields(c: &Contact) -> [f32; 7] {
+    let (p, n) = (c.position, c.normal);
+    [p.x, p.y, p.z, n.x, n.y, n.z, c.mu]
+}
+
+/// The five answers of a filter report in question order: forces, then
+/// torques about p0..p3.
+pub fn answers<T: Copy>(forces: T, torques: [T; 4]) -> [T; 5] {
+    let [t0, t1, t2, t3] = torques;
+    [forces, t0, t1, t2, t3]
+}
+
 /// A grasp printed so it can be pasted back into a test: every f32 as its
 /// `{:?}` value and its bit pattern.
 pub fn describe(g: &Grasp) -> String {
     let mut s = String::new();
     for c in &g.contacts {
-        let vals = [
-            c.position.x,
-            c.position.y,
-            c.position.z,
-            c.normal.x,
-            c.normal.y,
-            c.normal.z,
-            c.mu,
-        ];
+        let vals = fields(c);
         s.push_str(&format!(
             "  {:?} bits {:?}\n",
             vals,

@@ -23,7 +23,9 @@ pub mod motion;
 pub mod oracle;
 
 pub use check::{force_certificate_ok, torque_certificate_ok, wrench_certificate_ok};
-pub use data::{describe, load_bad, load_grasps, load_reference, parse_grasp, Labeled};
+pub use data::{
+    answers, describe, fields, load_bad, load_grasps, load_reference, parse_grasp, Labeled,
+};
 pub use oracle::{Oracle, Side, Truth};
 
 /// A seeded ChaCha RNG.
