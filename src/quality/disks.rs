@@ -151,9 +151,7 @@ impl Disks {
         self.support(u).1
     }
 
-    /// `h_W(u)` as computed (no bound: a guide for the search of
-    /// directions, never reported) and the support point of
-    /// [`Disks::farthest`].
+    /// The support point of [`Disks::farthest`] with the computed `h_W(u)`.
     pub(crate) fn support(&self, u: &Point) -> (f64, Point) {
         let mut best = (f64::NEG_INFINITY, [0.0; 6]);
         for d in &self.disks {
@@ -170,23 +168,33 @@ impl Disks {
     /// magnitude, divided by `|u|` lowered by [`MARGIN`]. NaN or infinity
     /// for a zero or non-finite `u` (never a false bound).
     pub(crate) fn upper_bound(&self, u: &Point) -> f64 {
+        self.bound_and_point(u).0
+    }
+
+    /// [`Disks::upper_bound`] and, from the same pass, the support point
+    /// of [`Disks::farthest`].
+    pub(crate) fn bound_and_point(&self, u: &Point) -> (f64, Point) {
         let mut h = f64::NEG_INFINITY;
+        let mut best = (f64::NEG_INFINITY, [0.0; 6]);
         for d in &self.disks {
-            let (value, _, size) = d.support(u);
+            let (value, point, size) = d.support(u);
             let up = value + MARGIN * size;
             if up > h || up.is_nan() {
                 h = up;
             }
+            if value > best.0 || best.0.is_nan() {
+                best = (value, point);
+            }
         }
         let length = round::norm(u) * (1.0 - MARGIN);
-        if !(length > 0.0) || !h.is_finite() {
-            return f64::INFINITY;
-        }
-        if h >= 0.0 {
+        let bound = if !(length > 0.0) || !h.is_finite() {
+            f64::INFINITY
+        } else if h >= 0.0 {
             h / length
         } else {
             h / (round::norm(u) * (1.0 + MARGIN))
-        }
+        };
+        (bound, best.1)
     }
 
     /// The point of the disks nearest an f32 wrench produced by

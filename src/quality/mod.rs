@@ -316,16 +316,19 @@ impl Interval {
     /// Tries to lower `upper` by subgradient steps on the sphere from the
     /// best witness so far: at a unit `u` with support point `s`, `s − h u`
     /// (`h = s·u`) is a subgradient of `h_W` along the sphere, and the step
-    /// length is Polyak's, `(h − lower)/|s − h u|²`, with the certified
-    /// `lower <= ε` as the target (a step suited to the kinked minimum of
-    /// `h_W` on the sphere, where several disks are active). A step that
-    /// does not lower the computed `h_W` is retried at a quarter of its
-    /// length. A heuristic for the witness only: every candidate goes
-    /// through [`Interval::offer_direction`]: only certified bounds are
-    /// kept, so the search can only tighten the interval.
+    /// length is half of Polyak's, `(h − lower)/(2|s − h u|²)`, with the
+    /// certified `lower <= ε` as the target (a step suited to the kinked
+    /// minimum of `h_W` on the sphere, where several disks are active;
+    /// halved because `lower` undershoots ε while the interval is wide,
+    /// which measured fewer refinement steps than the full one). Each iterate
+    /// is an f32 witness and its `h` the certified bound there, so every
+    /// iterate is a candidate at no extra cost; a step that does not lower
+    /// it is retried at a quarter of its length. A heuristic for the
+    /// witness only: the bounds it keeps are certified like any other, so
+    /// the search can only tighten the interval.
     fn polish(&mut self, disks: &Disks) {
         let mut u = self.direction.map(f64::from);
-        let (mut h, mut s) = disks.support(&u);
+        let (mut h, mut s) = disks.bound_and_point(&u);
         let mut scale = 1.0f64;
         for _ in 0..POLISH_STEPS {
             let mut g = s;
@@ -333,8 +336,8 @@ impl Interval {
                 *x -= h * y;
             }
             let gg = round::dot(&g, &g);
-            let gap = h - self.lower.max(0.0);
-            if !(gg > 0.0 && gap > 0.0) {
+            let gap = 0.5 * (h - self.lower.max(0.0));
+            if !(gg > 0.0 && gap > 0.0 && gap.is_finite()) {
                 return;
             }
             let alpha = scale * gap / gg;
@@ -346,11 +349,15 @@ impl Interval {
             if !(length > 0.0 && length.is_finite()) {
                 return;
             }
-            let v = v.map(|x| x / length);
-            let (hv, sv) = disks.support(&v);
-            if hv < h {
-                self.offer_direction(disks, &v);
-                (u, h, s) = (v, hv, sv);
+            let witness: [f32; 6] = v.map(|x| (x / length) as f32);
+            let w = witness.map(f64::from);
+            let (bound, point) = disks.bound_and_point(&w);
+            if bound < h {
+                if bound < self.upper {
+                    self.upper = bound;
+                    self.direction = witness;
+                }
+                (u, h, s) = (w, bound, point);
                 scale = 1.0;
             } else {
                 scale *= 0.25;
