@@ -379,7 +379,10 @@ impl Complex {
                     continue;
                 }
                 let seen = neighbour.mark != hidden_mark && self.sees(neighbour, &p, strictness);
-                let back = neighbour.neighbours.iter().position(|&b| b == current);
+                // The slot back to `current`, needed only on the horizon.
+                let back = (!seen)
+                    .then(|| neighbour.neighbours.iter().position(|&b| b == current))
+                    .flatten();
                 if let Some(f) = self.facets.get_mut(usize::from(n)) {
                     f.mark = if seen { visible_mark } else { hidden_mark };
                 }
