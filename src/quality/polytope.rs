@@ -379,9 +379,17 @@ impl Complex {
                     continue;
                 }
                 let seen = neighbour.mark != hidden_mark && self.sees(neighbour, &p, strictness);
-                // The slot back to `current`, needed only on the horizon.
+                // The slot back to `current` (the one match of a closed
+                // complex), needed only on the horizon; found by selects,
+                // not by an early exit, whose branch mispredicts.
                 let back = (!seen)
-                    .then(|| neighbour.neighbours.iter().position(|&b| b == current))
+                    .then(|| {
+                        let mut back = None;
+                        for (k, &b) in neighbour.neighbours.iter().enumerate() {
+                            back = if b == current { Some(k) } else { back };
+                        }
+                        back
+                    })
                     .flatten();
                 if let Some(f) = self.facets.get_mut(usize::from(n)) {
                     f.mark = if seen { visible_mark } else { hidden_mark };
@@ -570,14 +578,11 @@ fn link_cone(
         // The ridge's five vertices (each packed with its slot below it),
         // sorted once: each key leaves out the one in slot j.
         let mut five = [0u32; 5];
-        let mut n = 0;
-        for (k, &v) in vertices.iter().enumerate() {
-            if k as u8 != ridge.slot {
-                if let Some(slot) = five.get_mut(n) {
-                    *slot = (u32::from(v) << 8) | k as u32;
-                }
-                n += 1;
-            }
+        for (n, slot) in five.iter_mut().enumerate() {
+            // Slots 0.. skipping the new point's, without a branch on it.
+            let k = n + usize::from(n >= usize::from(ridge.slot));
+            let v = vertices.get(k).copied().unwrap_or(NONE);
+            *slot = (u32::from(v) << 8) | k as u32;
         }
         let five = sort5(five);
         let [v0, v1, v2, v3, v4] = five.map(|x| u64::from(x >> 8));
