@@ -27,7 +27,7 @@ pub fn run_with_interior_search<S: SupportMap>(
     config: &GjkConfig,
     certify: impl FnMut(&Vec6) -> bool,
 ) -> GjkResult {
-    run_keeping_simplex(set, config, certify, false).0
+    run_keeping_simplex(set, config, certify, false, |_| false).0
 }
 
 /// [`run_with_interior_search`], also returning the 7-point simplex of
@@ -35,17 +35,23 @@ pub fn run_with_interior_search<S: SupportMap>(
 /// confirmed by the f64 frame, or the interior search's); `None` for every
 /// other exit. With `tilt`, a search that ends neither inside nor
 /// separated is followed by one more on the [`Tilted`] set, whose "inside"
-/// simplex is kept (for symmetric grasps; see [`Tilted`]).
+/// simplex is kept (for symmetric grasps; see [`Tilted`]). `proves_inside`
+/// is the caller's own proof of Wolfe's "inside" simplex (the complete
+/// test's closure witness); where it holds, the f64 frame's confirmation
+/// is not needed.
 pub(crate) fn run_keeping_simplex<S: SupportMap>(
     set: &S,
     config: &GjkConfig,
     mut certify: impl FnMut(&Vec6) -> bool,
     tilt: bool,
+    mut proves_inside: impl FnMut(&[Vec6; MAX_SIMPLEX]) -> bool,
 ) -> (GjkResult, Option<[Vec6; MAX_SIMPLEX]>) {
     let (result, simplex, margin) = wolfe(set, config, &mut certify);
     match result.exit {
         GjkExit::Separated => return (result, None),
-        GjkExit::Inside if confirms_inside(&simplex.points, margin) => {
+        GjkExit::Inside
+            if proves_inside(&simplex.points) || confirms_inside(&simplex.points, margin) =>
+        {
             return (result, Some(simplex.points))
         }
         _ => {}

@@ -313,18 +313,37 @@ pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun<Closure>, E
     let workable = disks.workable_scale;
     let certify =
         |x: &gjk::Vec6| workable && wrench::kernel_admits(grasp, &disks.certificate_of(x));
+    // Wolfe's own "inside" simplex is tried as a witness first: a witness
+    // that verifies is the proof, and the f64 frame's confirmation (a
+    // second 7×7 inverse) is then skipped.
+    #[cfg_attr(not(feature = "exact-search"), allow(unused_mut))]
+    let mut tried: Option<([gjk::Vec6; 7], Closure)> = None;
     #[cfg(feature = "exact-search")]
-    let (result, simplex) = engine::run_keeping_simplex(&disks, config, certify, true);
+    let (result, simplex) = {
+        let prove = |points: &[gjk::Vec6; 7]| {
+            let answer = proven_inside(grasp, &disks, points);
+            let proven = matches!(answer, Closure::ForceClosure { .. });
+            tried = Some((*points, answer));
+            proven
+        };
+        engine::run_keeping_simplex(&disks, config, certify, true, prove)
+    };
     #[cfg(not(feature = "exact-search"))]
     let (result, simplex) = engine::run_keeping_wolfe_simplex(&disks, config, certify);
     let closure = match (result.exit, simplex) {
         (GjkExit::Separated, _) => Closure::NotForceClosure {
             certificate: disks.certificate_of(&result.direction),
         },
-        (GjkExit::Inside, Some(points)) => match proven_inside(grasp, &disks, &points) {
-            Closure::Undecided => deeper_search(grasp, &disks),
-            proven => proven,
-        },
+        (GjkExit::Inside, Some(points)) => {
+            let answer = match tried {
+                Some((seen, answer)) if seen == points => answer,
+                _ => proven_inside(grasp, &disks, &points),
+            };
+            match answer {
+                Closure::Undecided => deeper_search(grasp, &disks),
+                proven => proven,
+            }
+        }
         _ => deeper_search(grasp, &disks),
     };
     Ok(GjkRun {
