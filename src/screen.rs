@@ -5,9 +5,9 @@
 //! general analysis of Sections IV and V, the screen tries one such candidate
 //! per test:
 //! - forces: the sum of the unit normals `Σ n̂_i`;
-//! - torques about `p_k`: the sum of the unit central torques `Σ_j m̂_j`,
-//!   `m_j = (p_j − p_k) × n̂_j` (the bisector of contact `j`'s fan lies along
-//!   `m_j`, Section V).
+//! - torques about `p_k`: the direction making equal angles with the three
+//!   unit central torques `m̂_j`, `m_j = (p_j − p_k) × n̂_j` (the bisector of
+//!   contact `j`'s fan lies along `m_j`, Section V), oriented toward them.
 //!
 //! A candidate is accepted only if it lies *strictly* inside every dual cone,
 //! by a margin that covers the rounding of the check, in squared,
