@@ -9,7 +9,9 @@
 //! test is skipped under Miri for time.
 #![cfg(feature = "capi")]
 
+mod capi_support;
 mod common;
+use capi_support::{v, Soa, TETRA};
 
 use core::ffi::CStr;
 use core::mem::{align_of, offset_of, size_of};
@@ -21,10 +23,6 @@ use graspspan_status::*;
 
 const ORIGIN: graspspan_vec3 = v(0.0, 0.0, 0.0);
 
-const fn v(x: f32, y: f32, z: f32) -> graspspan_vec3 {
-    graspspan_vec3 { x, y, z }
-}
-
 fn contact(p: graspspan_vec3, n: graspspan_vec3, mu: f32) -> graspspan_contact {
     graspspan_contact {
         position: p,
@@ -32,14 +30,6 @@ fn contact(p: graspspan_vec3, n: graspspan_vec3, mu: f32) -> graspspan_contact {
         mu,
     }
 }
-
-/// Vertices of a regular tetrahedron centred at the origin.
-const TETRA: [graspspan_vec3; 4] = [
-    v(1.0, 1.0, 1.0),
-    v(1.0, -1.0, -1.0),
-    v(-1.0, 1.0, -1.0),
-    v(-1.0, -1.0, 1.0),
-];
 
 /// Fingers on a regular tetrahedron pushing toward its centre with mu = 0.5:
 /// force closure (the normals alone positively span R^3 and every torque
@@ -1339,64 +1329,6 @@ fn aos_layout(g: &[graspspan_grasp]) -> graspspan_strided_grasps {
             grasp_stride: gs,
             contact_stride: cs,
         },
-    }
-}
-
-/// The same grasps as struct-of-arrays: positions and normals column-major
-/// `3 × 4N` (component stride 4·4N bytes, like an Eigen `Matrix3Xf`
-/// transposed), mu as `N × 4`.
-struct Soa {
-    positions: Vec<f32>,
-    normals: Vec<f32>,
-    mu: Vec<f32>,
-    n: usize,
-}
-
-impl Soa {
-    fn of(g: &[graspspan_grasp]) -> Soa {
-        let n = g.len();
-        let mut s = Soa {
-            positions: vec![0.0; 12 * n],
-            normals: vec![0.0; 12 * n],
-            mu: vec![0.0; 4 * n],
-            n,
-        };
-        for (i, grasp) in g.iter().enumerate() {
-            for (k, c) in grasp.contacts.iter().enumerate() {
-                let col = 4 * i + k;
-                for (j, (p, q)) in [
-                    (c.position.x, c.normal.x),
-                    (c.position.y, c.normal.y),
-                    (c.position.z, c.normal.z),
-                ]
-                .into_iter()
-                .enumerate()
-                {
-                    s.positions[j * 4 * n + col] = p;
-                    s.normals[j * 4 * n + col] = q;
-                }
-                s.mu[col] = c.mu;
-            }
-        }
-        s
-    }
-
-    fn layout(&self) -> graspspan_strided_grasps {
-        let vec3 = |base: &Vec<f32>| graspspan_strided_vec3 {
-            base: base.as_ptr(),
-            grasp_stride: 16,
-            contact_stride: 4,
-            component_stride: 16 * self.n,
-        };
-        graspspan_strided_grasps {
-            positions: vec3(&self.positions),
-            normals: vec3(&self.normals),
-            mu: graspspan_strided_float {
-                base: self.mu.as_ptr(),
-                grasp_stride: 16,
-                contact_stride: 4,
-            },
-        }
     }
 }
 

@@ -29,26 +29,13 @@ use std::ffi::CStr;
 use graspspan::capi::graspspan_status::*;
 use graspspan::capi::*;
 
-const fn v(x: f32, y: f32, z: f32) -> graspspan_vec3 {
-    graspspan_vec3 { x, y, z }
-}
+mod capi_support;
+use capi_support::{tetrahedron, v, Soa};
 
 /// Fingers on a regular tetrahedron pressing to its centre, mu = 0.5:
 /// force closure, every test spans.
 fn tetra() -> graspspan_grasp {
-    let p = [
-        v(1.0, 1.0, 1.0),
-        v(1.0, -1.0, -1.0),
-        v(-1.0, 1.0, -1.0),
-        v(-1.0, -1.0, 1.0),
-    ];
-    graspspan_grasp {
-        contacts: p.map(|p| graspspan_contact {
-            position: p,
-            normal: v(-p.x, -p.y, -p.z),
-            mu: 0.5,
-        }),
-    }
+    tetrahedron(0.5)
 }
 
 /// The same fingers all pushing along +z: the force test fails.
@@ -318,62 +305,10 @@ fn nan_payloads_and_subnormals_through_c() {
     assert!(unsafe { out.assume_init() }.force_closure);
 }
 
-/// A struct-of-arrays of `n` grasps in allocations of exactly the size the
-/// layout addresses: x, y, z blocks of `4n` floats for positions and
-/// normals, `4n` mu.
-struct ExactSoa {
-    positions: Box<[f32]>,
-    normals: Box<[f32]>,
-    mu: Box<[f32]>,
-}
-
-impl ExactSoa {
-    fn of(g: &[graspspan_grasp]) -> ExactSoa {
-        let n = g.len();
-        let mut s = ExactSoa {
-            positions: vec![0.0; 12 * n].into_boxed_slice(),
-            normals: vec![0.0; 12 * n].into_boxed_slice(),
-            mu: vec![0.0; 4 * n].into_boxed_slice(),
-        };
-        for (i, grasp) in g.iter().enumerate() {
-            for (k, c) in grasp.contacts.iter().enumerate() {
-                let col = 4 * i + k;
-                let p = [c.position.x, c.position.y, c.position.z];
-                let q = [c.normal.x, c.normal.y, c.normal.z];
-                for j in 0..3 {
-                    s.positions[j * 4 * n + col] = p[j];
-                    s.normals[j * 4 * n + col] = q[j];
-                }
-                s.mu[col] = c.mu;
-            }
-        }
-        s
-    }
-
-    fn layout(&self) -> graspspan_strided_grasps {
-        let n = self.mu.len() / 4;
-        let vec3 = |base: &[f32]| graspspan_strided_vec3 {
-            base: base.as_ptr(),
-            grasp_stride: 16,
-            contact_stride: 4,
-            component_stride: 16 * n,
-        };
-        graspspan_strided_grasps {
-            positions: vec3(&self.positions),
-            normals: vec3(&self.normals),
-            mu: graspspan_strided_float {
-                base: self.mu.as_ptr(),
-                grasp_stride: 16,
-                contact_stride: 4,
-            },
-        }
-    }
-}
-
 #[test]
 fn strided_batches_read_exactly_the_addressed_floats() {
     let grasps = [tetra(), pushed(), tetra()];
-    let soa = ExactSoa::of(&grasps);
+    let soa = Soa::of(&grasps);
     let layout = soa.layout();
     // Outputs in allocations of exactly `count` elements, uninitialised.
     let mut passes: Box<[MaybeUninit<bool>]> = Box::new_uninit_slice(3);

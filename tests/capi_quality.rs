@@ -8,31 +8,12 @@ use core::mem::{offset_of, size_of};
 use core::ptr;
 
 use graspspan::capi::*;
+
+mod capi_support;
+use capi_support::{tetrahedron, v};
 use graspspan::{quality, Contact, Grasp, QualityConfig, Vec3};
 
 use graspspan_status::*;
-
-const fn v(x: f32, y: f32, z: f32) -> graspspan_vec3 {
-    graspspan_vec3 { x, y, z }
-}
-
-/// Fingers on a regular tetrahedron pushing toward its centre: force
-/// closure, with mu = 0.5.
-fn tetrahedron(mu: f32) -> graspspan_grasp {
-    let p = [
-        v(1.0, 1.0, 1.0),
-        v(1.0, -1.0, -1.0),
-        v(-1.0, 1.0, -1.0),
-        v(-1.0, -1.0, 1.0),
-    ];
-    graspspan_grasp {
-        contacts: p.map(|p| graspspan_contact {
-            position: p,
-            normal: v(-p.x, -p.y, -p.z),
-            mu,
-        }),
-    }
-}
 
 fn rust_grasp(g: &graspspan_grasp) -> Grasp {
     let c = |c: &graspspan_contact| {
