@@ -719,15 +719,7 @@ fn finite_positions_whose_differences_overflow_are_answered() {
         0x75757575, 0x75757575, 0x75757575, 0x75757575, 0x75757575, 0x75757575, 0x75757575,
     ];
     let f = words.map(f32::from_bits);
-    let c = |k: usize| {
-        let b = 7 * k;
-        Contact::new(
-            Vec3::new(f[b], f[b + 1], f[b + 2]),
-            Vec3::new(f[b + 3], f[b + 4], f[b + 5]),
-            f[b + 6],
-        )
-    };
-    let g = Grasp::new([c(0), c(1), c(2), c(3)]);
+    let g = common::grasp_of(&f);
     assert!(f.iter().all(|x| x.is_finite()), "every field is finite");
     assert_eq!(graspspan::filter(&g), Ok(false));
     let report = filter_report(&g);

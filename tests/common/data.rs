@@ -46,7 +46,14 @@ pub fn parse_grasp(line: &str) -> Grasp {
                 .unwrap_or_else(|e| panic!("bad number {t:?}: {e}"))
         })
         .collect();
-    assert_eq!(v.len(), 28, "expected 28 numbers: {line}");
+    let numbers: [f32; 28] = v
+        .try_into()
+        .unwrap_or_else(|v: Vec<f32>| panic!("expected 28 numbers, got {}: {line}", v.len()));
+    grasp_of(&numbers)
+}
+
+/// The grasp of 28 numbers: each contact's seven [`fields`] in turn.
+pub fn grasp_of(v: &[f32; 28]) -> Grasp {
     let c = |i: usize| {
         let b = 7 * i;
         Contact::new(

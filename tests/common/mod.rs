@@ -24,7 +24,8 @@ pub mod oracle;
 
 pub use check::{force_certificate_ok, torque_certificate_ok, wrench_certificate_ok};
 pub use data::{
-    answers, describe, fields, load_bad, load_grasps, load_reference, parse_grasp, Labeled,
+    answers, describe, fields, grasp_of, load_bad, load_grasps, load_reference, parse_grasp,
+    Labeled,
 };
 pub use oracle::{Oracle, Side, Truth};
 
