@@ -7,7 +7,8 @@
 //! Every quantity of the measure is computed in f64 from the f32 inputs.
 //! Each computed value carries a rounding error below a few dozen units of
 //! 2^-53 (1.1e-16) of the magnitudes it is formed from; the bounds add
-//! [`MARGIN`] = 1e-12 of those magnitudes instead, a thousandfold
+//! [`MARGIN`] = 1e-12 of those magnitudes (or of a computed bound on
+//! them, such as `|ν||v|` for `Σ|ν_k v_k|`) instead, a thousandfold
 //! headroom that no rounding analysis of these short formulas can
 //! approach, and still a billionth of the smallest tolerance the measure
 //! is asked for.
