@@ -378,9 +378,12 @@ const WITNESS_PULLS: [f32; 2] = [2e-6, 4e-7];
 /// that follow an undecided run (the run's own margin is 1e-5).
 const DEEPER_MARGINS: [f32; 4] = [1e-6, 1e-7, 1e-8, 1e-9];
 
-/// Most swaps of the greedy deepening ([`interior::deepen`]) of a shallow
-/// inside simplex.
-const DEEPEN_PIVOTS: usize = 64;
+/// Most swaps of each greedy deepening ([`interior::deepen`]) of a
+/// search's last simplex (each swap tries the farthest points of all seven
+/// facets, up to 49 frames: the twelve deepenings of one undecided grasp
+/// are bounded by 4,704 frames). Eight suffice for every grasp of the
+/// near-degenerate campaign that a deepening proves.
+const DEEPEN_PIVOTS: usize = 8;
 
 /// After a run that proved nothing: the interior search again, plain and
 /// with both tilts ([`interior::Tilted`]), with the smaller [`DEEPER_MARGINS`]. The
