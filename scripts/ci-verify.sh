@@ -22,7 +22,8 @@
 #   GRASPSPAN_FUZZ_RUNS, GRASPSPAN_FUZZ_SEED (libFuzzer -seed, default 1;
 #   0 = random), GRASPSPAN_FUZZ_TARGETS="a b" (a subset),
 #   GRASPSPAN_FUZZ_PARALLEL, GRASPSPAN_FUZZ_TIME_LIMIT (seconds per target,
-#   default 1500: a target that has not finished its runs by then fails),
+#   default 2400: a target that has not finished its runs by then fails;
+#   force_closure_gjk, the slowest, took 1,278 s on 2026-12-22),
 #   GRASPSPAN_SKIP_FUZZ=1, GRASPSPAN_SKIP_MIRI=1, CARGO_TARGET_DIR.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -40,7 +41,7 @@ SEED=${GRASPSPAN_FUZZ_SEED:-1}
 # last targets to finish are short ones.
 TARGETS=${GRASPSPAN_FUZZ_TARGETS:-"force_closure_gjk filter_report filter filter_batch force_closure torques_span verifiers forces_span"}
 PARALLEL=${GRASPSPAN_FUZZ_PARALLEL:-$(nproc 2>/dev/null || echo 2)}
-TIME_LIMIT=${GRASPSPAN_FUZZ_TIME_LIMIT:-1500}
+TIME_LIMIT=${GRASPSPAN_FUZZ_TIME_LIMIT:-2400}
 
 passed=0
 failed=0
