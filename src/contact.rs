@@ -43,7 +43,7 @@ impl Contact {
         let (p, n) = (self.position, self.normal);
         let zero_if_finite = (p.x * 0.0 + p.y * 0.0 + p.z * 0.0)
             + (n.x * 0.0 + n.y * 0.0 + n.z * 0.0 + self.mu * 0.0);
-        zero_if_finite == 0.0 && n.l1_norm() > 0.0 && self.mu >= 0.0
+        (zero_if_finite == 0.0) & (n.l1_norm() > 0.0) & (self.mu >= 0.0)
     }
 
     /// The error naming what is wrong (called only when something is).
@@ -73,8 +73,26 @@ impl Grasp {
         Grasp { contacts }
     }
 
-    /// Checks every contact, reporting the first bad one.
+    /// Checks every contact, reporting the first bad one. The common
+    /// answer comes first: one branch-free pass over the four contacts;
+    /// only a grasp that fails it walks them, out of line, for its error.
+    #[inline]
     pub fn validate(&self) -> Result<(), Error> {
+        if self
+            .contacts
+            .iter()
+            .fold(true, |ok, c| ok & c.looks_valid())
+        {
+            Ok(())
+        } else {
+            self.first_error()
+        }
+    }
+
+    /// The error of a grasp that failed the quick pass.
+    #[cold]
+    #[inline(never)]
+    fn first_error(&self) -> Result<(), Error> {
         validate_contacts(&self.contacts)
     }
 }

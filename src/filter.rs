@@ -60,32 +60,12 @@ pub enum Rejection {
 /// first one found, so a grasp that several tests reject may be reported by
 /// any of them.
 pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
-    validate(grasp)?;
+    grasp.validate()?;
     let block = Block::<1>::of_grasps(&[grasp]);
     if let Some(rejection) = first_candidates(&block) {
         return Ok(Some(rejection));
     }
     staged_rejection(grasp, &block)
-}
-
-/// [`Grasp::validate`], its common answer first: one branch-free pass over
-/// the four contacts checks what `validate` checks (every component finite:
-/// `x·0` sums to zero; the normal not zero: `|n|_1 > 0`; `mu >= 0`), and
-/// only a grasp that fails it goes through `validate`, for its error.
-#[inline]
-fn validate(grasp: &Grasp) -> Result<(), Error> {
-    let valid = grasp.contacts.iter().fold(true, |valid, c| {
-        let (p, n) = (c.position, c.normal);
-        let zero_if_finite = (p.x * 0.0 + p.y * 0.0)
-            + (p.z * 0.0 + n.x * 0.0)
-            + (n.y * 0.0 + n.z * 0.0 + c.mu * 0.0);
-        valid & (zero_if_finite == 0.0) & (n.l1_norm() > 0.0) & (c.mu >= 0.0)
-    });
-    if valid {
-        Ok(())
-    } else {
-        grasp.validate()
-    }
 }
 
 /// The screen's first candidates of the five tests on a one-grasp block
@@ -145,7 +125,7 @@ pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
 
 /// All five tests, with their certificates.
 pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
-    validate(grasp)?;
+    grasp.validate()?;
     let block = Block::<1>::of_grasps(&[grasp]);
     let prepared = Prepared::new(grasp)?;
     let forces = match accepted(block.force_certificate()) {
@@ -267,7 +247,7 @@ fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     // compute on a valid grasp of the block; their results are never read.
     let mut rejected: Mask<BATCH_LANES> = [u32::MAX; BATCH_LANES];
     for (r, g) in rejected.iter_mut().zip(grasps) {
-        match validate(g) {
+        match g.validate() {
             Ok(()) => *r = 0,
             Err(e) => first_error = first_error.or(Some(e)),
         }

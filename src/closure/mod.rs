@@ -310,9 +310,7 @@ pub fn exact_gjk(grasp: &Grasp, config: &GjkConfig) -> Result<GjkRun<Closure>, E
     let disks = wrench::WrenchDisks::of_grasp(grasp)?;
     // Outside the workable range no f32 separation is trusted; an "inside"
     // is still proven by its witness, whose check is f64 and scale-free.
-    let workable = disks.workable_scale;
-    let certify =
-        |x: &gjk::Vec6| workable && wrench::kernel_admits(grasp, &disks.certificate_of(x));
+    let certify = |x: &gjk::Vec6| disks.certifies(grasp, x);
     // Wolfe's own "inside" simplex is tried as a witness first: a witness
     // that verifies is the proof, and the f64 frame's confirmation (a
     // second 7×7 inverse) is then skipped.
@@ -406,9 +404,6 @@ const DEEPEN_PIVOTS: usize = 8;
 #[inline(never)]
 fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
     use gjk::SupportMap;
-    let certify = |x: &gjk::Vec6| {
-        disks.workable_scale && wrench::kernel_admits(grasp, &disks.certificate_of(x))
-    };
     let size = scalar::sqrt(largest_extent2(disks));
     let start = [disks.start_point()];
     // A proven "inside" wins over a rejection within the slack: the
@@ -438,7 +433,7 @@ fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
                 }
                 // Only the plain search's facet normals are support-exact.
                 interior::Interior::Separated(d)
-                    if rejection.is_none() && tilt.is_none() && certify(&d) =>
+                    if rejection.is_none() && tilt.is_none() && disks.certifies(grasp, &d) =>
                 {
                     rejection = Some(disks.certificate_of(&d));
                 }

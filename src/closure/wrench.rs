@@ -147,6 +147,12 @@ impl WrenchDisks {
         })
     }
 
+    /// Does direction `d` stand for a certificate the kernel accepts? Never
+    /// outside the workable scale, where no f32 separation is trusted.
+    pub fn certifies(&self, grasp: &Grasp, d: &Vec6) -> bool {
+        self.workable_scale && kernel_admits(grasp, &self.certificate_of(d))
+    }
+
     /// The certificate that direction `d` stands for (rescaled by an exact
     /// power of two so its largest component is in `[1, 2)`).
     pub fn certificate_of(&self, d: &Vec6) -> WrenchCertificate {
