@@ -103,7 +103,7 @@ static void test_version_and_layout(void) {
   CHECK(strcmp(expected, GRASPSPAN_VERSION_STRING) == 0, 0);
   CHECK(sizeof(graspspan_vec3) == 12 && sizeof(graspspan_contact) == 28, 0);
   CHECK(sizeof(graspspan_grasp) == 112 && sizeof(graspspan_report) == 68, 0);
-  CHECK(sizeof(graspspan_closure) == 156 && sizeof(graspspan_status) == 4, 0);
+  CHECK(sizeof(graspspan_closure) == 260 && sizeof(graspspan_status) == 4, 0);
   CHECK(sizeof(graspspan_verdict) == 4 && offsetof(graspspan_closure, verdict) == 4, 0);
   CHECK(offsetof(graspspan_report, torques_span) == 1 && offsetof(graspspan_report, passes) == 5, 0);
   CHECK(offsetof(graspspan_report, force_certificate) == 8, 0);
@@ -112,6 +112,10 @@ static void test_version_and_layout(void) {
   CHECK(offsetof(graspspan_closure, certificate_origin) == 32, 0);
   CHECK(offsetof(graspspan_closure, witness_contacts) == 44, 0);
   CHECK(offsetof(graspspan_closure, witness_forces) == 72, 0);
+  CHECK(offsetof(graspspan_closure, witness_extra_count) == 156, 0);
+  CHECK(offsetof(graspspan_closure, witness_extra_contacts) == 160, 0);
+  CHECK(offsetof(graspspan_closure, witness_extra_forces) == 180, 0);
+  CHECK(offsetof(graspspan_closure, witness_extra_weights) == 240, 0);
   CHECK(GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE == 0 && GRASPSPAN_VERDICT_FORCE_CLOSURE == 1 &&
             GRASPSPAN_VERDICT_UNDECIDED == 2,
         0);
@@ -629,6 +633,103 @@ static void test_witness_arguments(const graspspan_grasp *bad, size_t nbad) {
         0);
 }
 
+/* Two frictionless contacts pushing against each other along one line
+ * (the other two frictional): every simplex of seven wrenches has the
+ * origin on a face, so the witness needs extra forces (f32 bit patterns of
+ * position, normal and mu per contact). */
+static graspspan_grasp opposed_frictionless_grasp(void) {
+  static const uint32_t bits[4][7] = {
+      {0x40ae091b, 0x40ceb661, 0x40077e87, 0xbef6fe6a, 0xbf525a4f, 0x3e9b62e9, 0x3f0a472d},
+      {0xc0d47fad, 0xc10ce4c5, 0x40a6edd2, 0x3ef6fe6a, 0x3f525a4f, 0xbe9b62e9, 0x3ee2a217},
+      {0xc0b6a5e9, 0xbff9b49c, 0xc0d1ce6f, 0x3ec58799, 0x3de4d9b8, 0x3f6a713a, 0x00000000},
+      {0x3fdf0cd8, 0x3e541093, 0x41320f3d, 0xbec58799, 0xbde4d9b8, 0xbf6a713a, 0x00000000},
+  };
+  graspspan_grasp g;
+  float v[7];
+  int i, k;
+  for (i = 0; i < 4; i++) {
+    for (k = 0; k < 7; k++) {
+      memcpy(&v[k], &bits[i][k], sizeof(float));
+    }
+    g.contacts[i].position.x = v[0];
+    g.contacts[i].position.y = v[1];
+    g.contacts[i].position.z = v[2];
+    g.contacts[i].normal.x = v[3];
+    g.contacts[i].normal.y = v[4];
+    g.contacts[i].normal.z = v[5];
+    g.contacts[i].mu = v[6];
+  }
+  return g;
+}
+
+/* graspspan_verify_closure_proof: the extended witness of the opposed
+ * frictionless grasp holds (and the seven-force check alone refuses it);
+ * it is refused with an extra weight negated or its extras dropped, and
+ * with an extra count above 5, an extra contact above 3 or a verdict code
+ * above 2 is INVALID_ARGUMENT; NULL pointers are NULL_POINTER; a
+ * certificate answer holds, an undecided one does not; nothing is written
+ * on an error. */
+static void test_closure_proof(void) {
+  const graspspan_grasp g = opposed_frictionless_grasp(), t = tetrahedron_grasp();
+  graspspan_closure c, m, e;
+  graspspan_grasp s = t;
+  bool holds = false;
+  CHECK(LIB(graspspan_force_closure(&g, &c)) == GRASPSPAN_STATUS_OK && c.verdict == GRASPSPAN_VERDICT_FORCE_CLOSURE &&
+            c.witness_extra_count > 0 && c.witness_extra_count <= 5,
+        0);
+  CHECK(LIB(graspspan_verify_closure_proof(&g, &c, &holds)) == GRASPSPAN_STATUS_OK && holds, 0);
+  CHECK(LIB(graspspan_verify_closure_witness(&g, c.witness_contacts, c.witness_forces, &holds)) ==
+                GRASPSPAN_STATUS_OK &&
+            !holds,
+        0);
+  m = c;
+  m.witness_extra_weights[0] = -m.witness_extra_weights[0];
+  CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_OK && !holds, 1);
+  m = c;
+  m.witness_extra_count = 0;
+  CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_OK && !holds, 2);
+  m = c;
+  m.witness_extra_count = 6;
+  poison(&holds);
+  CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_INVALID_ARGUMENT &&
+            untouched(&holds),
+        3);
+  m = c;
+  m.witness_extra_contacts[0] = 4;
+  poison(&holds);
+  CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_INVALID_ARGUMENT &&
+            untouched(&holds),
+        4);
+  m = c;
+  m.verdict = 3;
+  poison(&holds);
+  CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_INVALID_ARGUMENT &&
+            untouched(&holds),
+        5);
+  poison(&holds);
+  CHECK(LIB(graspspan_verify_closure_proof(NULL, &c, &holds)) == GRASPSPAN_STATUS_NULL_POINTER && untouched(&holds),
+        6);
+  CHECK(LIB(graspspan_verify_closure_proof(&g, NULL, &holds)) == GRASPSPAN_STATUS_NULL_POINTER && untouched(&holds),
+        7);
+  CHECK(LIB(graspspan_verify_closure_proof(&g, &c, NULL)) == GRASPSPAN_STATUS_NULL_POINTER, 8);
+  /* A rejection: the tetrahedron with every normal along +z cannot push
+   * in -z. */
+  {
+    int i;
+    for (i = 0; i < 4; i++) {
+      s.contacts[i].normal.x = 0.0f;
+      s.contacts[i].normal.y = 0.0f;
+      s.contacts[i].normal.z = 1.0f;
+    }
+  }
+  CHECK(LIB(graspspan_force_closure(&s, &e)) == GRASPSPAN_STATUS_OK &&
+            e.verdict == GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE,
+        9);
+  CHECK(LIB(graspspan_verify_closure_proof(&s, &e, &holds)) == GRASPSPAN_STATUS_OK && holds, 9);
+  e.verdict = GRASPSPAN_VERDICT_UNDECIDED;
+  CHECK(LIB(graspspan_verify_closure_proof(&s, &e, &holds)) == GRASPSPAN_STATUS_OK && !holds, 10);
+}
+
 /* The batches' answers must equal the single-grasp calls. */
 static bool vec_equal(graspspan_vec3 a, graspspan_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
@@ -642,6 +743,12 @@ static bool closure_equal(const graspspan_closure *a, const graspspan_closure *b
   for (j = 0; j < 7; j++) {
     same = same && a->witness_contacts[j] == b->witness_contacts[j] &&
            vec_equal(a->witness_forces[j], b->witness_forces[j]);
+  }
+  same = same && a->witness_extra_count == b->witness_extra_count;
+  for (j = 0; j < 5; j++) {
+    same = same && a->witness_extra_contacts[j] == b->witness_extra_contacts[j] &&
+           vec_equal(a->witness_extra_forces[j], b->witness_extra_forces[j]) &&
+           a->witness_extra_weights[j] == b->witness_extra_weights[j];
   }
   return same;
 }
@@ -1148,6 +1255,7 @@ int main(int argc, char **argv) {
     test_batches_with_bad(grasps, n, bad, nbad);
   }
   test_batch_arguments();
+  test_closure_proof();
   free(grasps);
   free(bad);
   free(l);

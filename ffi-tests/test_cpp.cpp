@@ -345,6 +345,8 @@ void test_witnesses(const std::vector<graspspan::Grasp>& grasps, const std::vect
     CHECK(l[i].closure != 1 || v == graspspan::Verdict::ForceClosure, i);
     CHECK(l[i].closure != 0 || v == graspspan::Verdict::NotForceClosure, i);
     const auto w = graspspan::verify_closure_witness(g, c.value);
+    const auto proof = graspspan::verify_proof(g, c.value);
+    CHECK(proof.ok() && proof.value == (v != graspspan::Verdict::Undecided), i);
     if (v == graspspan::Verdict::ForceClosure) {
       ++witnessed;
       CHECK(w.ok() && w.value && no_certificate(c.value), i);

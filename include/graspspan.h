@@ -211,10 +211,17 @@ typedef struct graspspan_report {
  *   (`graspspan_verify_wrench_certificate`).
  * - `verdict == GRASPSPAN_VERDICT_FORCE_CLOSURE` (and `force_closure`
  *   true): from `graspspan_force_closure`, `witness_forces[j]` is a force
- *   inside the friction cone of contact `witness_contacts[j]`, and the
- *   seven wrenches `(f_j, p × f_j)` positively span R^6
- *   (`graspspan_verify_closure_witness`). The linearized baseline leaves
- *   the witness zero.
+ *   inside the friction cone of contact `witness_contacts[j]`, and so are
+ *   the first `witness_extra_count` (usually 0, at most 5) of the
+ *   `witness_extra_forces` at `witness_extra_contacts`; the seven basis
+ *   wrenches `w_j = (f_j, p × f_j)` have rank 6 and
+ *   `Σ λ_j w_j + Σ_k witness_extra_weights[k]·v_k = 0` with every
+ *   `λ_j > 0` (`v_k` the extras' wrenches), so all of them positively
+ *   span R^6 (`graspspan_verify_closure_proof`, or
+ *   `graspspan_verify_closure_witness` for a witness without extras). The
+ *   extras appear only where every simplex of wrenches has the origin on
+ *   a face (frictionless contacts opposed on one line). The linearized
+ *   baseline leaves the witness zero.
  * - `verdict == GRASPSPAN_VERDICT_UNDECIDED`: neither proven; all proof
  *   fields are zero.
  *
@@ -251,6 +258,22 @@ typedef struct graspspan_closure {
    * The seven witness forces.
    */
   struct graspspan_vec3 witness_forces[7];
+  /**
+   * How many extra witness forces are used (0 to 5).
+   */
+  uint32_t witness_extra_count;
+  /**
+   * The contact (0 to 3) of each used extra witness force.
+   */
+  uint32_t witness_extra_contacts[5];
+  /**
+   * The extra witness forces.
+   */
+  struct graspspan_vec3 witness_extra_forces[5];
+  /**
+   * The extra forces' positive coefficients in the null combination.
+   */
+  float witness_extra_weights[5];
 } graspspan_closure;
 
 /**
@@ -584,6 +607,28 @@ graspspan_status graspspan_verify_closure_witness(const struct graspspan_grasp *
                                                   const uint32_t *contacts,
                                                   const struct graspspan_vec3 *forces,
                                                   bool *holds);
+
+/**
+ * Checks the proof of a complete test's answer: `*holds` is true when
+ * `closure->verdict` is `GRASPSPAN_VERDICT_FORCE_CLOSURE` and its witness
+ * fields (the seven basis forces and the `witness_extra_count` extras)
+ * prove force closure exactly as `graspspan_verify_closure_witness` does,
+ * or when it is `GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE` and its certificate
+ * fields pass `graspspan_verify_wrench_certificate`; false for
+ * `GRASPSPAN_VERDICT_UNDECIDED`. A NULL pointer is
+ * `GRASPSPAN_STATUS_NULL_POINTER`; another verdict code
+ * `GRASPSPAN_STATUS_INVALID_ARGUMENT`; then an invalid grasp its status,
+ * and a witness contact outside 0 to 3 or an extra count above 5
+ * `GRASPSPAN_STATUS_INVALID_ARGUMENT`. `*holds` is written only on
+ * `GRASPSPAN_STATUS_OK`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid for a read of one grasp and one
+ * `graspspan_closure`, and a write of one `bool`.
+ */
+graspspan_status graspspan_verify_closure_proof(const struct graspspan_grasp *grasp,
+                                                const struct graspspan_closure *closure,
+                                                bool *holds);
 
 /**
  * Checks a wrench certificate of the complete test, `(force, torque)` about

@@ -75,12 +75,16 @@ static_assert(offsetof(Report, torques_span) == 1 && offsetof(Report, passes) ==
                   offsetof(Report, force_certificate) == 8 &&
                   offsetof(Report, torque_certificates) == 20,
               "graspspan_report field offsets");
-static_assert(sizeof(Closure) == 156 && alignof(Closure) == 4, "graspspan_closure layout");
+static_assert(sizeof(Closure) == 260 && alignof(Closure) == 4, "graspspan_closure layout");
 static_assert(offsetof(Closure, verdict) == 4 && offsetof(Closure, certificate_force) == 8 &&
                   offsetof(Closure, certificate_torque) == 20 &&
                   offsetof(Closure, certificate_origin) == 32 &&
                   offsetof(Closure, witness_contacts) == 44 &&
-                  offsetof(Closure, witness_forces) == 72,
+                  offsetof(Closure, witness_forces) == 72 &&
+                  offsetof(Closure, witness_extra_count) == 156 &&
+                  offsetof(Closure, witness_extra_contacts) == 160 &&
+                  offsetof(Closure, witness_extra_forces) == 180 &&
+                  offsetof(Closure, witness_extra_weights) == 240,
               "graspspan_closure field offsets");
 static_assert(sizeof(graspspan_quality_config) == 24 &&
                   offsetof(graspspan_quality_config, max_iterations) == 20,
@@ -420,10 +424,23 @@ template <typename Bools>
   return r;
 }
 
-/** verify_closure_witness on the witness of a complete test's answer. */
+/** Is the answer's verdict proven by its fields: the witness (with its
+ *  extras) of a "force closure", the certificate of a "not force closure"?
+ *  False for "undecided". */
+[[nodiscard]] inline Result<bool> verify_proof(const Grasp& grasp,
+                                               const Closure& closure) noexcept {
+  Result<bool> r{GRASPSPAN_STATUS_OK, false};
+  r.status = graspspan_verify_closure_proof(&grasp, &closure, &r.value);
+  return r;
+}
+
+/** verify_closure_witness on the witness of a complete test's answer, its
+ *  extra forces included. */
 [[nodiscard]] inline Result<bool> verify_closure_witness(const Grasp& grasp,
                                                          const Closure& closure) noexcept {
-  return verify_closure_witness(grasp, closure.witness_contacts, closure.witness_forces);
+  Closure witness = closure;
+  witness.verdict = GRASPSPAN_VERDICT_FORCE_CLOSURE;
+  return verify_proof(grasp, witness);
 }
 
 /** A static description of any status code; never null. */

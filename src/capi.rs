@@ -161,10 +161,17 @@ pub enum graspspan_verdict {
 ///   (`graspspan_verify_wrench_certificate`).
 /// - `verdict == GRASPSPAN_VERDICT_FORCE_CLOSURE` (and `force_closure`
 ///   true): from `graspspan_force_closure`, `witness_forces[j]` is a force
-///   inside the friction cone of contact `witness_contacts[j]`, and the
-///   seven wrenches `(f_j, p × f_j)` positively span R^6
-///   (`graspspan_verify_closure_witness`). The linearized baseline leaves
-///   the witness zero.
+///   inside the friction cone of contact `witness_contacts[j]`, and so are
+///   the first `witness_extra_count` (usually 0, at most 5) of the
+///   `witness_extra_forces` at `witness_extra_contacts`; the seven basis
+///   wrenches `w_j = (f_j, p × f_j)` have rank 6 and
+///   `Σ λ_j w_j + Σ_k witness_extra_weights[k]·v_k = 0` with every
+///   `λ_j > 0` (`v_k` the extras' wrenches), so all of them positively
+///   span R^6 (`graspspan_verify_closure_proof`, or
+///   `graspspan_verify_closure_witness` for a witness without extras). The
+///   extras appear only where every simplex of wrenches has the origin on
+///   a face (frictionless contacts opposed on one line). The linearized
+///   baseline leaves the witness zero.
 /// - `verdict == GRASPSPAN_VERDICT_UNDECIDED`: neither proven; all proof
 ///   fields are zero.
 ///
@@ -188,6 +195,14 @@ pub struct graspspan_closure {
     pub witness_contacts: [u32; 7],
     /// The seven witness forces.
     pub witness_forces: [graspspan_vec3; 7],
+    /// How many extra witness forces are used (0 to 5).
+    pub witness_extra_count: u32,
+    /// The contact (0 to 3) of each used extra witness force.
+    pub witness_extra_contacts: [u32; 5],
+    /// The extra witness forces.
+    pub witness_extra_forces: [graspspan_vec3; 5],
+    /// The extra forces' positive coefficients in the null combination.
+    pub witness_extra_weights: [f32; 5],
 }
 
 /// The C code of a kernel verdict.
@@ -215,6 +230,11 @@ impl From<&Closure> for graspspan_closure {
             // Contact indices are below 4 by construction.
             out.witness_contacts = w.contacts.map(|i| i as u32);
             out.witness_forces = w.forces.map(graspspan_vec3::from);
+            // At most `WITNESS_EXTRAS` (5) by construction.
+            out.witness_extra_count = w.extras as u32;
+            out.witness_extra_contacts = w.extra_contacts.map(|i| i as u32);
+            out.witness_extra_forces = w.extra_forces.map(graspspan_vec3::from);
+            out.witness_extra_weights = w.extra_weights;
         }
         out
     }
@@ -294,7 +314,8 @@ fn status_of(error: Error) -> graspspan_status {
         Error::InvalidCount { .. }
         | Error::LengthMismatch { .. }
         | Error::InvalidFacets { .. }
-        | Error::InvalidWitnessContact { .. } => INVALID_ARGUMENT,
+        | Error::InvalidWitnessContact { .. }
+        | Error::InvalidWitnessExtras { .. } => INVALID_ARGUMENT,
     }
 }
 
@@ -887,19 +908,82 @@ pub unsafe extern "C" fn graspspan_verify_closure_witness(
         let vectors = input_array(forces, WITNESS_FORCES);
         match (indices, vectors) {
             (Ok(indices), Ok(vectors)) => grasp_test_into(grasp, holds, |g| {
-                let witness = ClosureWitness {
-                    contacts: core::array::from_fn(|j| {
-                        indices.get(j).map_or(usize::MAX, |&i| i as usize)
-                    }),
-                    forces: core::array::from_fn(|j| {
-                        vectors.get(j).map_or(Vec3::ZERO, |&v| v.into())
-                    }),
-                };
+                let witness = ClosureWitness::new(
+                    core::array::from_fn(|j| indices.get(j).map_or(usize::MAX, |&i| i as usize)),
+                    core::array::from_fn(|j| vectors.get(j).map_or(Vec3::ZERO, |&v| v.into())),
+                );
                 crate::verify_closure_witness(g, &witness)
             }),
             (Err(e), _) | (_, Err(e)) => Err(e),
         }
     })
+}
+
+/// Checks the proof of a complete test's answer: `*holds` is true when
+/// `closure->verdict` is `GRASPSPAN_VERDICT_FORCE_CLOSURE` and its witness
+/// fields (the seven basis forces and the `witness_extra_count` extras)
+/// prove force closure exactly as `graspspan_verify_closure_witness` does,
+/// or when it is `GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE` and its certificate
+/// fields pass `graspspan_verify_wrench_certificate`; false for
+/// `GRASPSPAN_VERDICT_UNDECIDED`. A NULL pointer is
+/// `GRASPSPAN_STATUS_NULL_POINTER`; another verdict code
+/// `GRASPSPAN_STATUS_INVALID_ARGUMENT`; then an invalid grasp its status,
+/// and a witness contact outside 0 to 3 or an extra count above 5
+/// `GRASPSPAN_STATUS_INVALID_ARGUMENT`. `*holds` is written only on
+/// `GRASPSPAN_STATUS_OK`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for a read of one grasp and one
+/// `graspspan_closure`, and a write of one `bool`.
+#[no_mangle]
+pub unsafe extern "C" fn graspspan_verify_closure_proof(
+    grasp: *const graspspan_grasp,
+    closure: *const graspspan_closure,
+    holds: *mut bool,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe {
+        match input(closure) {
+            Ok(c) if c.verdict > graspspan_verdict::GRASPSPAN_VERDICT_UNDECIDED as u32 => {
+                Err(INVALID_ARGUMENT)
+            }
+            Ok(c) => {
+                let c = *c;
+                grasp_test_into(grasp, holds, |g| proof_holds(g, &c))
+            }
+            Err(e) => Err(e),
+        }
+    })
+}
+
+/// The check of [`graspspan_verify_closure_proof`] on a kernel grasp.
+fn proof_holds(g: &Grasp, c: &graspspan_closure) -> Result<bool, Error> {
+    const NOT: u32 = graspspan_verdict::GRASPSPAN_VERDICT_NOT_FORCE_CLOSURE as u32;
+    const YES: u32 = graspspan_verdict::GRASPSPAN_VERDICT_FORCE_CLOSURE as u32;
+    let index = |i: u32| usize::try_from(i).unwrap_or(usize::MAX);
+    match c.verdict {
+        YES => {
+            let witness = ClosureWitness {
+                contacts: c.witness_contacts.map(index),
+                forces: c.witness_forces.map(Vec3::from),
+                extras: index(c.witness_extra_count),
+                extra_contacts: c.witness_extra_contacts.map(index),
+                extra_forces: c.witness_extra_forces.map(Vec3::from),
+                extra_weights: c.witness_extra_weights,
+            };
+            crate::verify_closure_witness(g, &witness)
+        }
+        NOT => crate::verify_wrench_certificate(
+            g,
+            &WrenchCertificate::new(
+                c.certificate_force.into(),
+                c.certificate_torque.into(),
+                c.certificate_origin.into(),
+            ),
+        ),
+        // Undecided, and (refused before the call) any other code.
+        _ => g.validate().map(|()| false),
+    }
 }
 
 /// Checks a wrench certificate of the complete test, `(force, torque)` about
@@ -1209,6 +1293,10 @@ const REFUSED_CLOSURE: graspspan_closure = graspspan_closure {
     certificate_origin: ZERO_VEC3,
     witness_contacts: [0; 7],
     witness_forces: [ZERO_VEC3; 7],
+    witness_extra_count: 0,
+    witness_extra_contacts: [0; 5],
+    witness_extra_forces: [ZERO_VEC3; 5],
+    witness_extra_weights: [0.0; 5],
 };
 
 /// The zero vector.

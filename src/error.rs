@@ -45,8 +45,13 @@ pub enum Error {
     },
     /// An entry of a closure witness names a contact outside `0..4`.
     InvalidWitnessContact {
-        /// Index of the entry (`0..7`).
+        /// Index of the entry (`0..7` the basis, `7..12` the extras).
         entry: usize,
+    },
+    /// A closure witness claims more extra forces than it can hold.
+    InvalidWitnessExtras {
+        /// The claimed count (at most `WITNESS_EXTRAS` is valid).
+        count: usize,
     },
 }
 
@@ -75,6 +80,9 @@ impl fmt::Display for Error {
                     f,
                     "closure witness entry {entry}: contact index outside 0..4"
                 )
+            }
+            Error::InvalidWitnessExtras { count } => {
+                write!(f, "closure witness claims {count} extra forces, at most 5")
             }
         }
     }

@@ -133,4 +133,4 @@ pub use quality::{
     quality, quality_in, Quality, QualityConfig, QualityError, QualityExit, QualityWorkspace,
 };
 pub use torque::{torques_span, TorqueSet};
-pub use witness::{verify_closure_witness, ClosureWitness, WITNESS_FORCES};
+pub use witness::{verify_closure_witness, ClosureWitness, WITNESS_EXTRAS, WITNESS_FORCES};

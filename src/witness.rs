@@ -1,19 +1,30 @@
 //! The proof of a "force closure" answer (Section II of the paper: a grasp
 //! is force closure when its contact wrenches positively span R^6).
 //!
-//! A [`ClosureWitness`] is seven contact forces `f_j` at contacts `i_j`.
-//! It proves force closure when
-//! 1. every `f_j` lies in the friction cone of contact `i_j` exactly:
+//! A [`ClosureWitness`] is seven contact forces `f_j` at contacts `i_j`
+//! (the basis), and up to [`WITNESS_EXTRAS`] further forces `g_k` at
+//! contacts `e_k` (the extras; none in most witnesses). It proves force
+//! closure when
+//! 1. every force lies in the friction cone of its contact exactly:
 //!    `f·n >= 0` and `(f·n)²(1 + mu²) >= |f|²|n|²` for the raw normal `n`;
-//! 2. the wrenches `w_j = (f_j, p_{i_j} × f_j)` have rank 6 and a null
-//!    combination `Σ λ_j w_j = 0` with every `λ_j > 0`.
+//! 2. every extra weight `c_k` is positive, the basis wrenches
+//!    `w_j = (f_j, p_{i_j} × f_j)` have rank 6, and
+//!    `Σ λ_j w_j + Σ_k c_k v_k = 0` (`v_k` the extras' wrenches) for some
+//!    `λ` with every `λ_j > 0`.
 //!
-//! Then the seven wrenches positively span R^6 (a rank-6 set of seven
-//! vectors with a strictly positive null combination spans its linear hull
-//! positively), and so do the grasp's wrench cones that contain them. The
-//! property does not depend on the point torques are taken about or on the
-//! torque scale (both are invertible linear maps of wrench space), nor on
-//! the length of any `f_j`.
+//! Then the wrenches positively span R^6: they span it linearly (the
+//! basis does) and have a null combination with every coefficient
+//! positive (the extras' coefficients are one), and a finite set with both
+//! properties spans its linear hull positively. So do the grasp's wrench
+//! cones that contain them. The property does not depend on the point
+//! torques are taken about or on the torque scale (both are invertible
+//! linear maps of wrench space), nor on the length of a basis force.
+//!
+//! Seven forces suffice where the origin lies strictly inside a simplex of
+//! wrenches; where every such simplex has the origin on a face (two
+//! frictionless contacts pushing against each other along one line, whose
+//! wrenches are exact opposites), the extras supply the missing directions:
+//! by Steinitz's theorem at most twelve wrenches (`2·6`) are ever needed.
 //!
 //! [`verify_closure_witness`] checks both conditions in f64 with rigorous
 //! rounding bounds (no slack: a witness on the boundary is refused, not
@@ -21,33 +32,76 @@
 //! - (1) either exactly — `f` a positive multiple of `n`, decided by exact
 //!   f64 products — or with every rounding of the f64 evaluation bounded
 //!   against the inequality;
-//! - (2) as "the 7×7 system `[w_j; 1] λ = e_7` is non-singular with a
-//!   strictly positive solution", by the enclosure of
+//! - (2) as "the 7×7 system `[w_j; 1] λ = (−Σ_k c_k v_k; α)` is
+//!   non-singular with a strictly positive solution", by the enclosure of
 //!   [`crate::math::linear::enclosed_positive_solution`], for every matrix
-//!   within the proven rounding of the torques (taken about the contacts'
-//!   f32 centroid, rows and columns scaled by exact powers of two).
+//!   and right-hand side within the proven rounding of the torques (taken
+//!   about the contacts' f32 centroid, rows and basis columns scaled by
+//!   exact powers of two). The solutions of condition (2) form a line; the
+//!   verifier picks the normalisation `Σ λ_j = α` on it that leaves the
+//!   smallest coefficient largest (estimated in f64: only the enclosure
+//!   proves), so the lengths of the basis forces do not matter.
 //!
 //! A non-singular `[w_j; 1]` makes the `w_j` affinely independent, hence of
-//! rank 6; `λ > 0` with `Σ λ_j = 1` puts the origin strictly inside their
-//! simplex.
+//! rank 6. Without extras, `λ > 0` with `Σ λ_j = 1` puts the origin
+//! strictly inside their simplex.
 
 use crate::contact::{Contact, Grasp};
 use crate::error::Error;
-use crate::math::linear::{enclosed_positive_solution, Matrix, N};
+use crate::math::linear::{enclosed_positive_solution, Matrix, Rhs, N};
 use crate::math::Vec3;
 
 /// Forces in a closure witness: one more than the dimension of wrench
 /// space.
 pub const WITNESS_FORCES: usize = 7;
 
-/// Seven contact forces whose wrenches positively span R^6 (see the module
-/// docs for what [`verify_closure_witness`] checks).
+/// Most extra forces of a closure witness: with the seven of the basis,
+/// twice the dimension of wrench space (Steinitz's bound).
+pub const WITNESS_EXTRAS: usize = 5;
+
+/// Contact forces whose wrenches positively span R^6 (see the module docs
+/// for what [`verify_closure_witness`] checks): seven basis forces and
+/// `extras` further forces (usually none).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClosureWitness {
-    /// The contact each force acts at (indices into the grasp, `0..4`).
+    /// The contact each basis force acts at (indices into the grasp, `0..4`).
     pub contacts: [usize; WITNESS_FORCES],
-    /// The forces, each inside its contact's friction cone.
+    /// The basis forces, each inside its contact's friction cone.
     pub forces: [Vec3; WITNESS_FORCES],
+    /// How many of the extra forces are used (`0..=WITNESS_EXTRAS`).
+    pub extras: usize,
+    /// The contact of each extra force; entries from `extras` on are unused.
+    pub extra_contacts: [usize; WITNESS_EXTRAS],
+    /// The extra forces, each inside its contact's friction cone; entries
+    /// from `extras` on are unused.
+    pub extra_forces: [Vec3; WITNESS_EXTRAS],
+    /// The extra forces' coefficients in the null combination (positive);
+    /// entries from `extras` on are unused.
+    pub extra_weights: [f32; WITNESS_EXTRAS],
+}
+
+impl ClosureWitness {
+    /// A witness of seven forces and no extras.
+    pub const fn new(contacts: [usize; WITNESS_FORCES], forces: [Vec3; WITNESS_FORCES]) -> Self {
+        ClosureWitness {
+            contacts,
+            forces,
+            extras: 0,
+            extra_contacts: [0; WITNESS_EXTRAS],
+            extra_forces: [Vec3::ZERO; WITNESS_EXTRAS],
+            extra_weights: [0.0; WITNESS_EXTRAS],
+        }
+    }
+
+    /// The used extras: contact, force and weight of each.
+    pub fn extra_terms(&self) -> impl Iterator<Item = (usize, Vec3, f32)> + '_ {
+        self.extra_contacts
+            .iter()
+            .zip(self.extra_forces.iter())
+            .zip(self.extra_weights.iter())
+            .map(|((&i, &f), &w)| (i, f, w))
+            .take(self.extras)
+    }
 }
 
 /// Half a unit of f64 roundoff, `2^-53`.
@@ -58,8 +112,9 @@ const U: f64 = 1.0 / 9_007_199_254_740_992.0;
 /// `Ok(false)` when either fails or cannot be decided in f64 (a zero or
 /// non-finite force, a force outside or exactly on the boundary of its
 /// cone, a flat or nearly flat wrench simplex). Errors: the grasp's own
-/// ([`Grasp::validate`]), or [`Error::InvalidWitnessContact`] for a contact
-/// index outside `0..4`.
+/// ([`Grasp::validate`]), [`Error::InvalidWitnessContact`] for a contact
+/// index outside `0..4` (entries `0..7` the basis, `7..` the extras), or
+/// [`Error::InvalidWitnessExtras`] for more than [`WITNESS_EXTRAS`] extras.
 ///
 /// ```
 /// use graspspan::{force_closure, verify_closure_witness, Contact, Grasp, Vec3};
@@ -73,18 +128,71 @@ const U: f64 = 1.0 / 9_007_199_254_740_992.0;
 /// ```
 pub fn verify_closure_witness(grasp: &Grasp, witness: &ClosureWitness) -> Result<bool, Error> {
     grasp.validate()?;
-    let mut chosen = [Contact::default(); WITNESS_FORCES];
-    for (entry, (slot, &i)) in chosen.iter_mut().zip(witness.contacts.iter()).enumerate() {
-        *slot = *grasp
-            .contacts
-            .get(i)
-            .ok_or(Error::InvalidWitnessContact { entry })?;
+    if witness.extras > WITNESS_EXTRAS {
+        return Err(Error::InvalidWitnessExtras {
+            count: witness.extras,
+        });
     }
+    let chosen = contacts_of(grasp, &witness.contacts, 0, WITNESS_FORCES)?;
+    let extra = contacts_of(
+        grasp,
+        &witness.extra_contacts,
+        WITNESS_FORCES,
+        witness.extras,
+    )?;
     let in_cones = chosen
         .iter()
         .zip(witness.forces.iter())
+        .chain(
+            extra
+                .iter()
+                .zip(witness.extra_forces.iter())
+                .take(witness.extras),
+        )
         .all(|(c, &f)| force_in_cone(f, c));
-    Ok(in_cones && wrenches_span(&grasp.contacts, &chosen, &witness.forces))
+    let weighed = witness
+        .extra_weights
+        .iter()
+        .take(witness.extras)
+        .all(|&c| c > 0.0 && c.is_finite());
+    let extras = Extras {
+        contacts: &extra,
+        forces: &witness.extra_forces,
+        weights: &witness.extra_weights,
+        count: witness.extras,
+    };
+    Ok(in_cones && weighed && wrenches_span(&grasp.contacts, &chosen, &witness.forces, &extras))
+}
+
+/// The contacts of the first `count` of `indices` (the rest left default),
+/// or the error of the first index outside the grasp (`first` numbers the
+/// entries).
+fn contacts_of<const M: usize>(
+    grasp: &Grasp,
+    indices: &[usize; M],
+    first: usize,
+    count: usize,
+) -> Result<[Contact; M], Error> {
+    let mut chosen = [Contact::default(); M];
+    for (entry, (slot, &i)) in chosen
+        .iter_mut()
+        .zip(indices.iter())
+        .enumerate()
+        .take(count)
+    {
+        *slot = *grasp.contacts.get(i).ok_or(Error::InvalidWitnessContact {
+            entry: first + entry,
+        })?;
+    }
+    Ok(chosen)
+}
+
+/// The used extra forces of a witness and their contacts.
+struct Extras<'a> {
+    contacts: &'a [Contact; WITNESS_EXTRAS],
+    forces: &'a [Vec3; WITNESS_EXTRAS],
+    weights: &'a [f32; WITNESS_EXTRAS],
+    count: usize,
 }
 
 /// Condition (1) for one force, decided soundly (see the module docs).
@@ -120,17 +228,26 @@ fn on_axis(f: &[f64; 3], n: &[f64; 3]) -> bool {
     f[0] * n[1] == f[1] * n[0] && f[1] * n[2] == f[2] * n[1] && f[0] * n[2] == f[2] * n[0]
 }
 
-/// Condition (2): the columns `(w_j, 1)`, torques about the f32 centroid
-/// `c` of the grasp (an exact linear change of wrench coordinates), with
-/// the proven rounding of `(p − c) × f` as the error allowance.
+/// Condition (2): the columns `(w_j, 1)` and the right-hand side
+/// `(−Σ_k v_k, 1)`, torques about the f32 centroid `c` of the grasp (an
+/// exact linear change of wrench coordinates), with the proven rounding of
+/// `(p − c) × f` and of the extras' sum as the error allowances.
 #[inline(never)]
-fn wrenches_span(all: &[Contact; 4], chosen: &[Contact; N], forces: &[Vec3; N]) -> bool {
-    let c = all.iter().fold(Vec3::ZERO, |s, k| s + k.position * 0.25);
-    let c = c.to_f64();
-    let levers: [[f64; 3]; N] = core::array::from_fn(|j| {
-        let p = chosen.get(j).map_or(Vec3::ZERO, |k| k.position).to_f64();
+fn wrenches_span(
+    all: &[Contact; 4],
+    chosen: &[Contact; N],
+    forces: &[Vec3; N],
+    extras: &Extras<'_>,
+) -> bool {
+    let c = all
+        .iter()
+        .fold(Vec3::ZERO, |s, k| s + k.position * 0.25)
+        .to_f64();
+    let lever_of = |k: &Contact| {
+        let p = k.position.to_f64();
         [p[0] - c[0], p[1] - c[1], p[2] - c[2]]
-    });
+    };
+    let levers: [[f64; 3]; N] = core::array::from_fn(|j| chosen.get(j).map_or([0.0; 3], lever_of));
     let lever_size = levers.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
     let torque_scale = if lever_size > 0.0 {
         pow2_inverse(lever_size)
@@ -140,30 +257,120 @@ fn wrenches_span(all: &[Contact; 4], chosen: &[Contact; N], forces: &[Vec3; N]) 
     let mut a: Matrix = [[0.0; N]; N];
     let mut err: Matrix = [[0.0; N]; N];
     for (j, (q, &f)) in levers.iter().zip(forces.iter()).enumerate() {
-        let f = f.to_f64();
-        let (torque, rounding) = cross_with_rounding(q, &f);
-        let column: [f64; 6] = [
-            f[0],
-            f[1],
-            f[2],
-            torque[0] * torque_scale,
-            torque[1] * torque_scale,
-            torque[2] * torque_scale,
-        ];
+        let (column, rounding) = scaled_wrench(q, f, torque_scale);
         let size = column.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if !(size > 0.0 && size.is_finite()) {
             return false;
         }
         let s = pow2_inverse(size);
-        for (r, &v) in column.iter().enumerate() {
+        for (r, (&v, &e)) in column.iter().zip(rounding.iter()).enumerate() {
             set(&mut a, r, j, v * s);
-        }
-        for (r, &e) in rounding.iter().enumerate() {
-            set(&mut err, r + 3, j, e * torque_scale * s);
+            set(&mut err, r, j, e * s);
         }
         set(&mut a, N - 1, j, 1.0);
     }
-    enclosed_positive_solution(&a, &err)
+    let mut rhs = Rhs::LAST_UNIT;
+    let mut magnitude = [0.0f64; 6];
+    let terms = extras
+        .contacts
+        .iter()
+        .zip(extras.forces.iter())
+        .zip(extras.weights.iter());
+    for ((k, &g), &c) in terms.take(extras.count) {
+        let (column, rounding) = scaled_wrench(&lever_of(k), g, torque_scale);
+        let c = f64::from(c);
+        for (r, ((&v, &e), m)) in column
+            .iter()
+            .zip(rounding.iter())
+            .zip(magnitude.iter_mut())
+            .enumerate()
+        {
+            if let (Some(b), Some(be)) = (rhs.value.get_mut(r), rhs.err.get_mut(r)) {
+                // `c·v` rounds once (`u` of it) on top of `v`'s own error.
+                *b -= c * v;
+                *be += c * e + U * (c * v).abs();
+                *m += (c * v).abs();
+            }
+        }
+    }
+    // The sum of at most five terms rounds at each addition.
+    for (be, m) in rhs.err.iter_mut().zip(magnitude.iter()) {
+        *be += 8.0 * U * m;
+    }
+    if !rhs
+        .value
+        .iter()
+        .chain(rhs.err.iter())
+        .all(|v| v.is_finite())
+    {
+        return false;
+    }
+    let alpha = deepest_normalisation(&a, &rhs.value);
+    if let Some(slot) = rhs.value.get_mut(N - 1) {
+        *slot = alpha;
+    }
+    enclosed_positive_solution(&a, &err, &rhs)
+}
+
+/// The `α` of the module docs: with `λ̃` solving `A λ = (b; 1)` and `μ̃`
+/// solving `A μ = e_7` (approximately), the solutions with `Σ λ = α` are
+/// `α·(u λ̃ + (1 − u) μ̃)` for `u = 1/α`; the `u > 0` where the smallest
+/// entry of that is largest (at a crossing of two entries, or `u = 1`),
+/// as `α = 1/u`. One without extras (`λ̃ = μ̃`), and whenever the
+/// estimate fails.
+fn deepest_normalisation(a: &Matrix, value: &[f64; N]) -> f64 {
+    let Some(r) = crate::math::linear::inverse(a, 1e-14) else {
+        return 1.0;
+    };
+    let lambda: [f64; N] = r.map(|row| row.iter().zip(value.iter()).map(|(x, y)| x * y).sum());
+    let mu: [f64; N] = r.map(|row| row.get(N - 1).copied().unwrap_or(0.0));
+    let smallest = |u: f64| {
+        lambda
+            .iter()
+            .zip(mu.iter())
+            .fold(f64::INFINITY, |m, (&l, &n)| m.min(n + u * (l - n)))
+    };
+    let mut best = (1.0f64, smallest(1.0));
+    for (i, (&li, &ni)) in lambda.iter().zip(mu.iter()).enumerate() {
+        for (&lj, &nj) in lambda.iter().zip(mu.iter()).skip(i + 1) {
+            // n_i + u (l_i − n_i) = n_j + u (l_j − n_j)
+            let u = (nj - ni) / ((li - ni) - (lj - nj));
+            if u > 0.0 && u.is_finite() && smallest(u) > best.1 {
+                best = (u, smallest(u));
+            }
+        }
+    }
+    let alpha = 1.0 / best.0;
+    if alpha.is_finite() {
+        alpha
+    } else {
+        1.0
+    }
+}
+
+/// The wrench `(f, (q × f)·scale)` of force `f` at lever `q` in f64, and
+/// the bound on each component's error (zero for the exact force part).
+fn scaled_wrench(q: &[f64; 3], f: Vec3, scale: f64) -> ([f64; 6], [f64; 6]) {
+    let f = f.to_f64();
+    let (torque, rounding) = cross_with_rounding(q, &f);
+    (
+        [
+            f[0],
+            f[1],
+            f[2],
+            torque[0] * scale,
+            torque[1] * scale,
+            torque[2] * scale,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            rounding[0] * scale,
+            rounding[1] * scale,
+            rounding[2] * scale,
+        ],
+    )
 }
 
 /// `q × f` in f64 and a bound on its error against the exact cross product

@@ -179,12 +179,16 @@ fn layouts_match_the_header_contract() {
             size_of::<graspspan_closure>(),
             align_of::<graspspan_closure>()
         ),
-        (156, 4)
+        (260, 4)
     );
     assert_eq!(offset_of!(graspspan_closure, verdict), 4);
     assert_eq!(offset_of!(graspspan_closure, certificate_force), 8);
     assert_eq!(offset_of!(graspspan_closure, witness_contacts), 44);
     assert_eq!(offset_of!(graspspan_closure, witness_forces), 72);
+    assert_eq!(offset_of!(graspspan_closure, witness_extra_count), 156);
+    assert_eq!(offset_of!(graspspan_closure, witness_extra_contacts), 160);
+    assert_eq!(offset_of!(graspspan_closure, witness_extra_forces), 180);
+    assert_eq!(offset_of!(graspspan_closure, witness_extra_weights), 240);
     assert_eq!(size_of::<graspspan_verdict>(), 4);
 }
 
@@ -229,19 +233,35 @@ fn witness_ok(g: &graspspan_grasp, c: &graspspan_closure) -> bool {
         forces: c
             .witness_forces
             .map(|f| graspspan::Vec3::new(f.x, f.y, f.z)),
+        extras: c.witness_extra_count as usize,
+        extra_contacts: c.witness_extra_contacts.map(|i| i as usize),
+        extra_forces: c
+            .witness_extra_forces
+            .map(|f| graspspan::Vec3::new(f.x, f.y, f.z)),
+        extra_weights: c.witness_extra_weights,
     };
-    let mut holds = false;
-    // SAFETY: seven contacts, seven forces, one bool.
-    let s = unsafe {
-        graspspan_verify_closure_witness(
-            g,
-            c.witness_contacts.as_ptr(),
-            c.witness_forces.as_ptr(),
-            &mut holds,
+    let (mut holds, mut proof) = (c.witness_extra_count > 0, false);
+    // SAFETY: seven contacts, seven forces, one closure, two bools.
+    let (s, p) = unsafe {
+        (
+            // The seven-force check, for witnesses without extras.
+            if c.witness_extra_count == 0 {
+                graspspan_verify_closure_witness(
+                    g,
+                    c.witness_contacts.as_ptr(),
+                    c.witness_forces.as_ptr(),
+                    &mut holds,
+                )
+            } else {
+                GRASPSPAN_STATUS_OK
+            },
+            graspspan_verify_closure_proof(g, c, &mut proof),
         )
     };
     s == GRASPSPAN_STATUS_OK
+        && p == GRASPSPAN_STATUS_OK
         && holds
+        && proof
         && common::exact::witness_proves_closure(&kernel_grasp(g), &witness)
 }
 

@@ -11,12 +11,21 @@
 //!   past its cone's boundary (`exact::force_in_cone` false), a force
 //!   negated, a force moved to a contact whose cone does not hold it, a
 //!   force replaced by another force of the same cone that loses the
-//!   positive null combination, a duplicated force (rank below 6), zero,
+//!   positive null combination, a duplicated force (rank below 6 without
+//!   extras; judged by the exact check with them), zero,
 //!   NaN and infinite forces;
 //! - `Err(InvalidWitnessContact { entry })` for a contact index from 4 up
 //!   to `usize::MAX`;
 //! - accepted, each confirmed valid exactly first: one force scaled by a
 //!   power of two (exact in f32), the seven entries permuted.
+//!
+//! Witnesses with extra forces (grasps whose wrench simplices all have the
+//! origin on a face) get the mutations of their extras too: a weight
+//! negated, zeroed or made non-finite, an extra force rotated out of its
+//! cone or negated (all refused), an extra dropped or its weight doubled
+//! (judged by the exact check), `Err(InvalidWitnessExtras)` for a count
+//! above five and `Err(InvalidWitnessContact { entry: 7 + k })` for an
+//! extra's contact outside `0..4`.
 //!
 //! Each test asserts how many mutations of each kind it judged.
 mod common;
@@ -25,8 +34,8 @@ use common::exact::{force_in_cone, witness_proves_closure};
 use common::gen::{box_grasp, mixed_mu_grasp, random_unit, sphere_grasp};
 use common::rng;
 use graspspan::{
-    force_closure, verify_closure_witness, Closure, ClosureWitness, Error, Grasp, Vec3,
-    WITNESS_FORCES,
+    force_closure, verify_closure_witness, Closure, ClosureWitness, Contact, Error, Grasp, Vec3,
+    WITNESS_EXTRAS, WITNESS_FORCES,
 };
 use rand::seq::SliceRandom;
 use rand::Rng;
@@ -58,6 +67,9 @@ struct Tally {
     zero: usize,
     non_finite: usize,
     bad_index: usize,
+    extras_refused: usize,
+    extras_judged: usize,
+    extras_invalid: usize,
     scaled: usize,
     permuted: usize,
     wrong: usize,
@@ -293,10 +305,17 @@ fn duplicate(t: &mut Tally, g: &Grasp, w: &ClosureWitness) {
                 let mut m = *w;
                 m.contacts[j] = w.contacts[k];
                 m.forces[j] = w.forces[k] * factor;
+                // Without extras a duplicate leaves six distinct wrenches,
+                // too few to span positively; with extras the set may
+                // still span, and then the exact check decides.
                 if witness_proves_closure(g, &m) {
-                    t.fail(format!(
-                        "duplicate passes the exact check: {j} <- {k} of {w:?}"
-                    ));
+                    if w.extras == 0 {
+                        t.fail(format!(
+                            "duplicate passes the exact check: {j} <- {k} of {w:?}"
+                        ));
+                    } else {
+                        judge(t, g, &m, None, "duplicated, extras still span");
+                    }
                 } else if judge(t, g, &m, Some(false), "duplicated") {
                     t.duplicated += 1;
                 }
@@ -387,6 +406,7 @@ fn permute<R: Rng>(t: &mut Tally, rng: &mut R, g: &Grasp, w: &ClosureWitness) {
         let m = ClosureWitness {
             contacts: o.map(|j| w.contacts[j]),
             forces: o.map(|j| w.forces[j]),
+            ..*w
         };
         if !witness_proves_closure(g, &m) {
             t.fail(format!("permuted, fails the exact check: {o:?} of {w:?}"));
@@ -415,6 +435,88 @@ fn exercise<R: Rng>(t: &mut Tally, rng: &mut R, g: &Grasp, w: &ClosureWitness, n
     bad_indices(t, g, w);
     scale(t, g, w);
     permute(t, rng, g, w);
+    extra_mutations(t, rng, g, w);
+}
+
+/// The mutations of a witness's extras (module docs).
+fn extra_mutations<R: Rng>(t: &mut Tally, rng: &mut R, g: &Grasp, w: &ClosureWitness) {
+    for k in 0..w.extras {
+        for bad in [-w.extra_weights[k], 0.0, f32::NAN, f32::INFINITY] {
+            let mut m = *w;
+            m.extra_weights[k] = bad;
+            if witness_proves_closure(g, &m) {
+                t.fail(format!(
+                    "bad weight passes the exact check: {bad} at {k} of {w:?}"
+                ));
+            } else if judge(t, g, &m, Some(false), "extra weight not positive") {
+                t.extras_refused += 1;
+            }
+        }
+        let c = g.contacts[w.extra_contacts[k]];
+        let f = w.extra_forces[k];
+        let fr = frame(rng, c.normal, f);
+        let (len, boundary) = (dot(wide(f), wide(f)).sqrt(), f64::from(c.mu).atan());
+        let mut outside = vec![-f];
+        outside.extend(PAST.map(|past| at_angle(fr, len, boundary + past, 0.0)));
+        for out in outside {
+            if force_in_cone(out, c.normal, c.mu) {
+                continue;
+            }
+            let mut m = *w;
+            m.extra_forces[k] = out;
+            if judge(t, g, &m, Some(false), "extra force out of its cone") {
+                t.extras_refused += 1;
+            }
+        }
+        for i in BAD_INDICES {
+            let mut m = *w;
+            m.extra_contacts[k] = i;
+            let got = verify_closure_witness(g, &m);
+            if got
+                != Err(Error::InvalidWitnessContact {
+                    entry: WITNESS_FORCES + k,
+                })
+            {
+                t.fail(format!(
+                    "extra index outside 0..4: {i} at extra {k}, {got:?}"
+                ));
+            } else {
+                t.extras_invalid += 1;
+            }
+        }
+        let mut doubled = *w;
+        doubled.extra_weights[k] *= 2.0;
+        let exact = witness_proves_closure(g, &doubled);
+        if judge(
+            t,
+            g,
+            &doubled,
+            (!exact).then_some(false),
+            "extra weight doubled",
+        ) {
+            t.extras_judged += 1;
+        }
+    }
+    for count in 0..w.extras {
+        let mut m = *w;
+        m.extras = count;
+        let exact = witness_proves_closure(g, &m);
+        if judge(t, g, &m, (!exact).then_some(false), "extras dropped") {
+            t.extras_judged += 1;
+        }
+    }
+    if w.extras > 0 {
+        for count in [WITNESS_EXTRAS + 1, 64, usize::MAX] {
+            let mut m = *w;
+            m.extras = count;
+            let got = verify_closure_witness(g, &m);
+            if got != Err(Error::InvalidWitnessExtras { count }) || witness_proves_closure(g, &m) {
+                t.fail(format!("extra count {count}: {got:?}"));
+            } else {
+                t.extras_invalid += 1;
+            }
+        }
+    }
 }
 
 #[test]
@@ -458,4 +560,141 @@ fn random_witnesses_pass_and_their_mutations_get_the_exact_verdict() {
         }
     }
     t.assert_exercised("random", 400);
+}
+
+/// Grasps where every 7-point simplex of wrenches the searches reach has
+/// the origin on a face (f32 bit patterns: position, normal, mu per
+/// contact); their witnesses need extra forces.
+const FACE_LAYOUTS: [(&str, [[u32; 7]; 4]); 6] = [
+    (
+        "coplanar, one contact frictionless",
+        [
+            [
+                0xc1323702, 0xbfb67133, 0xbe51583c, 0x3f7e903b, 0x3da676e2, 0x3d8aae03, 0x00000000,
+            ],
+            [
+                0xc11231ea, 0x409b8578, 0x3fbe764f, 0x3f44c677, 0xbf20b06c, 0xbdfc490f, 0x3e222496,
+            ],
+            [
+                0x4021731a, 0x40cdd85d, 0x401c2047, 0xbf0bea68, 0xbf4e19ac, 0xbe6c0b1e, 0x3f096dab,
+            ],
+            [
+                0x40d04dc9, 0xbe31815f, 0x3f72ea78, 0xbf7f0a51, 0xbd7582b6, 0xbd7f7fc0, 0x3deccaaf,
+            ],
+        ],
+    ),
+    (
+        "two frictionless contacts opposed on one line",
+        [
+            [
+                0x40ae091b, 0x40ceb661, 0x40077e87, 0xbef6fe6a, 0xbf525a4f, 0x3e9b62e9, 0x3f0a472d,
+            ],
+            [
+                0xc0d47fad, 0xc10ce4c5, 0x40a6edd2, 0x3ef6fe6a, 0x3f525a4f, 0xbe9b62e9, 0x3ee2a217,
+            ],
+            [
+                0xc0b6a5e9, 0xbff9b49c, 0xc0d1ce6f, 0x3ec58799, 0x3de4d9b8, 0x3f6a713a, 0x00000000,
+            ],
+            [
+                0x3fdf0cd8, 0x3e541093, 0x41320f3d, 0xbec58799, 0xbde4d9b8, 0xbf6a713a, 0x00000000,
+            ],
+        ],
+    ),
+    (
+        "two frictionless contacts opposed on one line",
+        [
+            [
+                0x3fce5ae7, 0x40f3c975, 0xc0dad235, 0xbd000821, 0xbf370eac, 0x3f32c777, 0x00000000,
+            ],
+            [
+                0x3f99948f, 0xbfe82766, 0x4017e6a2, 0x3d000821, 0x3f370eac, 0xbf32c777, 0x00000000,
+            ],
+            [
+                0x40648562, 0xc0544e8f, 0xc025b9b3, 0xbea80bb9, 0x3f716bbb, 0x3d5dc852, 0x3f5f10a9,
+            ],
+            [
+                0xc00f55d1, 0x4060e58f, 0xc0f63731, 0x3f0d8218, 0xbdbdf290, 0x3f54023a, 0x3f5584b1,
+            ],
+        ],
+    ),
+    (
+        "two frictionless contacts opposed on one line, 1e-7 rad off",
+        [
+            [
+                0x4009f43b, 0x401c93d7, 0x3fdc0ba5, 0xbf4fdddc, 0x3e260cb5, 0xbf0f8aa5, 0x3f1e8d12,
+            ],
+            [
+                0xbf1e99b5, 0x4043de13, 0xbf207ff5, 0x3f4fddd9, 0xbe260cbb, 0x3f0f8aa5, 0x3f51e86a,
+            ],
+            [
+                0x3e1d9d67, 0x4072f9c3, 0x3fde5577, 0x3ec7d32c, 0xbf103f82, 0xbf3a671b, 0x00000000,
+            ],
+            [
+                0x3fcaf4d1, 0x3fdd60eb, 0xbf6f1d16, 0xbec7d32d, 0x3f103f84, 0x3f3a671d, 0x00000000,
+            ],
+        ],
+    ),
+    (
+        "coplanar, one contact frictionless",
+        [
+            [
+                0x409acd52, 0xbf78c982, 0xc1026079, 0xbebce4cd, 0x3d391f39, 0x3f6da8c5, 0x3f2d4abf,
+            ],
+            [
+                0x40e74701, 0x400f2305, 0x3f32f3f8, 0xbf3f7b66, 0xbeed654e, 0xbef32873, 0x3e600d56,
+            ],
+            [
+                0x3e27f1eb, 0xbed3e028, 0x40633308, 0x3ebea066, 0xbd316277, 0xbf6d5611, 0x00000000,
+            ],
+            [
+                0x40db9045, 0x400c5b59, 0x3f9f6a20, 0xbf309e79, 0xbee9de4d, 0xbf0fc39c, 0x3f0e3431,
+            ],
+        ],
+    ),
+    (
+        "two frictionless contacts opposed on one line",
+        [
+            [
+                0x3f92462a, 0x40076abb, 0xbf619252, 0xbf56cf88, 0xbe8e88fc, 0xbeef46ca, 0x00000000,
+            ],
+            [
+                0xbf668325, 0x3fb810f0, 0xc00138e1, 0x3f56cf88, 0x3e8e88fc, 0x3eef46ca, 0x00000000,
+            ],
+            [
+                0x3f59d343, 0x402fe7f8, 0xbfc363f9, 0xbf196fab, 0xbf4c4ae7, 0x3d807775, 0x4181aa4f,
+            ],
+            [
+                0xbf61f8cc, 0x401c9569, 0xbfa4f114, 0x3f5314d3, 0xbf0ccf43, 0xbe07d7a3, 0x3f789059,
+            ],
+        ],
+    ),
+];
+
+#[test]
+fn face_layouts_get_extended_witnesses_and_their_mutations_the_exact_verdict() {
+    let mut t = Tally::default();
+    let mut r = rng(0x5717_0003);
+    let mut extended = 0;
+    for (name, bits) in FACE_LAYOUTS {
+        let g = Grasp::new(bits.map(|k| {
+            let f = |i: usize| f32::from_bits(k[i]);
+            Contact::new(
+                Vec3::new(f(0), f(1), f(2)),
+                Vec3::new(f(3), f(4), f(5)),
+                f(6),
+            )
+        }));
+        match force_closure(&g) {
+            Ok(Closure::ForceClosure { witness }) => {
+                extended += usize::from(witness.extras > 0);
+                exercise(&mut t, &mut r, &g, &witness, name);
+            }
+            other => t.fail(format!("{name}: not witnessed, {other:?}")),
+        }
+    }
+    assert_eq!(extended, FACE_LAYOUTS.len(), "witnesses with extras");
+    assert!(t.extras_refused >= 6 * 4, "{t:?}");
+    assert!(t.extras_invalid >= 6 * (7 + 3), "{t:?}");
+    assert!(t.extras_judged >= 6 * 2, "{t:?}");
+    t.assert_exercised("face layouts", 6);
 }

@@ -113,8 +113,16 @@ class ForceClosure:
     Where it is ``FORCE_CLOSURE``, ``witness_forces[..., j, :]``
     (``(..., 7, 3)``, float32) is a force inside the friction cone of contact
     ``witness_contacts[..., j]`` (``(..., 7)``, uint8), and the seven wrenches
-    ``(f_j, p × f_j)`` positively span R^6 (checked by the library in
-    rigorously rounded arithmetic before it answered).
+    ``(f_j, p × f_j)`` have rank 6. Where every simplex of wrenches has the
+    origin on a face (frictionless contacts opposed on one line), the first
+    ``witness_extra_count[...]`` (uint8, 0 to 5) of the extra forces
+    ``witness_extra_forces[..., k, :]`` (``(..., 5, 3)``, float32) at
+    ``witness_extra_contacts[..., k]`` (``(..., 5)``, uint8), also inside
+    their cones, with the positive weights ``witness_extra_weights[..., k]``
+    (``(..., 5)``, float32), complete it: ``Σ λ_j w_j + Σ_k c_k v_k = 0``
+    for some ``λ > 0``, so all of them positively span R^6 (checked by the
+    library in rigorously rounded arithmetic before it answered). Without
+    extras that is a strictly positive null combination of the seven.
 
     Proof fields that do not belong to a grasp's verdict are zero.
     """
@@ -126,6 +134,10 @@ class ForceClosure:
     certificate_origin: np.ndarray
     witness_contacts: np.ndarray
     witness_forces: np.ndarray
+    witness_extra_count: np.ndarray
+    witness_extra_contacts: np.ndarray
+    witness_extra_forces: np.ndarray
+    witness_extra_weights: np.ndarray
 
 
 def _floats(name: str, x) -> np.ndarray:

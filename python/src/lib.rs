@@ -321,6 +321,12 @@ fn force_closure<'py>(
         Vec::with_capacity(3 * n),
     );
     let (mut contacts, mut forces) = (Vec::with_capacity(7 * n), Vec::with_capacity(21 * n));
+    let mut extras = Vec::with_capacity(n);
+    let (mut extra_contacts, mut extra_forces, mut extra_weights) = (
+        Vec::with_capacity(5 * n),
+        Vec::with_capacity(15 * n),
+        Vec::with_capacity(5 * n),
+    );
     for a in &answers {
         closure.push(a.is_force_closure());
         verdict.push(a.verdict() as u8);
@@ -334,6 +340,13 @@ fn force_closure<'py>(
         for f in w.map_or([Vec3::ZERO; 7], |w| w.forces) {
             forces.extend(components(f));
         }
+        // At most five extras, each at a contact below 4.
+        extras.push(w.map_or(0, |w| w.extras as u8));
+        extra_contacts.extend(w.map_or([0; 5], |w| w.extra_contacts.map(|i| i as u8)));
+        for f in w.map_or([Vec3::ZERO; 5], |w| w.extra_forces) {
+            extra_forces.extend(components(f));
+        }
+        extra_weights.extend(w.map_or([0.0; 5], |w| w.extra_weights));
     }
     PyTuple::new(
         py,
@@ -345,6 +358,10 @@ fn force_closure<'py>(
             batch.array(py, origin, &[3])?.into_any(),
             batch.array(py, contacts, &[7])?.into_any(),
             batch.array(py, forces, &[7, 3])?.into_any(),
+            batch.array(py, extras, &[])?.into_any(),
+            batch.array(py, extra_contacts, &[5])?.into_any(),
+            batch.array(py, extra_forces, &[5, 3])?.into_any(),
+            batch.array(py, extra_weights, &[5])?.into_any(),
         ],
     )
 }

@@ -77,23 +77,77 @@ def determinant(rows) -> Fraction:
     return det
 
 
-def witness_proves_closure(positions, normals, mu, contacts, forces) -> bool:
+def witness_proves_closure(
+    positions, normals, mu, contacts, forces, extra_contacts=(), extra_forces=(), extra_weights=()
+) -> bool:
     """The exact verdict on a witness for one grasp (float32 arrays (4, 3),
-    (4, 3), (4,), (7,) and (7, 3))."""
-    columns = []
-    for i, f in zip(np.asarray(contacts).tolist(), np.asarray(forces, np.float32)):
+    (4, 3), (4,), (7,) and (7, 3), and the used extras): every force in its
+    cone, every extra weight positive, the seven basis wrenches of rank 6
+    and ``W λ = −Σ_k c_k v_k`` solvable with every ``λ_j > 0``."""
+
+    def wrench(i, f):
         if not 0 <= i < 4 or not np.isfinite(f).all():
-            return False
+            return None
         f = exact(f)
         if not force_in_cone(f, exact(normals[i]), exact(mu[i : i + 1])[0]):
+            return None
+        return f + cross(exact(positions[i]), f)
+
+    columns = []
+    for i, f in zip(np.asarray(contacts).tolist(), np.asarray(forces, np.float32)):
+        w = wrench(i, f)
+        if w is None:
             return False
-        columns.append(f + cross(exact(positions[i]), f))
-    signs = set()
-    for j in range(7):
-        minor = [[columns[k][r] for k in range(7) if k != j] for r in range(6)]
-        d = determinant(minor)
-        signs.add((d > 0) - (d < 0) if j % 2 == 0 else (d < 0) - (d > 0))
-    return len(signs) == 1 and 0 not in signs
+        columns.append(w)
+    rhs = [Fraction(0)] * 6
+    extras = zip(
+        np.asarray(extra_contacts).tolist(),
+        np.asarray(extra_forces, np.float32).reshape(-1, 3),
+        np.asarray(extra_weights, np.float32).tolist(),
+    )
+    for i, f, c in extras:
+        w = wrench(i, f)
+        if w is None or not (np.isfinite(c) and c > 0):
+            return False
+        rhs = [r - Fraction(c) * x for r, x in zip(rhs, w)]
+    return positive_solution_exists(columns, rhs)
+
+
+def positive_solution_exists(columns, b) -> bool:
+    """Has ``W λ = b`` (``W`` the 6×7 matrix of ``columns``) a solution with
+    every ``λ_j > 0``, and rank 6? The solutions are ``λ0 + t·c``: ``c`` the
+    generalized cross product (``c_j = (−1)^j det(W without column j)``),
+    ``λ0`` Cramer's solution with ``λ0_s = 0`` for one ``c_s ≠ 0``."""
+
+    def minor(skip, replace=None):
+        kept = [k for k in range(7) if k != skip]
+        rows = []
+        for r in range(6):
+            row = [columns[k][r] for k in kept]
+            if replace is not None:
+                row[replace] = b[r]
+            rows.append(row)
+        return determinant(rows)
+
+    c = [minor(j) if j % 2 == 0 else -minor(j) for j in range(7)]
+    star = next((j for j in range(7) if c[j] != 0), None)
+    if star is None:
+        return False
+    d = minor(star)
+    others = [k for k in range(7) if k != star]
+    lam = [Fraction(0)] * 7
+    for slot, k in enumerate(others):
+        lam[k] = minor(star, slot) / d
+    low, high = None, None
+    for l, ck in zip(lam, c):
+        if ck == 0:
+            if l <= 0:
+                return False
+        elif ck > 0:
+            low = -l / ck if low is None else max(low, -l / ck)
+        else:
+            high = -l / ck if high is None else min(high, -l / ck)
+    return low is None or high is None or low < high
 
 
 def check_answers(p, n, mu, answer, labels=None) -> dict:
@@ -132,13 +186,28 @@ def check_answers(p, n, mu, answer, labels=None) -> dict:
     if labels is not None:
         assert (verdict[labels == 1] == V.FORCE_CLOSURE).all()
         assert (verdict[labels == 0] == V.NOT_FORCE_CLOSURE).all()
-    failed = [
-        g
-        for g in np.flatnonzero(yes)
-        if not witness_proves_closure(
-            p[g], n[g], mu[g], answer.witness_contacts[g], answer.witness_forces[g]
+    assert answer.witness_extra_count.dtype == np.uint8
+    assert answer.witness_extra_count.shape == (count,)
+    assert answer.witness_extra_contacts.shape == (count, 5)
+    assert answer.witness_extra_forces.shape == (count, 5, 3)
+    assert answer.witness_extra_weights.shape == (count, 5)
+    assert (answer.witness_extra_count <= 5).all()
+    assert not answer.witness_extra_count[~yes].any()
+
+    def proves(g):
+        k = int(answer.witness_extra_count[g])
+        return witness_proves_closure(
+            p[g],
+            n[g],
+            mu[g],
+            answer.witness_contacts[g],
+            answer.witness_forces[g],
+            answer.witness_extra_contacts[g][:k],
+            answer.witness_extra_forces[g][:k],
+            answer.witness_extra_weights[g][:k],
         )
-    ]
+
+    failed = [g for g in np.flatnonzero(yes) if not proves(g)]
     assert not failed, f"witnesses failing the exact check: grasps {failed[:10]}"
     return {"yes": int(yes.sum()), "no": int(no.sum()), "undecided": int(undecided.sum())}
 
@@ -218,3 +287,39 @@ def test_random_witnesses_are_exact_and_fields_consistent():
     mutated = mutations_get_the_exact_verdict(p, n, mu, answer, rng)
     print("random:", counts, mutated)
     assert min(mutated.values()) == counts["yes"], mutated
+
+
+#: Two frictionless contacts pushing against each other along one line, the
+#: other two frictional (float32 bit patterns: position, normal, mu per
+#: contact): every simplex of seven wrenches has the origin on a face.
+OPPOSED_FRICTIONLESS = [
+    [0x40AE091B, 0x40CEB661, 0x40077E87, 0xBEF6FE6A, 0xBF525A4F, 0x3E9B62E9, 0x3F0A472D],
+    [0xC0D47FAD, 0xC10CE4C5, 0x40A6EDD2, 0x3EF6FE6A, 0x3F525A4F, 0xBE9B62E9, 0x3EE2A217],
+    [0xC0B6A5E9, 0xBFF9B49C, 0xC0D1CE6F, 0x3EC58799, 0x3DE4D9B8, 0x3F6A713A, 0x00000000],
+    [0x3FDF0CD8, 0x3E541093, 0x41320F3D, 0xBEC58799, 0xBDE4D9B8, 0xBF6A713A, 0x00000000],
+]
+
+
+def test_opposed_frictionless_contacts_get_a_witness_with_extras():
+    """The grasp above is proven force closure with extra witness forces;
+    the witness passes the exact check, fails it without its extras or with
+    an extra weight negated, and the seven basis forces alone do not
+    prove it."""
+    g = np.array(OPPOSED_FRICTIONLESS, dtype=np.uint32).view(np.float32)
+    p, n, mu = g[None, :, 0:3], g[None, :, 3:6], g[None, :, 6]
+    answer = graspspan.force_closure(p, n, mu)
+    counts = check_answers(p, n, mu, answer)
+    assert counts["yes"] == 1, counts
+    k = int(answer.witness_extra_count[0])
+    assert 1 <= k <= 5
+    basis = (p[0], n[0], mu[0], answer.witness_contacts[0], answer.witness_forces[0])
+    extras = (
+        answer.witness_extra_contacts[0][:k],
+        answer.witness_extra_forces[0][:k],
+        answer.witness_extra_weights[0][:k],
+    )
+    assert witness_proves_closure(*basis, *extras)
+    assert not witness_proves_closure(*basis)
+    negated = extras[2].copy()
+    negated[0] = -negated[0]
+    assert not witness_proves_closure(*basis, extras[0], extras[1], negated)

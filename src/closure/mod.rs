@@ -134,12 +134,15 @@ impl WrenchCertificate {
 
 /// The answer of the exact complete test, [`force_closure`]: every answer
 /// but [`Closure::Undecided`] carries its proof.
+// The witness is the answer's proof and is held inline: the kernel has no
+// heap to box it in.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Closure {
     /// The grasp is force closure; `witness` proves it (check it with
     /// [`verify_closure_witness`]).
     ForceClosure {
-        /// Seven contact forces whose wrenches positively span R^6.
+        /// Contact forces whose wrenches positively span R^6.
         witness: ClosureWitness,
     },
     /// The grasp is not force closure; `certificate` proves it (check it
@@ -366,6 +369,24 @@ fn proven_inside(grasp: &Grasp, disks: &wrench::WrenchDisks, points: &[gjk::Vec6
     Closure::Undecided
 }
 
+/// "Force closure" with the witness of `points` completed by extra points
+/// ([`interior::extend`]), if [`verify_closure_witness`] accepts it with one
+/// of the [`WITNESS_PULLS`]; otherwise undecided.
+#[inline(never)]
+fn proven_extended(grasp: &Grasp, disks: &wrench::WrenchDisks, points: &[gjk::Vec6; 7]) -> Closure {
+    let Some(extended) = interior::extend(disks, points) else {
+        return Closure::Undecided;
+    };
+    for pull in WITNESS_PULLS {
+        if let Some(witness) = disks.extended_witness_of(grasp, &extended, pull) {
+            if verify_closure_witness(grasp, &witness) == Ok(true) {
+                return Closure::ForceClosure { witness };
+            }
+        }
+    }
+    Closure::Undecided
+}
+
 /// The angles (radians) by which witness forces are turned inside their
 /// cones, tried in order: the first is twenty times the f32 direction
 /// error, the second four times it, for origins nearer the hull's boundary
@@ -443,6 +464,11 @@ fn deeper_search(grasp: &Grasp, disks: &wrench::WrenchDisks) -> Closure {
             }
             let deeper = interior::deepen(disks, points, DEEPEN_PIVOTS);
             if let proven @ Closure::ForceClosure { .. } = proven_inside(grasp, disks, &deeper) {
+                return proven;
+            }
+            // The origin on a face of every simplex (opposite wrenches):
+            // extra points beyond the faces complete the witness.
+            if let proven @ Closure::ForceClosure { .. } = proven_extended(grasp, disks, &deeper) {
                 return proven;
             }
         }

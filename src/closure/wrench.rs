@@ -174,10 +174,7 @@ impl WrenchDisks {
         points: &[Vec6; WITNESS_FORCES],
         pull: f32,
     ) -> Option<ClosureWitness> {
-        let mut witness = ClosureWitness {
-            contacts: [0; WITNESS_FORCES],
-            forces: [Vec3::ZERO; WITNESS_FORCES],
-        };
+        let mut witness = ClosureWitness::new([0; WITNESS_FORCES], [Vec3::ZERO; WITNESS_FORCES]);
         for ((contact, force), w) in witness
             .contacts
             .iter_mut()
@@ -190,6 +187,37 @@ impl WrenchDisks {
             *contact = i;
             *force = inner_force(&disk.cone, raw.normal, f, pull);
         }
+        Some(witness)
+    }
+
+    /// The closure witness of an extended simplex: its basis as in
+    /// [`WrenchDisks::witness_of`], and each extra point's force, pulled
+    /// inside its cone the same way, with the point's weight.
+    pub(crate) fn extended_witness_of(
+        &self,
+        grasp: &Grasp,
+        extended: &super::interior::Extended,
+        pull: f32,
+    ) -> Option<ClosureWitness> {
+        let mut witness = self.witness_of(grasp, &extended.basis, pull)?;
+        let terms = witness
+            .extra_contacts
+            .iter_mut()
+            .zip(witness.extra_forces.iter_mut())
+            .zip(witness.extra_weights.iter_mut())
+            .zip(extended.extras.iter().zip(extended.weights.iter()));
+        for (((contact, force), weight), (w, &c)) in terms.take(extended.count) {
+            let i = self.source_of(w)?;
+            let (disk, raw) = (self.disks.get(i)?, grasp.contacts.get(i)?);
+            *contact = i;
+            *force = inner_force(&disk.cone, raw.normal, Vec3::new(w[0], w[1], w[2]), pull);
+            // The weight is for the disk point; the pulled force may differ
+            // in length (a frictionless contact's is a power of two times
+            // the raw normal).
+            let ratio = Vec3::new(w[0], w[1], w[2]).norm() / force.norm();
+            *weight = c * ratio;
+        }
+        witness.extras = extended.count;
         Some(witness)
     }
 }

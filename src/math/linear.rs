@@ -108,14 +108,34 @@ const INFLATE: f64 = 1.0 + 1e-13;
 /// so this is negligible yet covers any gradual underflow.
 const UNDERFLOW: f64 = 1e-290;
 
-/// Is the solution `λ` of `A λ = e_7` (the last unit vector) strictly
-/// positive, and `A` non-singular, for *every* matrix `A` within `err` of
-/// `a` entrywise (`|A − a| <= err`)? A rigorous check in f64 without
-/// directed rounding (a Krawczyk-type enclosure):
-/// - `R ≈ a⁻¹` and `λ̃ = R e_7` by elimination;
+/// A right-hand side `b` with an entrywise error allowance: the system's
+/// `b` is any vector within `err` of `value`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rhs {
+    /// The computed right-hand side.
+    pub value: [f64; N],
+    /// `|b − value| <= err` entrywise.
+    pub err: [f64; N],
+}
+
+impl Rhs {
+    /// `e_7` exactly: the barycentric weights of the origin.
+    pub const LAST_UNIT: Rhs = Rhs {
+        value: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+        err: [0.0; N],
+    };
+}
+
+/// Is the solution `λ` of `A λ = b` strictly positive, and `A`
+/// non-singular, for *every* matrix `A` within `err` of `a` entrywise
+/// (`|A − a| <= err`) and every `b` within `rhs.err` of `rhs.value`? A
+/// rigorous check in f64 without directed rounding (a Krawczyk-type
+/// enclosure):
+/// - `R ≈ a⁻¹` by elimination and `λ̃ ≈ R b̃` (any computed vector: the
+///   bound below is on the distance of the exact solution from it);
 /// - `β` bounds `‖I − R A‖∞` from the computed `I − R a`, its rounding
 ///   (`DOT_ROUNDING` of the absolute sums) and `|R|·err`;
-/// - `r̂` bounds the residual `|e_7 − A λ̃|` the same way;
+/// - `r̂` bounds the residual `|b − A λ̃|` the same way, `rhs.err` added;
 /// - if `β < 1`, `R A` and hence `A` are non-singular and
 ///   `‖λ − λ̃‖∞ <= ‖|R| r̂‖∞ / (1 − β)`; the answer is true when every
 ///   `λ̃_j` exceeds that bound.
@@ -124,16 +144,20 @@ const UNDERFLOW: f64 = 1e-290;
 /// proven", never a wrong "yes". Entries of `a` should be near unit size
 /// (scale rows and columns by powers of two first).
 #[inline(never)]
-pub fn enclosed_positive_solution(a: &Matrix, err: &Matrix) -> bool {
+pub fn enclosed_positive_solution(a: &Matrix, err: &Matrix, rhs: &Rhs) -> bool {
     let Some(r) = inverse(a, 1e-14) else {
         return false;
     };
-    let lambda: [f64; N] = core::array::from_fn(|i| entry(&r, i, N - 1));
+    let lambda: [f64; N] = r.map(|row| {
+        row.iter()
+            .zip(rhs.value.iter())
+            .fold(0.0f64, |s, (x, y)| s + x * y)
+    });
     let beta = contraction_bound(a, err, &r);
     if !(beta < 0.75) {
         return false;
     }
-    let residual = residual_bound(a, err, &lambda);
+    let residual = residual_bound(a, err, rhs, &lambda);
     let mut reach = 0.0f64;
     for row in r.iter() {
         let s = row
@@ -171,11 +195,13 @@ fn contraction_bound(a: &Matrix, err: &Matrix, r: &Matrix) -> f64 {
     }
 }
 
-/// Upper bound of `|e_7 − A λ̃|` (each row) over `|A − a| <= err`.
-fn residual_bound(a: &Matrix, err: &Matrix, lambda: &[f64; N]) -> [f64; N] {
+/// Upper bound of `|b − A λ̃|` (each row) over `|A − a| <= err` and
+/// `|b − rhs.value| <= rhs.err`.
+fn residual_bound(a: &Matrix, err: &Matrix, rhs: &Rhs, lambda: &[f64; N]) -> [f64; N] {
     core::array::from_fn(|i| {
-        let target = if i == N - 1 { 1.0 } else { 0.0 };
-        let (mut c, mut magnitude, mut spread) = (target, target, 0.0f64);
+        let target = rhs.value.get(i).copied().unwrap_or(0.0);
+        let allowance = rhs.err.get(i).copied().unwrap_or(0.0);
+        let (mut c, mut magnitude, mut spread) = (target, target.abs(), allowance);
         for (k, &l) in lambda.iter().enumerate() {
             let aik = entry(a, i, k);
             c -= aik * l;
@@ -218,15 +244,27 @@ mod tests {
         for row in &r.unwrap_or_default() {
             assert!((row[6] - 1.0 / 7.0).abs() < 1e-15);
         }
-        assert!(enclosed_positive_solution(&a, &[[0.0; N]; N]));
+        assert!(enclosed_positive_solution(
+            &a,
+            &[[0.0; N]; N],
+            &Rhs::LAST_UNIT
+        ));
     }
 
     #[test]
     fn origin_on_or_outside_a_facet_is_not_proven() {
         // The last point at (0,…,0): origin on the boundary (λ_j = 0 for
         // j < 6); at (+1,…,+1): outside.
-        assert!(!enclosed_positive_solution(&simplex(1.0), &[[0.0; N]; N]));
-        assert!(!enclosed_positive_solution(&simplex(2.0), &[[0.0; N]; N]));
+        assert!(!enclosed_positive_solution(
+            &simplex(1.0),
+            &[[0.0; N]; N],
+            &Rhs::LAST_UNIT
+        ));
+        assert!(!enclosed_positive_solution(
+            &simplex(2.0),
+            &[[0.0; N]; N],
+            &Rhs::LAST_UNIT
+        ));
     }
 
     #[test]
@@ -234,20 +272,40 @@ mod tests {
         // λ_j = 1/7 needs perturbations below about that to stay positive;
         // an allowance of 0.2 in every entry admits a singular matrix.
         let a = simplex(0.0);
-        assert!(enclosed_positive_solution(&a, &[[1e-6; N]; N]));
-        assert!(!enclosed_positive_solution(&a, &[[0.2; N]; N]));
+        assert!(enclosed_positive_solution(
+            &a,
+            &[[1e-6; N]; N],
+            &Rhs::LAST_UNIT
+        ));
+        assert!(!enclosed_positive_solution(
+            &a,
+            &[[0.2; N]; N],
+            &Rhs::LAST_UNIT
+        ));
     }
 
     #[test]
     fn singular_and_non_finite_matrices_are_refused() {
         let mut a = simplex(0.0);
         a[1] = a[0];
-        assert!(!enclosed_positive_solution(&a, &[[0.0; N]; N]));
+        assert!(!enclosed_positive_solution(
+            &a,
+            &[[0.0; N]; N],
+            &Rhs::LAST_UNIT
+        ));
         let mut b = simplex(0.0);
         b[2][3] = f64::NAN;
-        assert!(!enclosed_positive_solution(&b, &[[0.0; N]; N]));
+        assert!(!enclosed_positive_solution(
+            &b,
+            &[[0.0; N]; N],
+            &Rhs::LAST_UNIT
+        ));
         let mut c = simplex(0.0);
         c[2][3] = f64::INFINITY;
-        assert!(!enclosed_positive_solution(&c, &[[0.0; N]; N]));
+        assert!(!enclosed_positive_solution(
+            &c,
+            &[[0.0; N]; N],
+            &Rhs::LAST_UNIT
+        ));
     }
 }

@@ -139,53 +139,162 @@ fn determinant(mut a: Vec<Vec<BigInt>>) -> BigInt {
 }
 
 /// The independent exact verdict on a witness: true when it proves `grasp`
-/// force closure (module docs). A contact index outside the grasp is
-/// false.
+/// force closure (module docs). A contact index outside the grasp, an
+/// extra count above five or a non-positive extra weight is false.
 pub fn witness_proves_closure(grasp: &Grasp, witness: &ClosureWitness) -> bool {
-    let mut columns: Vec<[Dyadic; 6]> = Vec::new();
-    for (&i, &f) in witness.contacts.iter().zip(witness.forces.iter()) {
-        let Some(c) = grasp.contacts.get(i) else {
-            return false;
-        };
+    let wrench = |i: usize, f: Vec3| -> Option<[Dyadic; 6]> {
+        let c = grasp.contacts.get(i)?;
         if !f.is_finite() || !force_in_cone(f, c.normal, c.mu) {
-            return false;
+            return None;
         }
         let (p, fd) = (vec(c.position), vec(f));
-        let t = cross(&p, &fd);
+        let [t0, t1, t2] = cross(&p, &fd);
         let [f0, f1, f2] = fd;
-        let [t0, t1, t2] = t;
-        columns.push([f0, f1, f2, t0, t1, t2]);
+        Some([f0, f1, f2, t0, t1, t2])
+    };
+    let mut columns: Vec<[Dyadic; 6]> = Vec::new();
+    for (&i, &f) in witness.contacts.iter().zip(witness.forces.iter()) {
+        match wrench(i, f) {
+            Some(w) => columns.push(w),
+            None => return false,
+        }
+    }
+    if witness.extras > witness.extra_forces.len() {
+        return false;
+    }
+    // The extras' weighted sum `g = Σ c_k v_k`.
+    let mut g: [Dyadic; 6] = std::array::from_fn(|_| Dyadic::int(0));
+    for k in 0..witness.extras {
+        let (i, f, c) = (
+            witness.extra_contacts[k],
+            witness.extra_forces[k],
+            witness.extra_weights[k],
+        );
+        if !(c > 0.0 && c.is_finite()) {
+            return false;
+        }
+        let Some(v) = wrench(i, f) else {
+            return false;
+        };
+        let c = Dyadic::of(c);
+        for r in 0..6 {
+            g[r] = g[r].add(&c.mul(&v[r]));
+        }
     }
     // Each row to integers: one common power of two per row (scaling a row
-    // of W by a positive factor scales every minor alike).
-    let rows: Vec<Vec<BigInt>> = (0..6)
-        .map(|r| {
-            let e = columns.iter().map(|c| c[r].e).min().unwrap();
+    // of `[W | g]` by a positive factor changes no solution).
+    let mut rows: Vec<Vec<BigInt>> = Vec::new();
+    let mut rhs: Vec<BigInt> = Vec::new();
+    for r in 0..6 {
+        let e = columns
+            .iter()
+            .map(|c| c[r].e)
+            .chain([g[r].e])
+            .min()
+            .unwrap();
+        rows.push(
             columns
                 .iter()
                 .map(|c| &c[r].m << (c[r].e - e) as usize)
-                .collect()
-        })
-        .collect();
-    let mut signs = Vec::new();
-    for j in 0..7 {
+                .collect(),
+        );
+        rhs.push(-(&g[r].m << (g[r].e - e) as usize));
+    }
+    positive_solution_exists(&rows, &rhs)
+}
+
+/// Does `W λ = b` (6×7, integers) have a solution with every `λ_j > 0`, and
+/// `W` rank 6? The solutions are `λ0 + t·c` with `c` the generalized cross
+/// product (`c_j = (−1)^j det(W without column j)`, non-zero iff rank 6)
+/// and `λ0` the solution with `λ0_{j*} = 0` for one `c_{j*} ≠ 0`
+/// (Cramer's rule on the other six columns); the `t` that make every entry
+/// positive form an open interval, decided by exact comparisons.
+fn positive_solution_exists(rows: &[Vec<BigInt>], b: &[BigInt]) -> bool {
+    let zero = BigInt::from(0);
+    let without = |skip: usize, replace: Option<(usize, &[BigInt])>| -> BigInt {
         let minor: Vec<Vec<BigInt>> = rows
             .iter()
-            .map(|row| {
-                row.iter()
+            .enumerate()
+            .map(|(r, row)| {
+                let kept: Vec<BigInt> = row
+                    .iter()
                     .enumerate()
-                    .filter(|&(k, _)| k != j)
+                    .filter(|&(k, _)| k != skip)
                     .map(|(_, v)| v.clone())
-                    .collect()
+                    .collect();
+                match replace {
+                    Some((i, column)) => {
+                        let mut kept = kept;
+                        kept[i] = column[r].clone();
+                        kept
+                    }
+                    None => kept,
+                }
             })
             .collect();
-        let d = determinant(minor);
-        let s = match d.sign() {
-            num_bigint::Sign::Minus => -1,
-            num_bigint::Sign::NoSign => 0,
-            num_bigint::Sign::Plus => 1,
-        };
-        signs.push(if j % 2 == 0 { s } else { -s });
+        determinant(minor)
+    };
+    let c: Vec<BigInt> = (0..7)
+        .map(|j| {
+            let d = without(j, None);
+            if j % 2 == 0 {
+                d
+            } else {
+                -d
+            }
+        })
+        .collect();
+    let Some(star) = c.iter().position(|x| *x != zero) else {
+        return false;
+    };
+    let d = without(star, None);
+    // λ0_i = n[i] / d over the seven indices (n[star] = 0).
+    let mut n: Vec<BigInt> = Vec::new();
+    let mut slot = 0;
+    for j in 0..7 {
+        if j == star {
+            n.push(zero.clone());
+        } else {
+            n.push(without(star, Some((slot, b))));
+            slot += 1;
+        }
     }
-    signs.iter().all(|&s| s == signs[0]) && signs[0] != 0
+    // With d > 0 (negate numerators otherwise), λ = (n + τ c)/d, τ = t·d.
+    let n: Vec<BigInt> = if d < zero {
+        n.iter().map(|x| -x).collect()
+    } else {
+        n
+    };
+    // Bounds on τ as fractions (numerator, positive denominator).
+    let mut lower: Option<(BigInt, BigInt)> = None;
+    let mut upper: Option<(BigInt, BigInt)> = None;
+    for (ni, ci) in n.iter().zip(c.iter()) {
+        if *ci == zero {
+            if *ni <= zero {
+                return false;
+            }
+        } else if *ci > zero {
+            // τ > −n_i / c_i
+            let bound = (-ni, ci.clone());
+            if lower
+                .as_ref()
+                .is_none_or(|(a, q)| &bound.0 * q > a * &bound.1)
+            {
+                lower = Some(bound);
+            }
+        } else {
+            // τ < n_i / |c_i|
+            let bound = (ni.clone(), -ci);
+            if upper
+                .as_ref()
+                .is_none_or(|(a, q)| &bound.0 * q < a * &bound.1)
+            {
+                upper = Some(bound);
+            }
+        }
+    }
+    match (lower, upper) {
+        (Some((a, p)), Some((b, q))) => a * q < b * p,
+        _ => true,
+    }
 }
