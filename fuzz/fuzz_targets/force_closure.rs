@@ -3,7 +3,8 @@
 //! every "not force closure" certified (exact wrench check) and accepted by
 //! `verify_wrench_certificate`; every "force closure" witnessed (exact
 //! integer check of `tests/common/exact.rs`) and accepted by
-//! `verify_closure_witness`; the C verdict and witness equal to Rust's;
+//! `verify_closure_witness` (and a mutation of it accepted only where the
+//! exact check holds); the C verdict and witness equal to Rust's;
 //! consistency with the filter (force closure ⇒ the filter passes; a
 //! filter rejection ⇒ not force closure).
 #![no_main]
@@ -14,7 +15,8 @@ use graspspan_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let Some(g) = Reader::new(data).grasp() else {
+    let mut r = Reader::new(data);
+    let Some(g) = r.grasp() else {
         return;
     };
     let answer = force_closure(&g);
@@ -43,12 +45,41 @@ fuzz_target!(|data: &[u8]| {
             out.witness_forces.map(|f| bits(rust_vec3(f))),
             w.forces.map(bits)
         );
+        assert_eq!(out.witness_extra_count as usize, w.extras, "C extra count");
+        assert_eq!(out.witness_extra_contacts, w.extra_contacts.map(|i| i as u32));
+        assert_eq!(
+            out.witness_extra_forces.map(|f| bits(rust_vec3(f))),
+            w.extra_forces.map(bits)
+        );
+        assert_eq!(
+            out.witness_extra_weights.map(f32::to_bits),
+            w.extra_weights.map(f32::to_bits)
+        );
         assert!(
             common::exact::witness_proves_closure(&g, &w),
             "witness {w:?} fails the exact check; grasp {:#x?}",
             grasp_bits(&g)
         );
         assert_eq!(verify_closure_witness(&g, &w), Ok(true), "library verifier");
+        // A mutation the remaining bytes choose: the verifier may refuse
+        // it, but accepts it only where the exact check does.
+        if let (Some(pick), Some(v)) = (r.u8(), r.vec3()) {
+            let mut m = w;
+            let k = usize::from(pick >> 2) % 7;
+            match pick % 4 {
+                0 => m.forces[k] = v,
+                1 => m.extra_forces[k % 5] = v,
+                2 => m.extra_weights[k % 5] = v.x,
+                _ => m.extras = k % 6,
+            }
+            if verify_closure_witness(&g, &m) == Ok(true) {
+                assert!(
+                    common::exact::witness_proves_closure(&g, &m),
+                    "mutated witness {m:?} accepted against the exact check; grasp {:#x?}",
+                    grasp_bits(&g)
+                );
+            }
+        }
     }
     if let Some(c) = a.certificate() {
         assert_eq!(bits(rust_vec3(out.certificate_force)), bits(c.force));

@@ -133,7 +133,8 @@ pub fn status_for(result: Result<(), Error>) -> u32 {
             Error::InvalidCount { .. }
             | Error::LengthMismatch { .. }
             | Error::InvalidFacets { .. }
-            | Error::InvalidWitnessContact { .. },
+            | Error::InvalidWitnessContact { .. }
+            | Error::InvalidWitnessExtras { .. },
         ) => 5,
     }
 }
