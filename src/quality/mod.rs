@@ -236,7 +236,7 @@ pub fn quality(grasp: &Grasp, config: &QualityConfig) -> Result<Quality, Quality
     quality_in(&mut QualityWorkspace::new(), grasp, config)
 }
 
-/// The polytope storage of [`quality`] (about 0.7 MB: up to
+/// The polytope storage of [`quality`] (about 0.65 MB: up to
 /// 4,096 facets), for callers that keep one (in a
 /// `static`, a long-lived frame or a box) and so spare each call its
 /// initialisation; [`quality`] makes a fresh one on the stack.
@@ -273,7 +273,7 @@ pub fn quality_in(
     let disks = Disks::new(grasp, config.center, config.torque_scale);
     let mut interval = Interval::new();
     let polytope = &mut workspace.polytope;
-    let started = start::simplex(&disks).is_some_and(|s| polytope.start(&s));
+    let started = start::simplex(&disks).is_some_and(|s| polytope.start(&s.points, &s.normals));
     if !started {
         interval.probe_axes(&disks);
         return Ok(interval.finish(QualityExit::Degenerate, 0));

@@ -5,8 +5,9 @@
 //! `D_i = {(f, (p_i − c) × f / L) : f = n̂_i + t, t ⊥ n̂_i, |t| <= mu_i}`).
 //!
 //! The polytope is a closed complex of 6-vertex facets in R^6 (each ridge
-//! — five vertices — shared by exactly two facets, kept in an adjacency
-//! table), with vertices on the disks. It starts as the boundary of a
+//! — five vertices — shared by exactly two facets: each facet keeps the
+//! neighbour across the ridge opposite each of its vertices and that
+//! neighbour's slot back), with vertices on the disks. It starts as the boundary of a
 //! simplex that provably contains the origin ([`super::start`]) and grows
 //! by the expanding-polytope step: the facets that a new disk point `p`
 //! sees, connected to the nearest one, are replaced by the cone from `p`
@@ -22,7 +23,11 @@
 //! removed facets, none of which contains the origin (each lies in the
 //! half-space `y·ν_F > 0`, checked for `p`). So every ray from the origin
 //! meets some facet, at a distance `>= d_F`: the ball of radius
-//! `min_F d_F` lies in the hull of the vertices, and, the vertices being
+//! `min_F d_F` lies in the hull of the vertices (only the mod-2 chain of
+//! the facets enters this: the adjacency, which serves the visibility
+//! search, need only pair each ridge with one of the same five vertices,
+//! so that the horizon it finds is the boundary of the removed facets),
+//! and, the vertices being
 //! within [`super::disks::Disks::vertex_error`] of the exact disks, the
 //! ball of radius `min_F d_F − vertex_error` lies in W.
 //!
@@ -40,16 +45,18 @@ pub(crate) const MAX_VERTICES: usize = 256;
 pub(crate) const MAX_FACETS: usize = 4096;
 /// Most facets one step may create (the horizon's ridges).
 pub(crate) const MAX_HORIZON: usize = 1024;
-/// Slots of the table that pairs the new facets' ridges (a power of two
-/// above `5·MAX_HORIZON`, the most ridges one step names).
-const TABLE: usize = 8192;
 
 /// A facet: vertex indices, the neighbour across the ridge opposite each
-/// vertex, and its certified plane.
+/// vertex and the neighbour's slot for the same ridge, and its certified
+/// plane.
 #[derive(Clone, Copy, Debug)]
 struct Facet {
     vertices: [u16; 6],
     neighbours: [u16; 6],
+    backs: [u8; 6],
+    /// Scratch of a step, valid only for a visible facet's horizon slots:
+    /// the index of the new facet over that ridge.
+    cones: [u16; 6],
     plane: FacetPlane,
     /// Step at which a visibility search last classified this facet
     /// (`2·step` not visible, `2·step + 1` visible).
@@ -74,24 +81,13 @@ pub(crate) enum Step {
     Grown,
     /// A fixed capacity would be exceeded; the polytope is unchanged.
     Capacity,
-    /// The point sees no facet, the horizon is not a 4-sphere, or a new
-    /// facet could not be certified (rounding); the polytope is unchanged.
+    /// The point sees no facet, a new ridge finds no partner (the adjacency
+    /// is not that of a closed complex), or a new facet could not be
+    /// certified (rounding); the polytope is unchanged.
     Degenerate,
 }
 
-/// One slot of the ridge-pairing table.
-#[derive(Clone, Copy, Debug)]
-struct Pairing {
-    key: u64,
-    /// Step that wrote the slot (older slots count as empty).
-    stamp: u32,
-    /// New facet (index into the step's list) and slot, or `NONE` once
-    /// paired.
-    facet: u16,
-    slot: u8,
-}
-
-/// The complex itself: vertices, facets and the pairing table.
+/// The complex itself: vertices and facets.
 struct Complex {
     points: Vec<Point, MAX_VERTICES>,
     /// `|v|` of each point, as computed (within an ulp or two): the
@@ -102,7 +98,6 @@ struct Complex {
     /// nearest facet is found by one scan of this array.
     lowers: Vec<f64, MAX_FACETS>,
     free: Vec<u16, MAX_FACETS>,
-    table: [Pairing; TABLE],
     /// The new facets of the step under way (in slot order).
     stage: Vec<Facet, MAX_HORIZON>,
     steps: u32,
@@ -153,10 +148,13 @@ impl Polytope {
     }
 
     /// Makes the polytope the boundary of the simplex of `simplex` (which
-    /// must contain the origin in its interior, see [`super::start`]);
-    /// false if a facet cannot be certified.
-    pub(crate) fn start(&mut self, simplex: &[Point; 7]) -> bool {
-        self.complex.start(simplex)
+    /// must contain the origin in its interior, see [`super::start`]), with
+    /// `normals[j]` a candidate normal of the facet opposite point `j` (a
+    /// candidate whose facet's vertices are not on one plane to 1e-9 is
+    /// replaced by one from elimination); false if a facet cannot be
+    /// certified.
+    pub(crate) fn start(&mut self, simplex: &[Point; 7], normals: &[Point; 7]) -> bool {
+        self.complex.start(simplex, normals)
     }
 
     /// The live facet with the smallest certified bound: its index and
@@ -169,11 +167,14 @@ impl Polytope {
     /// sees, connected to `seed`, are replaced by the cone from `p` over
     /// their horizon. On any exit but [`Step::Grown`] nothing changes.
     ///
-    /// Rounding can make the visible region pinched (its horizon then is
-    /// not a 4-sphere, and the cone over it not a closed complex); the step
-    /// is then retried with facets counted visible only when `p` is beyond
+    /// Rounding can make the visible region pinched or leave a barely
+    /// visible facet whose cone facet cannot be certified; the step is
+    /// then retried with facets counted visible only when `p` is beyond
     /// them by a growing fraction of its magnitude ([`STRICTNESS`]), which
-    /// drops the barely visible facets that cause it.
+    /// drops the barely visible facets that cause it. (A region pinched at
+    /// a 4-face still gets a closed cone: the walk of
+    /// [`Complex::link_cone`] pairs the ends of each visible arc around
+    /// it.)
     pub(crate) fn grow(&mut self, seed: u16, p: Point) -> Step {
         let mut step = Step::Degenerate;
         for strictness in STRICTNESS {
@@ -197,19 +198,13 @@ impl Complex {
             facets: Vec::new(),
             lowers: Vec::new(),
             free: Vec::new(),
-            table: [Pairing {
-                key: 0,
-                stamp: 0,
-                facet: NONE,
-                slot: 0,
-            }; TABLE],
             stage: Vec::new(),
             steps: 0,
         }
     }
 
     /// See [`Polytope::start`].
-    fn start(&mut self, simplex: &[Point; 7]) -> bool {
+    fn start(&mut self, simplex: &[Point; 7], normals: &[Point; 7]) -> bool {
         self.points.clear();
         self.norms.clear();
         self.facets.clear();
@@ -220,19 +215,24 @@ impl Complex {
                 return false;
             }
         }
-        for j in 0..7u16 {
+        for (j, candidate) in (0..7u16).zip(normals.iter()) {
             // Facet j: every vertex but j, in order; the ridge opposite
             // vertex k is shared with facet k.
             let mut vertices = [0u16; 6];
             for (slot, k) in vertices.iter_mut().zip((0..7u16).filter(|&k| k != j)) {
                 *slot = k;
             }
-            let Some(plane) = self.plane_of(&vertices) else {
+            let Some(plane) = self.plane_with(&vertices, candidate) else {
                 return false;
             };
+            // In facet k the slot of vertex j (the ridge shared with facet
+            // j) is j, or j − 1 past the missing vertex k.
+            let backs = vertices.map(|k| (j - u16::from(j > k)) as u8);
             let facet = Facet {
                 vertices,
                 neighbours: vertices,
+                backs,
+                cones: [0; 6],
                 plane,
                 mark: 0,
             };
@@ -243,15 +243,12 @@ impl Complex {
         true
     }
 
-    /// Advances the step stamp (marks and pairing slots of earlier steps,
-    /// also of earlier uses of the workspace, then count as stale); before
-    /// the marks could wrap, every stamp is cleared.
+    /// Advances the step stamp (marks of earlier steps, also of earlier
+    /// uses of the workspace, then count as stale); before the marks could
+    /// wrap, every mark is cleared.
     fn next_step(&mut self) {
         if self.steps >= 1 << 30 {
             self.steps = 0;
-            for entry in self.table.iter_mut() {
-                entry.stamp = 0;
-            }
             for facet in self.facets.iter_mut() {
                 facet.mark = 0;
             }
@@ -302,10 +299,18 @@ impl Complex {
         Some(Corners { p, norms })
     }
 
-    /// The certified plane of the facet with these vertices, its normal by
-    /// elimination.
-    fn plane_of(&self, vertices: &[u16; 6]) -> Option<FacetPlane> {
+    /// The certified plane of the facet with these vertices: for the
+    /// candidate normal `candidate` (scaled to unit length) if the vertices
+    /// lie on one plane to 1e-9 with it, else for the normal by elimination.
+    fn plane_with(&self, vertices: &[u16; 6], candidate: &Point) -> Option<FacetPlane> {
         let c = self.corners(vertices)?;
+        let length = sqrt(dot(candidate, candidate));
+        if length > 0.0 && length.is_finite() {
+            let inverse = 1.0 / length;
+            if let Some((plane, true)) = certify(candidate.map(|x| x * inverse), &c) {
+                return Some(plane);
+            }
+        }
         certify(null_vector(&c.p)?, &c).map(|(plane, _)| plane)
     }
 
@@ -379,18 +384,6 @@ impl Complex {
                     continue;
                 }
                 let seen = neighbour.mark != hidden_mark && self.sees(neighbour, &p, strictness);
-                // The slot back to `current` (the one match of a closed
-                // complex), needed only on the horizon; found by selects,
-                // not by an early exit, whose branch mispredicts.
-                let back = (!seen)
-                    .then(|| {
-                        let mut back = None;
-                        for (k, &b) in neighbour.neighbours.iter().enumerate() {
-                            back = if b == current { Some(k) } else { back };
-                        }
-                        back
-                    })
-                    .flatten();
                 if let Some(f) = self.facets.get_mut(usize::from(n)) {
                     f.mark = if seen { visible_mark } else { hidden_mark };
                 }
@@ -400,15 +393,19 @@ impl Complex {
                     }
                     continue;
                 }
-                let Some(back) = back else {
-                    return Step::Degenerate;
-                };
                 let ridge = Ridge {
                     facet: current,
                     slot: slot as u8,
                     outside: n,
-                    back: back as u8,
+                    back: facet.backs.get(slot).copied().unwrap_or(0),
                 };
+                if let Some(c) = self
+                    .facets
+                    .get_mut(usize::from(current))
+                    .and_then(|f| f.cones.get_mut(slot))
+                {
+                    *c = horizon.len() as u16;
+                }
                 if horizon.push(ridge).is_err() {
                     return Step::Capacity;
                 }
@@ -462,7 +459,7 @@ impl Complex {
                 return Step::Capacity;
             }
         }
-        if let Err(step) = self.build_cone(horizon, slots, new_index, &p) {
+        if let Err(step) = self.build_cone(visible.len(), horizon, slots, new_index, &p) {
             self.pop_point();
             return step;
         }
@@ -474,6 +471,7 @@ impl Complex {
     /// `stage`), or why not.
     fn build_cone(
         &mut self,
+        visible: usize,
         horizon: &[Ridge],
         slots: &[u16],
         new_index: u16,
@@ -487,12 +485,15 @@ impl Complex {
                 .ok_or(Step::Degenerate)?;
             let mut vertices = base.vertices;
             let mut neighbours = [NONE; 6];
-            if let (Some(v), Some(n)) = (
+            let mut backs = [0u8; 6];
+            if let (Some(v), Some(n), Some(b)) = (
                 vertices.get_mut(usize::from(ridge.slot)),
                 neighbours.get_mut(usize::from(ridge.slot)),
+                backs.get_mut(usize::from(ridge.slot)),
             ) {
                 *v = new_index;
                 *n = ridge.outside;
+                *b = ridge.back;
             }
             let plane = self
                 .cone_plane(ridge, &vertices, p)
@@ -503,16 +504,102 @@ impl Complex {
             let facet = Facet {
                 vertices,
                 neighbours,
+                backs,
+                cones: [0; 6],
                 plane,
                 mark: 0,
             };
             self.stage.push(facet).map_err(|_| Step::Capacity)?;
         }
-        let stamp = self.steps;
-        if !link_cone(&mut self.stage, &mut self.table, stamp, horizon, slots) {
+        if !self.link_cone(visible, horizon, slots) {
             return Err(Step::Degenerate);
         }
         Ok(())
+    }
+
+    /// Links the new facets (in `stage`, over `horizon`, going into `slots`)
+    /// among themselves. The ridge of new facet `C = R ∪ {p}` (over horizon
+    /// ridge `R` of visible facet `F = R ∪ {x}`) opposite `w ∈ R` is
+    /// `Q ∪ {p}` with `Q = F ∖ {x, w}`; its other facet is the cone over the
+    /// next horizon ridge around `Q`, found by walking from `F` across its
+    /// ridge opposite `w` through the visible facets around `Q` (each
+    /// crossing keeps `Q` and turns about it) up to the first invisible
+    /// neighbour. The walk pairs the ridge instances of the cone by their
+    /// vertex sets, each with exactly one other, symmetrically (the walk
+    /// back retraces the same facets); a walk longer than the `visible`
+    /// facets, or a pairing that is not mutual, is a complex not closed
+    /// (false).
+    fn link_cone(&mut self, visible: usize, horizon: &[Ridge], slots: &[u16]) -> bool {
+        let visible_mark = 2 * self.steps + 1;
+        let limit = visible + 1;
+        for (a, ridge) in horizon.iter().enumerate() {
+            for j in 0..6usize {
+                let open = self
+                    .stage
+                    .get(a)
+                    .and_then(|f| f.neighbours.get(j))
+                    .is_some_and(|&n| n == NONE);
+                if !open {
+                    continue;
+                }
+                // The walk's facet, the slot it leaves by (its vertex not in
+                // Q ∪ {other}) and the slot of `other`, its last vertex not
+                // in Q.
+                let (mut at, mut out, mut other) = (ridge.facet, j, usize::from(ridge.slot));
+                let mut partner = None;
+                for _ in 0..limit {
+                    let Some(facet) = self.facets.get(usize::from(at)) else {
+                        return false;
+                    };
+                    let (Some(&next), Some(&back)) =
+                        (facet.neighbours.get(out), facet.backs.get(out))
+                    else {
+                        return false;
+                    };
+                    let Some(beyond) = self.facets.get(usize::from(next)) else {
+                        return false;
+                    };
+                    if beyond.mark != visible_mark {
+                        partner = facet.cones.get(out).map(|&c| (usize::from(c), other));
+                        break;
+                    }
+                    // Across the ridge: `other` is the vertex to leave by
+                    // next, the neighbour's vertex not in `facet` the next
+                    // `other`.
+                    let Some(&keep) = facet.vertices.get(other) else {
+                        return false;
+                    };
+                    let mut found = 6usize;
+                    for (k, &v) in beyond.vertices.iter().enumerate() {
+                        found = if v == keep { k } else { found };
+                    }
+                    (at, out, other) = (next, found, usize::from(back));
+                }
+                let Some((b, jb)) = partner else {
+                    return false;
+                };
+                let (Some(&sa), Some(&sb)) = (slots.get(a), slots.get(b)) else {
+                    return false;
+                };
+                match self.stage.get_mut(b) {
+                    Some(f) if f.neighbours.get(jb) == Some(&NONE) && (b, jb) != (a, j) => {
+                        if let (Some(n), Some(k)) = (f.neighbours.get_mut(jb), f.backs.get_mut(jb))
+                        {
+                            (*n, *k) = (sa, j as u8);
+                        }
+                    }
+                    _ => return false,
+                }
+                if let Some(f) = self.stage.get_mut(a) {
+                    if let (Some(n), Some(k)) = (f.neighbours.get_mut(j), f.backs.get_mut(j)) {
+                        (*n, *k) = (sb, jb as u8);
+                    }
+                }
+            }
+        }
+        self.stage
+            .iter()
+            .all(|f| f.neighbours.iter().all(|&n| n != NONE))
     }
 
     /// Writes the new facets into their slots, points the outside
@@ -532,12 +619,14 @@ impl Complex {
             }
         }
         for (ridge, &slot) in horizon.iter().zip(slots.iter()) {
-            if let Some(b) = self
-                .facets
-                .get_mut(usize::from(ridge.outside))
-                .and_then(|o| o.neighbours.get_mut(usize::from(ridge.back)))
-            {
-                *b = slot;
+            if let Some(o) = self.facets.get_mut(usize::from(ridge.outside)) {
+                if let (Some(n), Some(b)) = (
+                    o.neighbours.get_mut(usize::from(ridge.back)),
+                    o.backs.get_mut(usize::from(ridge.back)),
+                ) {
+                    *n = slot;
+                    *b = ridge.slot;
+                }
             }
         }
         for (facet, &slot) in self.stage.iter().zip(slots.iter()) {
@@ -557,125 +646,6 @@ impl Complex {
             let _ = self.free.push(v);
         }
     }
-}
-
-/// Links the new facets among themselves: new facet `a` (the new point in
-/// slot `s_a`) and slot `j ≠ s_a` face the ridge made of the new point and
-/// the four vertices other than slots `j` and `s_a`; each such 4-set must
-/// occur in exactly two new facets (paired through `table`, stamped with
-/// the step). False otherwise.
-fn link_cone(
-    made: &mut [Facet],
-    table: &mut [Pairing; TABLE],
-    stamp: u32,
-    horizon: &[Ridge],
-    slots: &[u16],
-) -> bool {
-    for (a, ridge) in horizon.iter().enumerate() {
-        let Some(vertices) = made.get(a).map(|f| f.vertices) else {
-            return false;
-        };
-        // The ridge's five vertices (each packed with its slot below it),
-        // sorted once: each key leaves out the one in slot j.
-        let mut five = [0u32; 5];
-        for (n, slot) in five.iter_mut().enumerate() {
-            // Slots 0.. skipping the new point's, without a branch on it.
-            let k = n + usize::from(n >= usize::from(ridge.slot));
-            let v = vertices.get(k).copied().unwrap_or(NONE);
-            *slot = (u32::from(v) << 8) | k as u32;
-        }
-        let five = sort5(five);
-        let [v0, v1, v2, v3, v4] = five.map(|x| u64::from(x >> 8));
-        let keys = [
-            (v1 << 48) | (v2 << 32) | (v3 << 16) | v4,
-            (v0 << 48) | (v2 << 32) | (v3 << 16) | v4,
-            (v0 << 48) | (v1 << 32) | (v3 << 16) | v4,
-            (v0 << 48) | (v1 << 32) | (v2 << 16) | v4,
-            (v0 << 48) | (v1 << 32) | (v2 << 16) | v3,
-        ];
-        for (&key, &packed) in keys.iter().zip(five.iter()) {
-            let j = (packed & 0xff) as u8;
-            let Some(partner) = pair(table, key, stamp, a as u16, j) else {
-                continue;
-            };
-            let Some((b, jb)) = partner else {
-                return false;
-            };
-            let (Some(&sa), Some(&sb)) = (slots.get(a), slots.get(usize::from(b))) else {
-                return false;
-            };
-            if let Some(x) = made
-                .get_mut(a)
-                .and_then(|f| f.neighbours.get_mut(usize::from(j)))
-            {
-                *x = sb;
-            }
-            if let Some(x) = made
-                .get_mut(usize::from(b))
-                .and_then(|f| f.neighbours.get_mut(usize::from(jb)))
-            {
-                *x = sa;
-            }
-        }
-    }
-    made.iter().all(|f| f.neighbours.iter().all(|&n| n != NONE))
-}
-
-/// The five values in increasing order (a sorting network of nine
-/// compare-exchanges).
-#[inline]
-fn sort5(x: [u32; 5]) -> [u32; 5] {
-    let [mut a, mut b, mut c, mut d, mut e] = x;
-    #[inline]
-    fn exchange(x: &mut u32, y: &mut u32) {
-        let (lo, hi) = ((*x).min(*y), (*x).max(*y));
-        (*x, *y) = (lo, hi);
-    }
-    exchange(&mut a, &mut b);
-    exchange(&mut d, &mut e);
-    exchange(&mut c, &mut e);
-    exchange(&mut c, &mut d);
-    exchange(&mut a, &mut d);
-    exchange(&mut a, &mut c);
-    exchange(&mut b, &mut e);
-    exchange(&mut b, &mut d);
-    exchange(&mut b, &mut c);
-    [a, b, c, d, e]
-}
-
-/// Enters `(key, facet, slot)` in the pairing table: `None` when the key
-/// is new (stored), `Some(Some(partner))` when it pairs with the stored
-/// entry, `Some(None)` when the key was already paired (a third facet: not
-/// a manifold) or the table is full.
-fn pair(
-    table: &mut [Pairing; TABLE],
-    key: u64,
-    stamp: u32,
-    facet: u16,
-    slot: u8,
-) -> Option<Option<(u16, u8)>> {
-    // Multiplicative hash: the top bits index the slots.
-    let first = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - TABLE.trailing_zeros())) as usize;
-    for i in first..first + TABLE {
-        let Some(entry) = table.get_mut(i % TABLE) else {
-            return Some(None);
-        };
-        if entry.stamp != stamp {
-            *entry = Pairing {
-                key,
-                stamp,
-                facet,
-                slot,
-            };
-            return None;
-        }
-        if entry.key == key {
-            let partner = (entry.facet != NONE).then_some((entry.facet, entry.slot));
-            entry.facet = NONE;
-            return Some(partner);
-        }
-    }
-    Some(None)
 }
 
 /// A facet's six vertices (borrowed) and their computed norms.
@@ -836,6 +806,8 @@ mod tests {
                         .map(|(_, &v)| v)
                         .collect();
                     poly.complex.lowers[usize::from(n)] < f64::INFINITY
+                        && g.neighbours[usize::from(f.backs[slot])] == i as u16
+                        && g.backs[usize::from(f.backs[slot])] == slot as u8
                         && g.neighbours
                             .iter()
                             .filter(|&&b| usize::from(b) == i)
@@ -866,7 +838,7 @@ mod tests {
         }
         simplex[6] = [-0.15; 6];
         let mut poly = Polytope::new();
-        assert!(poly.start(&simplex));
+        assert!(poly.start(&simplex, &[[0.0; 6]; 7]));
         assert!(is_closed(&poly));
         for k in 0..6 {
             let p = e(k, -1.0);
@@ -896,30 +868,6 @@ mod tests {
             nearest.is_some_and(|l| l > exact - 1e-11 && l <= exact),
             "{nearest:?}"
         );
-    }
-
-    #[test]
-    fn sort5_sorts_every_permutation() {
-        let mut x = [0u32, 1, 2, 3, 4];
-        // Heap's algorithm over all 120 orders.
-        let mut c = [0usize; 5];
-        assert_eq!(sort5(x), [0, 1, 2, 3, 4]);
-        let mut i = 0;
-        while i < 5 {
-            if c[i] < i {
-                if i % 2 == 0 {
-                    x.swap(0, i);
-                } else {
-                    x.swap(c[i], i);
-                }
-                assert_eq!(sort5(x), [0, 1, 2, 3, 4], "{x:?}");
-                c[i] += 1;
-                i = 0;
-            } else {
-                c[i] = 0;
-                i += 1;
-            }
-        }
     }
 
     #[test]

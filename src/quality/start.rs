@@ -23,14 +23,28 @@ use crate::closure::interior::search_with_simplex;
 use crate::closure::space::{dot6, SupportMap, Vec6};
 use crate::closure::{last_simplex, SEARCH_PIVOTS};
 
+/// A starting simplex: seven disk points with the origin proved strictly
+/// inside, and for each `j` an approximate normal of the facet opposite
+/// point `j` (row `j` of the computed inverse, whose first six entries are
+/// orthogonal to the differences of the other six points up to rounding).
+/// The normals are only candidates: the polytope certifies each facet's
+/// plane at its vertices, whatever normal it is given.
+pub(crate) struct Simplex {
+    pub(crate) points: [Point; 7],
+    pub(crate) normals: [Point; 7],
+}
+
 /// Seven disk points (f64) with the origin proved strictly inside their
 /// simplex, or `None` when the engine finds none or the proof fails (the
 /// origin on, or within rounding of, the boundary of the hull).
-pub(crate) fn simplex(disks: &Disks) -> Option<[Point; 7]> {
+pub(crate) fn simplex(disks: &Disks) -> Option<Simplex> {
     let f32_disks = disks.start_disks();
     let proved = |points: [Vec6; 7]| {
         let points = points.map(|w| disks.project(&w));
-        contains_origin(&points).then_some(points)
+        proved_inside(&points).map(|x| Simplex {
+            points,
+            normals: x.map(|row| core::array::from_fn(|k| row.get(k).copied().unwrap_or(0.0))),
+        })
     };
     if let Some(found) = last_simplex(&f32_disks, &GjkConfig::DEFAULT).and_then(proved) {
         return Some(found);
@@ -70,10 +84,15 @@ fn column_entry(points: &[Point; 7], r: usize, c: usize) -> f64 {
 
 /// Is the origin strictly inside the simplex of `points`, by the verified
 /// solve of the module docs?
-pub(crate) fn contains_origin(points: &[Point; 7]) -> bool {
-    let Some(x) = inverse(points) else {
-        return false;
-    };
+#[cfg(test)]
+fn contains_origin(points: &[Point; 7]) -> bool {
+    proved_inside(points).is_some()
+}
+
+/// The computed inverse `X` of the module docs when it proves the origin
+/// strictly inside the simplex of `points`, `None` otherwise.
+fn proved_inside(points: &[Point; 7]) -> Option<[[f64; 7]; 7]> {
+    let x = inverse(points)?;
     let mut rho = 0.0f64;
     for (i, row) in x.iter().enumerate() {
         let mut row_sum = 0.0f64;
@@ -90,7 +109,7 @@ pub(crate) fn contains_origin(points: &[Point; 7]) -> bool {
         rho = rho.max(row_sum);
     }
     if !(rho < 0.5) {
-        return false;
+        return None;
     }
     let lambda: [f64; 7] = core::array::from_fn(|i| {
         x.get(i)
@@ -100,7 +119,7 @@ pub(crate) fn contains_origin(points: &[Point; 7]) -> bool {
     });
     let largest = lambda.iter().fold(0.0f64, |m, l| m.max(l.abs()));
     let bound = rho / (1.0 - rho) * largest * (1.0 + MARGIN);
-    lambda.iter().all(|&l| l > bound)
+    lambda.iter().all(|&l| l > bound).then_some(x)
 }
 
 /// Gauss–Jordan inverse with partial pivoting of the matrix with columns
