@@ -453,4 +453,20 @@ fn verifiers_and_indexed_batches_in_exact_allocations() {
         assert!(closures[0].assume_init().force_closure);
         assert!(!closures[1].assume_init().force_closure);
     }
+    // The proof of each answer, read from exact allocations into
+    // uninitialised memory: the witness of the first, the certificate of
+    // the second.
+    for (k, answer) in closures.iter().enumerate() {
+        let grasp: Box<graspspan_grasp> = Box::new(grasps[k]);
+        // SAFETY: initialised by the batch above.
+        let closure: Box<graspspan_closure> = Box::new(unsafe { answer.assume_init() });
+        let mut holds = MaybeUninit::<bool>::uninit();
+        // SAFETY: one grasp, one closure, one bool.
+        let s = unsafe { graspspan_verify_closure_proof(&*grasp, &*closure, holds.as_mut_ptr()) };
+        // SAFETY: written on OK.
+        assert_eq!(
+            (s, unsafe { holds.assume_init() }),
+            (GRASPSPAN_STATUS_OK, true)
+        );
+    }
 }

@@ -563,136 +563,57 @@ fn random_witnesses_pass_and_their_mutations_get_the_exact_verdict() {
 }
 
 /// Grasps where every 7-point simplex of wrenches the searches reach has
-/// the origin on a face (f32 bit patterns: position, normal, mu per
-/// contact); their witnesses need extra forces.
-const FACE_LAYOUTS: [(&str, [[u32; 7]; 4]); 6] = [
-    (
-        "coplanar, one contact frictionless",
-        [
-            [
-                0xc1323702, 0xbfb67133, 0xbe51583c, 0x3f7e903b, 0x3da676e2, 0x3d8aae03, 0x00000000,
-            ],
-            [
-                0xc11231ea, 0x409b8578, 0x3fbe764f, 0x3f44c677, 0xbf20b06c, 0xbdfc490f, 0x3e222496,
-            ],
-            [
-                0x4021731a, 0x40cdd85d, 0x401c2047, 0xbf0bea68, 0xbf4e19ac, 0xbe6c0b1e, 0x3f096dab,
-            ],
-            [
-                0x40d04dc9, 0xbe31815f, 0x3f72ea78, 0xbf7f0a51, 0xbd7582b6, 0xbd7f7fc0, 0x3deccaaf,
-            ],
-        ],
-    ),
-    (
-        "two frictionless contacts opposed on one line",
-        [
-            [
-                0x40ae091b, 0x40ceb661, 0x40077e87, 0xbef6fe6a, 0xbf525a4f, 0x3e9b62e9, 0x3f0a472d,
-            ],
-            [
-                0xc0d47fad, 0xc10ce4c5, 0x40a6edd2, 0x3ef6fe6a, 0x3f525a4f, 0xbe9b62e9, 0x3ee2a217,
-            ],
-            [
-                0xc0b6a5e9, 0xbff9b49c, 0xc0d1ce6f, 0x3ec58799, 0x3de4d9b8, 0x3f6a713a, 0x00000000,
-            ],
-            [
-                0x3fdf0cd8, 0x3e541093, 0x41320f3d, 0xbec58799, 0xbde4d9b8, 0xbf6a713a, 0x00000000,
-            ],
-        ],
-    ),
-    (
-        "two frictionless contacts opposed on one line",
-        [
-            [
-                0x3fce5ae7, 0x40f3c975, 0xc0dad235, 0xbd000821, 0xbf370eac, 0x3f32c777, 0x00000000,
-            ],
-            [
-                0x3f99948f, 0xbfe82766, 0x4017e6a2, 0x3d000821, 0x3f370eac, 0xbf32c777, 0x00000000,
-            ],
-            [
-                0x40648562, 0xc0544e8f, 0xc025b9b3, 0xbea80bb9, 0x3f716bbb, 0x3d5dc852, 0x3f5f10a9,
-            ],
-            [
-                0xc00f55d1, 0x4060e58f, 0xc0f63731, 0x3f0d8218, 0xbdbdf290, 0x3f54023a, 0x3f5584b1,
-            ],
-        ],
-    ),
-    (
-        "two frictionless contacts opposed on one line, 1e-7 rad off",
-        [
-            [
-                0x4009f43b, 0x401c93d7, 0x3fdc0ba5, 0xbf4fdddc, 0x3e260cb5, 0xbf0f8aa5, 0x3f1e8d12,
-            ],
-            [
-                0xbf1e99b5, 0x4043de13, 0xbf207ff5, 0x3f4fddd9, 0xbe260cbb, 0x3f0f8aa5, 0x3f51e86a,
-            ],
-            [
-                0x3e1d9d67, 0x4072f9c3, 0x3fde5577, 0x3ec7d32c, 0xbf103f82, 0xbf3a671b, 0x00000000,
-            ],
-            [
-                0x3fcaf4d1, 0x3fdd60eb, 0xbf6f1d16, 0xbec7d32d, 0x3f103f84, 0x3f3a671d, 0x00000000,
-            ],
-        ],
-    ),
-    (
-        "coplanar, one contact frictionless",
-        [
-            [
-                0x409acd52, 0xbf78c982, 0xc1026079, 0xbebce4cd, 0x3d391f39, 0x3f6da8c5, 0x3f2d4abf,
-            ],
-            [
-                0x40e74701, 0x400f2305, 0x3f32f3f8, 0xbf3f7b66, 0xbeed654e, 0xbef32873, 0x3e600d56,
-            ],
-            [
-                0x3e27f1eb, 0xbed3e028, 0x40633308, 0x3ebea066, 0xbd316277, 0xbf6d5611, 0x00000000,
-            ],
-            [
-                0x40db9045, 0x400c5b59, 0x3f9f6a20, 0xbf309e79, 0xbee9de4d, 0xbf0fc39c, 0x3f0e3431,
-            ],
-        ],
-    ),
-    (
-        "two frictionless contacts opposed on one line",
-        [
-            [
-                0x3f92462a, 0x40076abb, 0xbf619252, 0xbf56cf88, 0xbe8e88fc, 0xbeef46ca, 0x00000000,
-            ],
-            [
-                0xbf668325, 0x3fb810f0, 0xc00138e1, 0x3f56cf88, 0x3e8e88fc, 0x3eef46ca, 0x00000000,
-            ],
-            [
-                0x3f59d343, 0x402fe7f8, 0xbfc363f9, 0xbf196fab, 0xbf4c4ae7, 0x3d807775, 0x4181aa4f,
-            ],
-            [
-                0xbf61f8cc, 0x401c9569, 0xbfa4f114, 0x3f5314d3, 0xbf0ccf43, 0xbe07d7a3, 0x3f789059,
-            ],
-        ],
-    ),
-];
+/// the origin on a face, one a line: a name, then the f32 bit patterns of
+/// position, normal and mu of each contact; their witnesses need extra
+/// forces.
+const FACE_LAYOUTS: &str = "\
+coplanar, one contact frictionless: c1323702 bfb67133 be51583c 3f7e903b 3da676e2 3d8aae03 00000000 c11231ea 409b8578 3fbe764f 3f44c677 bf20b06c bdfc490f 3e222496 4021731a 40cdd85d 401c2047 bf0bea68 bf4e19ac be6c0b1e 3f096dab 40d04dc9 be31815f 3f72ea78 bf7f0a51 bd7582b6 bd7f7fc0 3deccaaf\n\
+two frictionless contacts opposed on one line: 40ae091b 40ceb661 40077e87 bef6fe6a bf525a4f 3e9b62e9 3f0a472d c0d47fad c10ce4c5 40a6edd2 3ef6fe6a 3f525a4f be9b62e9 3ee2a217 c0b6a5e9 bff9b49c c0d1ce6f 3ec58799 3de4d9b8 3f6a713a 00000000 3fdf0cd8 3e541093 41320f3d bec58799 bde4d9b8 bf6a713a 00000000\n\
+two frictionless contacts opposed on one line: 3fce5ae7 40f3c975 c0dad235 bd000821 bf370eac 3f32c777 00000000 3f99948f bfe82766 4017e6a2 3d000821 3f370eac bf32c777 00000000 40648562 c0544e8f c025b9b3 bea80bb9 3f716bbb 3d5dc852 3f5f10a9 c00f55d1 4060e58f c0f63731 3f0d8218 bdbdf290 3f54023a 3f5584b1\n\
+two frictionless contacts opposed on one line, 1e-7 rad off: 4009f43b 401c93d7 3fdc0ba5 bf4fdddc 3e260cb5 bf0f8aa5 3f1e8d12 bf1e99b5 4043de13 bf207ff5 3f4fddd9 be260cbb 3f0f8aa5 3f51e86a 3e1d9d67 4072f9c3 3fde5577 3ec7d32c bf103f82 bf3a671b 00000000 3fcaf4d1 3fdd60eb bf6f1d16 bec7d32d 3f103f84 3f3a671d 00000000\n\
+coplanar, one contact frictionless: 409acd52 bf78c982 c1026079 bebce4cd 3d391f39 3f6da8c5 3f2d4abf 40e74701 400f2305 3f32f3f8 bf3f7b66 beed654e bef32873 3e600d56 3e27f1eb bed3e028 40633308 3ebea066 bd316277 bf6d5611 00000000 40db9045 400c5b59 3f9f6a20 bf309e79 bee9de4d bf0fc39c 3f0e3431\n\
+two frictionless contacts opposed on one line: 3f92462a 40076abb bf619252 bf56cf88 be8e88fc beef46ca 00000000 bf668325 3fb810f0 c00138e1 3f56cf88 3e8e88fc 3eef46ca 00000000 3f59d343 402fe7f8 bfc363f9 bf196fab bf4c4ae7 3d807775 4181aa4f bf61f8cc 401c9569 bfa4f114 3f5314d3 bf0ccf43 be07d7a3 3f789059\n\
+";
+
+/// The grasps of [`FACE_LAYOUTS`] with their names.
+fn face_layouts() -> Vec<(&'static str, Grasp)> {
+    FACE_LAYOUTS
+        .lines()
+        .map(|line| {
+            let (name, words) = line.split_once(": ").unwrap();
+            let v: Vec<f32> = words
+                .split(' ')
+                .map(|w| f32::from_bits(u32::from_str_radix(w, 16).unwrap()))
+                .collect();
+            let contact = |k: usize| {
+                let c = &v[7 * k..7 * k + 7];
+                Contact::new(
+                    Vec3::new(c[0], c[1], c[2]),
+                    Vec3::new(c[3], c[4], c[5]),
+                    c[6],
+                )
+            };
+            (name, Grasp::new([0, 1, 2, 3].map(contact)))
+        })
+        .collect()
+}
 
 #[test]
 fn face_layouts_get_extended_witnesses_and_their_mutations_the_exact_verdict() {
     let mut t = Tally::default();
     let mut r = rng(0x5717_0003);
     let mut extended = 0;
-    for (name, bits) in FACE_LAYOUTS {
-        let g = Grasp::new(bits.map(|k| {
-            let f = |i: usize| f32::from_bits(k[i]);
-            Contact::new(
-                Vec3::new(f(0), f(1), f(2)),
-                Vec3::new(f(3), f(4), f(5)),
-                f(6),
-            )
-        }));
-        match force_closure(&g) {
+    let layouts = face_layouts();
+    for (name, g) in &layouts {
+        match force_closure(g) {
             Ok(Closure::ForceClosure { witness }) => {
                 extended += usize::from(witness.extras > 0);
-                exercise(&mut t, &mut r, &g, &witness, name);
+                exercise(&mut t, &mut r, g, &witness, name);
             }
             other => t.fail(format!("{name}: not witnessed, {other:?}")),
         }
     }
-    assert_eq!(extended, FACE_LAYOUTS.len(), "witnesses with extras");
+    assert_eq!((extended, layouts.len()), (6, 6), "witnesses with extras");
     assert!(t.extras_refused >= 6 * 4, "{t:?}");
     assert!(t.extras_invalid >= 6 * (7 + 3), "{t:?}");
     assert!(t.extras_judged >= 6 * 2, "{t:?}");

@@ -553,9 +553,14 @@ const COLUMNS: usize = 1 + CANDIDATES + DIM + 1;
 struct Program {
     lambda: [f64; DIM],
     floor: f64,
-    points: [Vec6; CANDIDATES],
-    changes: [[f64; DIM]; CANDIDATES],
-    count: usize,
+    candidates: heapless::Vec<Candidate, CANDIDATES>,
+}
+
+/// A candidate extra point and the change of the origin's weights per unit
+/// weight of it.
+struct Candidate {
+    point: Vec6,
+    change: [f64; DIM],
 }
 
 /// An optimal solution of [`Program`]: the candidates' weights, the
@@ -572,29 +577,14 @@ impl Program {
         Program {
             lambda,
             floor,
-            points: [[0.0; 6]; CANDIDATES],
-            changes: [[0.0; DIM]; CANDIDATES],
-            count: 0,
+            candidates: heapless::Vec::new(),
         }
     }
 
     /// Adds a candidate; false when full or already present.
-    fn add(&mut self, q: Vec6, change: [f64; DIM]) -> bool {
-        if self.points.iter().take(self.count).any(|p| *p == q) {
-            return false;
-        }
-        match (
-            self.points.get_mut(self.count),
-            self.changes.get_mut(self.count),
-        ) {
-            (Some(p), Some(m)) => {
-                *p = q;
-                *m = change;
-                self.count += 1;
-                true
-            }
-            _ => false,
-        }
+    fn add(&mut self, point: Vec6, change: [f64; DIM]) -> bool {
+        !self.candidates.iter().any(|c| c.point == point)
+            && self.candidates.push(Candidate { point, change }).is_ok()
     }
 
     /// The simplex method with Bland's rule (no cycling) from the slack
@@ -608,10 +598,9 @@ impl Program {
                 *x = if k == 0 {
                     1.0
                 } else if k <= CANDIDATES {
-                    match self.changes.get(k - 1) {
-                        Some(m) if k <= self.count => m.get(j).copied().unwrap_or(0.0),
-                        _ => 0.0,
-                    }
+                    self.candidates
+                        .get(k - 1)
+                        .map_or(0.0, |c| c.change.get(j).copied().unwrap_or(0.0))
                 } else if k == 1 + CANDIDATES + j {
                     1.0
                 } else if k == COLUMNS - 1 {
@@ -631,12 +620,12 @@ impl Program {
             let objective = t.get(DIM)?;
             let Some(entering) = (0..COLUMNS - 1).find(|&k| {
                 objective.get(k).is_some_and(|&c| c < -1e-15)
-                    && (k == 0 || k > CANDIDATES || k <= self.count)
+                    && (k == 0 || k > CANDIDATES || k <= self.candidates.len())
             }) else {
                 return self.solution(&t, &basis);
             };
             let leaving = ratio_test(&t, &basis, entering)?;
-            pivot(&mut t, leaving, entering);
+            linear::pivot_on(&mut t, leaving, entering);
             if let Some(b) = basis.get_mut(leaving) {
                 *b = entering;
             }
@@ -689,7 +678,7 @@ impl Program {
                 .iter()
                 .zip(taken.iter())
                 .enumerate()
-                .take(self.count)
+                .take(self.candidates.len())
             {
                 if !t && c > heaviest.map_or(0.0, |(_, h)| h) {
                     heaviest = Some((k, c));
@@ -700,7 +689,7 @@ impl Program {
             };
             if let (Some(t), Some(q), Some(slot), Some(w)) = (
                 taken.get_mut(k),
-                self.points.get(k),
+                self.candidates.get(k).map(|c| &c.point),
                 e.extras.get_mut(e.count),
                 e.weights.get_mut(e.count),
             ) {
@@ -734,27 +723,6 @@ fn ratio_test(
         }
     }
     best.map(|(r, _, _)| r)
-}
-
-/// One pivot of the tableau on `(row, column)`.
-fn pivot(t: &mut [[f64; COLUMNS]; DIM + 1], row: usize, column: usize) {
-    let Some(mut unit) = t.get(row).copied() else {
-        return;
-    };
-    let p = unit.get(column).copied().unwrap_or(1.0);
-    for x in unit.iter_mut() {
-        *x /= p;
-    }
-    for (r, other) in t.iter_mut().enumerate() {
-        if r == row {
-            *other = unit;
-            continue;
-        }
-        let factor = other.get(column).copied().unwrap_or(0.0);
-        for (x, u) in other.iter_mut().zip(unit.iter()) {
-            *x -= factor * u;
-        }
-    }
 }
 
 /// A set whose support map answers each direction `x` with the set's

@@ -53,20 +53,7 @@ pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
             return None;
         }
         swap_rows(&mut m, c, p);
-        let mut unit_row = m.get(c).copied()?;
-        for v in unit_row.iter_mut() {
-            *v /= pivot;
-        }
-        for (r, row) in m.iter_mut().enumerate() {
-            if r == c {
-                *row = unit_row;
-                continue;
-            }
-            let factor = row.get(c).copied().unwrap_or(0.0);
-            for (x, u) in row.iter_mut().zip(unit_row.iter()) {
-                *x -= factor * u;
-            }
-        }
+        pivot_on(&mut m, c, c);
     }
     let mut inv = [[0.0f64; N]; N];
     for (inv_row, row) in inv.iter_mut().zip(m.iter()) {
@@ -75,6 +62,30 @@ pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
         }
     }
     Some(inv)
+}
+
+/// One Gauss–Jordan step: row `row` divided by its entry in `column`, and
+/// that multiple of it subtracted from every other row so that `column`
+/// becomes the unit vector. The caller ensures the entry is a usable
+/// pivot (non-zero, finite); out-of-range indices leave `m` as it is.
+pub fn pivot_on<const W: usize, const R: usize>(m: &mut [[f64; W]; R], row: usize, column: usize) {
+    let Some(mut unit) = m.get(row).copied() else {
+        return;
+    };
+    let p = unit.get(column).copied().unwrap_or(1.0);
+    for v in unit.iter_mut() {
+        *v /= p;
+    }
+    for (r, other) in m.iter_mut().enumerate() {
+        if r == row {
+            *other = unit;
+            continue;
+        }
+        let factor = other.get(column).copied().unwrap_or(0.0);
+        for (x, u) in other.iter_mut().zip(unit.iter()) {
+            *x -= factor * u;
+        }
+    }
 }
 
 /// Exchanges rows `a` and `b` (no panicking path: out-of-range indices
@@ -267,45 +278,64 @@ mod tests {
         ));
     }
 
+    /// The enclosure's verdict on `a` with the same allowance everywhere.
+    fn proven(a: &Matrix, allowance: f64) -> bool {
+        enclosed_positive_solution(a, &[[allowance; N]; N], &Rhs::LAST_UNIT)
+    }
+
     #[test]
     fn an_error_allowance_that_reaches_the_boundary_refuses() {
         // λ_j = 1/7 needs perturbations below about that to stay positive;
         // an allowance of 0.2 in every entry admits a singular matrix.
         let a = simplex(0.0);
-        assert!(enclosed_positive_solution(
-            &a,
-            &[[1e-6; N]; N],
-            &Rhs::LAST_UNIT
-        ));
-        assert!(!enclosed_positive_solution(
-            &a,
-            &[[0.2; N]; N],
-            &Rhs::LAST_UNIT
-        ));
+        assert!(proven(&a, 1e-6));
+        assert!(!proven(&a, 0.2));
     }
 
     #[test]
     fn singular_and_non_finite_matrices_are_refused() {
         let mut a = simplex(0.0);
         a[1] = a[0];
+        let mut b = simplex(0.0);
+        b[2][3] = f64::NAN;
+        let mut c = simplex(0.0);
+        c[2][3] = f64::INFINITY;
+        for m in [a, b, c] {
+            assert!(!proven(&m, 0.0));
+        }
+    }
+
+    #[test]
+    fn a_right_hand_side_and_its_allowance_are_enclosed() {
+        // Hand-derived: rows i < 6 read λ_i − λ_6 = b_i and the last
+        // Σ λ = 1, so λ_6 = (1 − Σ b_i)/7 and λ_i = b_i + λ_6. With
+        // b_0 = −0.1: λ_6 = λ_1..5 = 1.1/7, λ_0 = 0.4/7 > 0; with
+        // b_0 = −0.2: λ_0 = −0.2/7 < 0.
+        let a = simplex(0.0);
+        let rhs = |b0: f64, err: f64| Rhs {
+            value: [b0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+            err: [err; N],
+        };
+        assert!(enclosed_positive_solution(
+            &a,
+            &[[0.0; N]; N],
+            &rhs(-0.1, 0.0)
+        ));
+        assert!(enclosed_positive_solution(
+            &a,
+            &[[0.0; N]; N],
+            &rhs(-0.1, 1e-4)
+        ));
         assert!(!enclosed_positive_solution(
             &a,
             &[[0.0; N]; N],
-            &Rhs::LAST_UNIT
+            &rhs(-0.2, 0.0)
         ));
-        let mut b = simplex(0.0);
-        b[2][3] = f64::NAN;
+        // An allowance of 0.05 in every entry of b can move λ_0 below zero.
         assert!(!enclosed_positive_solution(
-            &b,
+            &a,
             &[[0.0; N]; N],
-            &Rhs::LAST_UNIT
-        ));
-        let mut c = simplex(0.0);
-        c[2][3] = f64::INFINITY;
-        assert!(!enclosed_positive_solution(
-            &c,
-            &[[0.0; N]; N],
-            &Rhs::LAST_UNIT
+            &rhs(-0.1, 0.05)
         ));
     }
 }
