@@ -221,6 +221,24 @@ impl Disks {
         best.1
     }
 
+    /// The point of disk `contact` for the force `force` of that contact's
+    /// friction cone scaled to unit normal part: `n̂ + t` with `t` the
+    /// tangential part of `force/(force·n̂)`, shortened to `mu` should
+    /// rounding put it outside; `None` for a contact index out of range or
+    /// a force without a positive normal part.
+    pub(crate) fn unit_normal_point(&self, contact: usize, force: &Vec3) -> Option<Point> {
+        let d = self.disks.get(contact)?;
+        let f = force.to_f64();
+        let along = dot3(f, d.normal);
+        if !(along > 0.0 && along.is_finite()) {
+            return None;
+        }
+        let t = d.tangential([f[0] / along, f[1] / along, f[2] / along]);
+        let t_norm = norm3(t);
+        let scale = if t_norm > d.mu { d.mu / t_norm } else { 1.0 };
+        Some(d.wrench(axpy(scale, t, d.normal)))
+    }
+
     /// The f32 support map of the same disks, for the complete test's
     /// engine to find a starting simplex with.
     pub(crate) fn start_disks(&self) -> StartDisks {

@@ -24,8 +24,8 @@
 //!   polytope convex).
 //!
 //! The polytope starts from a simplex that provably contains the origin
-//! (`start`: the complete test's engine finds it, a verified linear
-//! solve proves it) and grows by expanding-polytope steps towards the
+//! (`start`: the complete test's witness forces, or else the complete
+//! test's engine, give it; a verified linear solve proves it) and grows by expanding-polytope steps towards the
 //! nearest facet, until `upper − lower <= tolerance·upper`. The witness
 //! of `upper` is sought among the nearest facets' normals and a few
 //! subgradient steps of `h_W` from the best of them per step
@@ -267,13 +267,18 @@ pub fn quality_in(
     config: &QualityConfig,
 ) -> Result<Quality, QualityError> {
     config.validate()?;
-    if let Closure::NotForceClosure { certificate } = force_closure(grasp)? {
-        return Ok(not_force_closure(certificate, config));
-    }
+    let witness = match force_closure(grasp)? {
+        Closure::NotForceClosure { certificate } => {
+            return Ok(not_force_closure(certificate, config));
+        }
+        Closure::ForceClosure { witness } => Some(witness),
+        Closure::Undecided => None,
+    };
     let disks = Disks::new(grasp, config.center, config.torque_scale);
     let mut interval = Interval::new();
     let polytope = &mut workspace.polytope;
-    let started = start::simplex(&disks).is_some_and(|s| polytope.start(&s.points, &s.normals));
+    let started = start::simplex(&disks, witness.as_ref())
+        .is_some_and(|s| polytope.start(&s.points, &s.normals));
     if !started {
         interval.probe_axes(&disks);
         return Ok(interval.finish(QualityExit::Degenerate, 0));

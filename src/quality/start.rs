@@ -4,11 +4,17 @@
 //! seven disk points whose simplex provably contains the origin in its
 //! interior.
 //!
-//! The complete test's engine (Wolfe's method, then its f64 pivot search)
-//! runs on the f32 disks ([`super::disks::StartDisks`]), and again from
-//! seven fixed generic directions when that fails; the points of the
-//! simplex it ends on are
-//! projected onto the f64 disks, and the origin's interiority is proved by
+//! The first candidate is the complete test's own proof of force closure:
+//! the seven basis forces of its [`ClosureWitness`], each scaled to unit
+//! normal part (a positive scaling, which keeps the origin inside the
+//! simplex of the wrenches; so does the change of reference point and
+//! torque scale, a linear bijection of wrench space) and put on its f64
+//! disk. When there is none, or its simplex is not proved (a witness that
+//! needs its extra forces), the complete test's engine (Wolfe's method,
+//! then its f64 pivot search) runs on the f32 disks
+//! ([`super::disks::StartDisks`]), and again from seven fixed generic
+//! directions when that fails; the points of the simplex it ends on are
+//! projected onto the f64 disks. The origin's interiority is proved by
 //! a verified linear solve: with `A` the 7×7 matrix of columns `(p_j, 1)`,
 //! `X` a computed inverse and `E = I − XA` (bounded with its rounding,
 //! `‖E‖∞ <= ρ < 1/2`), the barycentric coordinates `λ = A⁻¹e_7` of the
@@ -22,6 +28,7 @@ use crate::closure::gjk::GjkConfig;
 use crate::closure::interior::search_with_simplex;
 use crate::closure::space::{dot6, SupportMap, Vec6};
 use crate::closure::{last_simplex, SEARCH_PIVOTS};
+use crate::witness::ClosureWitness;
 
 /// A starting simplex: seven disk points with the origin proved strictly
 /// inside, and for each `j` an approximate normal of the facet opposite
@@ -35,17 +42,35 @@ pub(crate) struct Simplex {
 }
 
 /// Seven disk points (f64) with the origin proved strictly inside their
-/// simplex, or `None` when the engine finds none or the proof fails (the
-/// origin on, or within rounding of, the boundary of the hull).
-pub(crate) fn simplex(disks: &Disks) -> Option<Simplex> {
-    let f32_disks = disks.start_disks();
-    let proved = |points: [Vec6; 7]| {
-        let points = points.map(|w| disks.project(&w));
+/// simplex, or `None` when neither the complete test's `witness` nor its
+/// engine gives one or the proof fails (the origin on, or within rounding
+/// of, the boundary of the hull).
+pub(crate) fn simplex(disks: &Disks, witness: Option<&ClosureWitness>) -> Option<Simplex> {
+    let verified = |points: [Point; 7]| {
         proved_inside(&points).map(|x| Simplex {
             points,
             normals: x.map(|row| core::array::from_fn(|k| row.get(k).copied().unwrap_or(0.0))),
         })
     };
+    if let Some(w) = witness {
+        let mut points = [[0.0f64; 6]; 7];
+        let mut placed = true;
+        for ((point, &contact), force) in points
+            .iter_mut()
+            .zip(w.contacts.iter())
+            .zip(w.forces.iter())
+        {
+            match disks.unit_normal_point(contact, force) {
+                Some(q) => *point = q,
+                None => placed = false,
+            }
+        }
+        if let Some(found) = placed.then(|| verified(points)).flatten() {
+            return Some(found);
+        }
+    }
+    let f32_disks = disks.start_disks();
+    let proved = |points: [Vec6; 7]| verified(points.map(|w| disks.project(&w)));
     if let Some(found) = last_simplex(&f32_disks, &GjkConfig::DEFAULT).and_then(proved) {
         return Some(found);
     }
