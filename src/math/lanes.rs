@@ -23,14 +23,24 @@ pub const fn mask(b: bool) -> u32 {
     (b as u32).wrapping_neg()
 }
 
-/// `out[l] = f(a[l], b[l])` for every lane.
+/// `out[l] = f(a[l], b[l])` for every lane of any lane type.
 #[inline(always)]
-pub fn map2<const L: usize>(a: &Lanes<L>, b: &Lanes<L>, f: impl Fn(f32, f32) -> f32) -> Lanes<L> {
-    let mut out = [0.0; L];
+fn lanewise<T: Copy + Default, const L: usize>(
+    a: &[T; L],
+    b: &[T; L],
+    f: impl Fn(T, T) -> T,
+) -> [T; L] {
+    let mut out = [T::default(); L];
     for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
         *o = f(a, b);
     }
     out
+}
+
+/// `out[l] = f(a[l], b[l])` for every lane.
+#[inline(always)]
+pub fn map2<const L: usize>(a: &Lanes<L>, b: &Lanes<L>, f: impl Fn(f32, f32) -> f32) -> Lanes<L> {
+    lanewise(a, b, f)
 }
 
 /// `a[l] / b[l]` for every lane.
@@ -48,11 +58,7 @@ pub fn and<const L: usize>(a: &Mask<L>, b: &Mask<L>) -> Mask<L> {
 /// `out[l] = f(a[l], b[l])` for every lane of two masks (bitwise).
 #[inline(always)]
 pub fn map_mask<const L: usize>(a: &Mask<L>, b: &Mask<L>, f: impl Fn(u32, u32) -> u32) -> Mask<L> {
-    let mut out = [0; L];
-    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
-        *o = f(a, b);
-    }
-    out
+    lanewise(a, b, f)
 }
 
 /// `a[l] || b[l]` for every lane.
