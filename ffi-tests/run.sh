@@ -2,8 +2,8 @@
 # Consumer tests of the C ABI, the way a user builds against it:
 #  1. the Rust tests of the extern "C" functions (tests/capi.rs, with the
 #     parallel batches: --features capi,std; skipped when
-#     GRASPSPAN_FFI_SKIP_RUST_TESTS=1, as .ci/run sets after running them in
-#     its tests step);
+#     GRASPSPAN_FFI_SKIP_RUST_TESTS=1, as scripts/ci.sh's ffi step sets after
+#     its test step ran them);
 #  2. the committed header equals cbindgen's output (skipped with a note when
 #     cbindgen is not on PATH, a failure when CI is set);
 #  3. the crate package holds what users need and nothing else;
@@ -92,12 +92,12 @@ if command -v cbindgen >/dev/null 2>&1; then
     fail "include/graspspan.h differs from cbindgen's output"
   fi
 elif [ -n "${CI:-}" ] && [ "${CI}" != "false" ] && [ "${CI}" != "0" ]; then
-  # CI installs cbindgen (.ci/run): its absence there is a broken setup,
+  # CI installs cbindgen (scripts/ci.sh provision): its absence there is a broken setup,
   # not a reason to leave the header unchecked.
   fail "cbindgen not on PATH with CI=${CI}: the header cannot be checked"
 else
   echo "(cbindgen not on PATH: header check skipped outside CI; install it with"
-  echo " cargo install cbindgen --version 0.29.4 --locked, as .ci/run does)"
+  echo " cargo install cbindgen --version 0.29.4 --locked, as scripts/ci.sh provision does)"
 fi
 
 echo "=== crate package contents (cargo package --list)"

@@ -32,7 +32,7 @@
 //!   cone's axis so that it lies strictly inside the exact cone. Where
 //!   every simplex the searches reach has the origin on a face (exactly
 //!   opposed frictionless contacts, coplanar layouts), up to five weighted
-//!   extra forces complete it ([`interior::extend`]).
+//!   extra forces complete it (`interior::extend`).
 //! - [`Closure::Undecided`] is the answer when neither could be proven: GJK
 //!   stalled on the boundary, hit its cap or met a degenerate simplex and no
 //!   certificate passed, or the witness of an "inside" simplex failed its
