@@ -52,7 +52,10 @@ provision() {
   rustup component add clippy rustfmt &&
     rustup target add $MCU_TARGETS &&
     rustup toolchain install "$(msrv)" --profile minimal &&
-    rustup toolchain install "$NIGHTLY" --profile minimal --component miri --component rust-src &&
+    # Without the nightly the fuzz step falls back to stable and the miri
+    # step fails on its own; provisioning goes on.
+    { rustup toolchain install "$NIGHTLY" --profile minimal --component miri --component rust-src ||
+      echo "scripts/ci.sh: $NIGHTLY unavailable" >&2; } &&
     { command -v cbindgen >/dev/null 2>&1 ||
       cargo install cbindgen --version "$CBINDGEN_VERSION" --locked; } &&
     { cargo fuzz --version >/dev/null 2>&1 ||
