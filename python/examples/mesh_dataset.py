@@ -186,7 +186,11 @@ def main(argv=None) -> int:
                                    ("certificate_torque", (3,), np.float32),
                                    ("certificate_origin", (3,), np.float32),
                                    ("witness_contacts", (7,), np.uint8),
-                                   ("witness_forces", (7, 3), np.float32)]
+                                   ("witness_forces", (7, 3), np.float32),
+                                   ("witness_extra_count", (), np.uint8),
+                                   ("witness_extra_contacts", (5,), np.uint8),
+                                   ("witness_extra_forces", (5, 3), np.float32),
+                                   ("witness_extra_weights", (5,), np.float32)]
     ))
     closure = int(answer.force_closure.sum())
     per = 1e9 / max(len(survivors), 1)
