@@ -32,7 +32,7 @@
 //!   cone's axis so that it lies strictly inside the exact cone. Where
 //!   every simplex the searches reach has the origin on a face (exactly
 //!   opposed frictionless contacts, coplanar layouts), up to five weighted
-//!   extra forces complete it (`interior::extend`).
+//!   extra forces complete it (the `extension` module).
 //! - [`Closure::Undecided`] is the answer when neither could be proven: GJK
 //!   stalled on the boundary, hit its cap or met a degenerate simplex and no
 //!   certificate passed, or the witness of an "inside" simplex failed its
@@ -69,6 +69,7 @@
 
 pub mod baseline;
 mod engine;
+mod extension;
 pub mod gjk;
 pub mod interior;
 pub mod space;
@@ -373,11 +374,11 @@ fn proven_inside(grasp: &Grasp, disks: &wrench::WrenchDisks, points: &[gjk::Vec6
 }
 
 /// "Force closure" with the witness of `points` completed by extra points
-/// ([`interior::extend`]), if [`verify_closure_witness`] accepts it with one
+/// ([`extension::extend`]), if [`verify_closure_witness`] accepts it with one
 /// of the [`WITNESS_PULLS`]; otherwise undecided.
 #[inline(never)]
 fn proven_extended(grasp: &Grasp, disks: &wrench::WrenchDisks, points: &[gjk::Vec6; 7]) -> Closure {
-    let Some(extended) = interior::extend(disks, points) else {
+    let Some(extended) = extension::extend(disks, points) else {
         return Closure::Undecided;
     };
     for pull in WITNESS_PULLS {

@@ -196,7 +196,7 @@ impl WrenchDisks {
     pub(crate) fn extended_witness_of(
         &self,
         grasp: &Grasp,
-        extended: &super::interior::Extended,
+        extended: &super::extension::Extended,
         pull: f32,
     ) -> Option<ClosureWitness> {
         let mut witness = self.witness_of(grasp, &extended.basis, pull)?;
