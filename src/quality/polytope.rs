@@ -37,7 +37,7 @@
 
 use heapless::Vec;
 
-use super::round::{abs_dot, dot, sqrt, swap_rows, Point, MARGIN};
+use super::round::{dot, sqrt, swap_rows, Point, MARGIN};
 
 /// Most vertices of the polytope (seven for the simplex, one per step).
 pub(crate) const MAX_VERTICES: usize = 256;
@@ -87,12 +87,17 @@ pub(crate) enum Step {
     Degenerate,
 }
 
+/// A vertex and `|v|`, as computed (within an ulp or two): the magnitude
+/// the rounding of `ν·v` is bounded by (`Σ|ν_k v_k| <= |ν||v|`).
+#[derive(Clone, Copy, Debug)]
+struct Vertex {
+    p: Point,
+    norm: f64,
+}
+
 /// The complex itself: vertices and facets.
 struct Complex {
-    points: Vec<Point, MAX_VERTICES>,
-    /// `|v|` of each point, as computed (within an ulp or two): the
-    /// magnitude the rounding of `ν·v` is bounded by (`Σ|ν_k v_k| <= |ν||v|`).
-    norms: Vec<f64, MAX_VERTICES>,
+    points: Vec<Vertex, MAX_VERTICES>,
     facets: Vec<Facet, MAX_FACETS>,
     /// Certified bound of each facet slot (`+∞` for a recycled slot): the
     /// nearest facet is found by one scan of this array.
@@ -114,7 +119,8 @@ struct Ridge {
 }
 
 /// Visibility strictness of the successive attempts of a step (fractions
-/// of `Σ|ν_k p_k|` by which `p` must be beyond a facet to see it).
+/// of `|p|` by which `p` must be beyond a facet to see it, above the
+/// rounding margin).
 const STRICTNESS: [f64; 4] = [0.0, 1e-7, 1e-5, 1e-3];
 
 /// Placeholder for absent neighbours.
@@ -194,7 +200,6 @@ impl Complex {
     fn new() -> Complex {
         Complex {
             points: Vec::new(),
-            norms: Vec::new(),
             facets: Vec::new(),
             lowers: Vec::new(),
             free: Vec::new(),
@@ -206,7 +211,6 @@ impl Complex {
     /// See [`Polytope::start`].
     fn start(&mut self, simplex: &[Point; 7], normals: &[Point; 7]) -> bool {
         self.points.clear();
-        self.norms.clear();
         self.facets.clear();
         self.lowers.clear();
         self.free.clear();
@@ -258,34 +262,55 @@ impl Complex {
 
     /// See [`Polytope::nearest`].
     fn nearest(&self) -> Option<(u16, FacetPlane)> {
-        let mut best: Option<(usize, f64)> = None;
-        for (i, &l) in self.lowers.iter().enumerate() {
-            if best.is_none_or(|(_, b)| !(l >= b)) {
-                best = Some((i, l));
+        // The smallest bound (NaN as −∞) by four running minima over the
+        // slots, then its first slot: two passes without a data-dependent
+        // branch in the first, which the compiler vectorises.
+        #[inline]
+        fn key(l: f64) -> f64 {
+            if l.is_nan() {
+                f64::NEG_INFINITY
+            } else {
+                l
             }
         }
-        let (i, l) = best?;
-        if l == f64::INFINITY {
+        let mut least = [f64::INFINITY; 4];
+        let quads = self.lowers.chunks_exact(4);
+        let rest = quads.remainder();
+        for quad in quads {
+            if let Ok(quad) = <&[f64; 4]>::try_from(quad) {
+                for (m, &l) in least.iter_mut().zip(quad.iter()) {
+                    let x = key(l);
+                    *m = if x < *m { x } else { *m };
+                }
+            }
+        }
+        for (m, &l) in least.iter_mut().zip(rest.iter()) {
+            let x = key(l);
+            *m = if x < *m { x } else { *m };
+        }
+        let [a, b, c, d] = least;
+        let smallest = a.min(b).min(c.min(d));
+        if smallest == f64::INFINITY {
             return None;
         }
+        let i = self.lowers.iter().position(|&l| key(l) == smallest)?;
         let facet = self.facets.get(i)?;
         Some((i as u16, facet.plane))
     }
 
     /// Appends a vertex and its norm; false when full.
     fn push_point(&mut self, p: &Point) -> bool {
-        if self.points.is_full() || self.norms.is_full() {
-            return false;
-        }
-        let _ = self.points.push(*p);
-        let _ = self.norms.push(sqrt(dot(p, p)));
-        true
+        self.points
+            .push(Vertex {
+                p: *p,
+                norm: sqrt(dot(p, p)),
+            })
+            .is_ok()
     }
 
     /// Removes the last vertex.
     fn pop_point(&mut self) {
         self.points.pop();
-        self.norms.pop();
     }
 
     /// The six vertices of a facet and their norms.
@@ -293,8 +318,8 @@ impl Complex {
         let mut p = [&ORIGIN; 6];
         let mut norms = [0.0f64; 6];
         for ((slot, norm), &v) in p.iter_mut().zip(norms.iter_mut()).zip(vertices.iter()) {
-            *slot = self.points.get(usize::from(v))?;
-            *norm = *self.norms.get(usize::from(v))?;
+            let vertex = self.points.get(usize::from(v))?;
+            (*slot, *norm) = (&vertex.p, vertex.norm);
         }
         Some(Corners { p, norms })
     }
@@ -323,7 +348,13 @@ impl Complex {
         let inside = self.facets.get(usize::from(ridge.facet))?;
         let outside = self.facets.get(usize::from(ridge.outside))?;
         let corners = self.corners(vertices)?;
-        let v = *corners.p.get((usize::from(ridge.slot) + 1) % 6)?;
+        // A ridge vertex: the one after the new point's slot.
+        let after = if ridge.slot >= 5 {
+            0
+        } else {
+            usize::from(ridge.slot) + 1
+        };
+        let v = *corners.p.get(after)?;
         let mut along = *p;
         for (x, y) in along.iter_mut().zip(v.iter()) {
             *x -= y;
@@ -337,7 +368,8 @@ impl Complex {
         let length = sqrt(dot(&combined, &combined));
         if length > 0.0 && length.is_finite() {
             let inverse = 1.0 / length;
-            if let Some((plane, flat)) = certify(combined.map(|x| x * inverse), &corners) {
+            if let Some((plane, flat)) = certify_with(combined.map(|x| x * inverse), 1.0, &corners)
+            {
                 if flat {
                     return Some(plane);
                 }
@@ -360,8 +392,12 @@ impl Complex {
         }
         self.next_step();
         let (visible_mark, hidden_mark) = (2 * self.steps + 1, 2 * self.steps);
+        // The slack of the visibility test: `(MARGIN + strictness)·|p|`,
+        // at least that fraction of `Σ|ν_k p_k| <= |ν||p|` for the unit
+        // normals (to a few ulps) of the facets.
+        let reach = (MARGIN + strictness) * sqrt(dot(&p, &p));
         match self.facets.get(usize::from(seed)) {
-            Some(f) if self.sees(f, &p, strictness) => {}
+            Some(f) if sees(f, &p, reach) => {}
             _ => return Step::Degenerate,
         }
         if let Some(f) = self.facets.get_mut(usize::from(seed)) {
@@ -383,7 +419,7 @@ impl Complex {
                 if neighbour.mark == visible_mark {
                     continue;
                 }
-                let seen = neighbour.mark != hidden_mark && self.sees(neighbour, &p, strictness);
+                let seen = neighbour.mark != hidden_mark && sees(neighbour, &p, reach);
                 if let Some(f) = self.facets.get_mut(usize::from(n)) {
                     f.mark = if seen { visible_mark } else { hidden_mark };
                 }
@@ -412,15 +448,6 @@ impl Complex {
             }
         }
         self.cone_over(visible, horizon, slots, p)
-    }
-
-    /// Does `p` see facet `f` (strictly beyond its computed plane by more
-    /// than the rounding margin, and with `p·ν > 0` and `f`'s bound
-    /// certified positive, so that `conv(p, F)` misses the origin)?
-    fn sees(&self, f: &Facet, p: &Point, strictness: f64) -> bool {
-        let value = dot(&f.plane.normal, p);
-        let slack = (MARGIN + strictness) * abs_dot(&f.plane.normal, p);
-        f.plane.lower > 0.0 && value - slack > 0.0 && value - slack > f.plane.offset
     }
 
     /// Replaces the `visible` facets by the cone from `p` over the
@@ -532,14 +559,16 @@ impl Complex {
     fn link_cone(&mut self, visible: usize, horizon: &[Ridge], slots: &[u16]) -> bool {
         let visible_mark = 2 * self.steps + 1;
         let limit = visible + 1;
+        let Complex { facets, stage, .. } = self;
         for (a, ridge) in horizon.iter().enumerate() {
-            for j in 0..6usize {
-                let open = self
-                    .stage
-                    .get(a)
-                    .and_then(|f| f.neighbours.get(j))
-                    .is_some_and(|&n| n == NONE);
-                if !open {
+            // The slots open when facet `a`'s turn comes (its own walks
+            // close only the slot they start from; every other write goes
+            // to a later facet).
+            let Some(links) = stage.get(a).map(|f| f.neighbours) else {
+                return false;
+            };
+            for (j, &link) in links.iter().enumerate() {
+                if link != NONE {
                     continue;
                 }
                 // The walk's facet, the slot it leaves by (its vertex not in
@@ -548,7 +577,7 @@ impl Complex {
                 let (mut at, mut out, mut other) = (ridge.facet, j, usize::from(ridge.slot));
                 let mut partner = None;
                 for _ in 0..limit {
-                    let Some(facet) = self.facets.get(usize::from(at)) else {
+                    let Some(facet) = facets.get(usize::from(at)) else {
                         return false;
                     };
                     let (Some(&next), Some(&back)) =
@@ -556,7 +585,7 @@ impl Complex {
                     else {
                         return false;
                     };
-                    let Some(beyond) = self.facets.get(usize::from(next)) else {
+                    let Some(beyond) = facets.get(usize::from(next)) else {
                         return false;
                     };
                     if beyond.mark != visible_mark {
@@ -581,7 +610,10 @@ impl Complex {
                 let (Some(&sa), Some(&sb)) = (slots.get(a), slots.get(b)) else {
                     return false;
                 };
-                match self.stage.get_mut(b) {
+                // The partner's slot must still be open (a mutual pairing);
+                // then both are closed, so every slot of the cone ends
+                // paired.
+                match stage.get_mut(b) {
                     Some(f) if f.neighbours.get(jb) == Some(&NONE) && (b, jb) != (a, j) => {
                         if let (Some(n), Some(k)) = (f.neighbours.get_mut(jb), f.backs.get_mut(jb))
                         {
@@ -590,16 +622,14 @@ impl Complex {
                     }
                     _ => return false,
                 }
-                if let Some(f) = self.stage.get_mut(a) {
+                if let Some(f) = stage.get_mut(a) {
                     if let (Some(n), Some(k)) = (f.neighbours.get_mut(j), f.backs.get_mut(j)) {
                         (*n, *k) = (sb, jb as u8);
                     }
                 }
             }
         }
-        self.stage
-            .iter()
-            .all(|f| f.neighbours.iter().all(|&n| n != NONE))
+        true
     }
 
     /// Writes the new facets into their slots, points the outside
@@ -648,6 +678,15 @@ impl Complex {
     }
 }
 
+/// Does `p` see facet `f` (strictly beyond its computed plane by more than
+/// `slack`, at least the rounding margin of `ν·p`, and with `p·ν > 0` and
+/// `f`'s bound certified positive, so that `conv(p, F)` misses the origin)?
+#[inline]
+fn sees(f: &Facet, p: &Point, slack: f64) -> bool {
+    let value = dot(&f.plane.normal, p) - slack;
+    f.plane.lower > 0.0 && value > 0.0 && value > f.plane.offset
+}
+
 /// A facet's six vertices (borrowed) and their computed norms.
 struct Corners<'a> {
     p: [&'a Point; 6],
@@ -667,7 +706,15 @@ const ORIGIN: Point = [0.0; 6];
 /// the ulps of the two square roots, which the thousandfold headroom of
 /// [`MARGIN`] covers).
 fn certify(normal: Point, c: &Corners<'_>) -> Option<(FacetPlane, bool)> {
-    let length = sqrt(dot(&normal, &normal));
+    certify_with(normal, sqrt(dot(&normal, &normal)), c)
+}
+
+/// [`certify`] for a `normal` of length `length`, as computed or known:
+/// `normal` divided by its computed length has length 1 to a few ulps,
+/// which the thousandfold headroom of [`MARGIN`] covers like the ulps of a
+/// computed length, so such a normal is certified with `length = 1`.
+#[inline]
+fn certify_with(normal: Point, length: f64, c: &Corners<'_>) -> Option<(FacetPlane, bool)> {
     let mut values = [0.0f64; 6];
     let mut sizes = [0.0f64; 6];
     for (((value, size), v), &norm) in values
@@ -845,7 +892,7 @@ mod tests {
             let seed = (0..poly.complex.facets.len())
                 .filter(|&i| {
                     poly.complex.lowers[i] < f64::INFINITY
-                        && poly.complex.sees(&poly.complex.facets[i], &p, 0.0)
+                        && sees(&poly.complex.facets[i], &p, MARGIN * 2.0)
                 })
                 .map(|i| i as u16)
                 .next();

@@ -27,12 +27,6 @@ pub(crate) fn dot(a: &Point, b: &Point) -> f64 {
     a.iter().zip(b.iter()).map(|(x, y)| x * y).sum()
 }
 
-/// `Σ |a_i b_i|`: the magnitude a dot product's rounding is relative to.
-#[inline]
-pub(crate) fn abs_dot(a: &Point, b: &Point) -> f64 {
-    a.iter().zip(b.iter()).map(|(x, y)| (x * y).abs()).sum()
-}
-
 /// Square root of `x >= 0` (0 for `x <= 0`, NaN for NaN), within an ulp
 /// or two: `libm`'s correctly rounded one, or Newton steps from the f32
 /// backend's estimate on an exactly rescaled argument.
