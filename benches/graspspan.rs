@@ -13,8 +13,7 @@
 //! threads (`std::thread::scope`).
 //!
 //! `cargo bench --bench graspspan [-- FILTER]`
-#[path = "../examples/support/mesh.rs"]
-mod mesh;
+use graspspan_testkit::mesh;
 
 use std::hint::black_box;
 use std::time::Duration;

@@ -8,8 +8,7 @@
 //! per grasp come from `scripts/quality-oracle.sh --time`).
 //!
 //! `cargo bench --bench quality`
-#[path = "../examples/support/mesh.rs"]
-mod mesh;
+use graspspan_testkit::mesh;
 
 use std::hint::black_box;
 use std::time::Duration;

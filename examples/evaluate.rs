@@ -8,6 +8,7 @@
 //! ```
 
 use graspspan::{filter_report, Contact, Grasp, Span, Vec3};
+use graspspan_testkit::grasp_of;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -95,21 +96,8 @@ fn read_grasps(path: &str, limit: usize) -> Vec<(String, Grasp)> {
                 .split_whitespace()
                 .filter_map(|x| x.parse().ok())
                 .collect();
-            if v.len() != 28 {
-                return None;
-            }
-            let contact = |k: usize| {
-                let c = &v[7 * k..7 * k + 7];
-                Contact::new(
-                    Vec3::new(c[0], c[1], c[2]),
-                    Vec3::new(c[3], c[4], c[5]),
-                    c[6],
-                )
-            };
-            Some((
-                format!("{path}:{}", i + 1),
-                Grasp::new([0, 1, 2, 3].map(contact)),
-            ))
+            let v: [f32; 28] = v.try_into().ok()?;
+            Some((format!("{path}:{}", i + 1), grasp_of(&v)))
         })
         .collect()
 }

@@ -13,8 +13,7 @@
 //! All three use unit normal force (`f = n̂ + mu·t`), as the disks do.
 //!
 //! `cargo run --release --example quality_conventions`
-#[path = "support/mesh.rs"]
-mod mesh;
+use graspspan_testkit::mesh;
 
 use graspspan::{force_closure, quality, QualityConfig, Vec3};
 

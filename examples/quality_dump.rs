@@ -21,16 +21,13 @@
 //! `source index fc exit iterations lower upper cx cy cz L` then the 28
 //! numbers of the grasp (`px py pz nx ny nz mu` per contact). `fc` is the
 //! complete test's answer (1/0), `exit` the `QualityExit` code.
-#[path = "support/mesh.rs"]
-mod mesh;
+use graspspan_testkit::mesh;
 
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::time::Instant;
 
-use graspspan::{
-    quality, quality_in, Contact, Grasp, Quality, QualityConfig, QualityWorkspace, Vec3,
-};
+use graspspan::{quality, quality_in, Grasp, Quality, QualityConfig, QualityWorkspace};
 
 struct Options {
     mesh: usize,
@@ -81,18 +78,8 @@ fn parse_grasp(line: &str) -> Option<Grasp> {
         .split_whitespace()
         .map(|t| t.parse().ok())
         .collect::<Option<_>>()?;
-    if v.len() != 28 {
-        return None;
-    }
-    let contact = |k: usize| {
-        let c = &v[7 * k..7 * k + 7];
-        Contact::new(
-            Vec3::new(c[0], c[1], c[2]),
-            Vec3::new(c[3], c[4], c[5]),
-            c[6],
-        )
-    };
-    Some(Grasp::new([contact(0), contact(1), contact(2), contact(3)]))
+    let v: [f32; 28] = v.try_into().ok()?;
+    Some(graspspan_testkit::grasp_of(&v))
 }
 
 fn line(source: &str, index: usize, g: &Grasp, c: &QualityConfig, q: &Quality) -> String {

@@ -17,8 +17,7 @@
 //! cargo run --release --example table1 -- [--grasps N] [--half-angle DEG]
 //!     [--facets M] [--threads T] [--seed S] [--models a,b] [--svg PATH|none]
 //! ```
-#[path = "support/mesh.rs"]
-mod mesh;
+use graspspan_testkit::mesh;
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};

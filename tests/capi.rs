@@ -9,9 +9,7 @@
 //! test is skipped under Miri for time.
 #![cfg(feature = "capi")]
 
-mod capi_support;
-mod common;
-use capi_support::{v, Soa, TETRA};
+use graspspan_testkit::capi::{assert_statuses, v, Soa, TETRA};
 
 use core::ffi::CStr;
 use core::mem::{align_of, offset_of, size_of};
@@ -48,8 +46,8 @@ fn same_direction_grasp() -> graspspan_grasp {
     }
 }
 
-use common::check::sin_half_angle;
-use common::oracle::{cross3 as cross, dot3 as dot, norm3 as norm};
+use graspspan_testkit::check::{force_violation, torque_violation, wrench_violation};
+use graspspan_testkit::oracle::norm3 as norm;
 
 /// A C vector in f64 (exact).
 fn f64s(a: graspspan_vec3) -> [f64; 3] {
@@ -69,18 +67,18 @@ fn kernel_contacts(contacts: &[graspspan_contact]) -> Vec<graspspan::Contact> {
         .collect()
 }
 
-/// The published force certificate check (`tests/common/check.rs`).
+/// The published force certificate check (`graspspan_testkit::check`).
 fn force_certificate_ok(contacts: &[graspspan_contact], cert: graspspan_vec3) -> bool {
-    common::force_certificate_ok(&kernel_contacts(contacts), vec3(cert))
+    graspspan_testkit::force_certificate_ok(&kernel_contacts(contacts), vec3(cert))
 }
 
-/// The published torque certificate check about `o` (`tests/common/check.rs`).
+/// The published torque certificate check about `o` (`graspspan_testkit::check`).
 fn torque_certificate_ok(
     contacts: &[graspspan_contact],
     o: graspspan_vec3,
     cert: graspspan_vec3,
 ) -> bool {
-    common::torque_certificate_ok(&kernel_contacts(contacts), vec3(o), vec3(cert))
+    graspspan_testkit::torque_certificate_ok(&kernel_contacts(contacts), vec3(o), vec3(cert))
 }
 
 fn filter(g: &graspspan_grasp) -> (graspspan_status, bool) {
@@ -125,10 +123,10 @@ fn closure_gjk(g: &graspspan_grasp, facets: u32) -> (graspspan_status, graspspan
     (s, r)
 }
 
-/// The published wrench certificate check (`tests/common/check.rs`) on the
+/// The published wrench certificate check (`graspspan_testkit::check`) on the
 /// certificate fields of a C answer.
 fn wrench_certificate_ok(g: &graspspan_grasp, c: &graspspan_closure) -> bool {
-    common::wrench_certificate_ok(
+    graspspan_testkit::wrench_certificate_ok(
         &kernel_contacts(&g.contacts),
         vec3(c.certificate_origin),
         vec3(c.certificate_force),
@@ -145,51 +143,32 @@ fn status_text(code: u32) -> &'static str {
 
 #[test]
 fn layouts_match_the_header_contract() {
-    assert_eq!(
-        (size_of::<graspspan_vec3>(), align_of::<graspspan_vec3>()),
-        (12, 4)
-    );
-    assert_eq!(
-        (
-            size_of::<graspspan_contact>(),
-            align_of::<graspspan_contact>()
-        ),
-        (28, 4)
-    );
-    assert_eq!(offset_of!(graspspan_contact, normal), 12);
-    assert_eq!(offset_of!(graspspan_contact, mu), 24);
-    assert_eq!(
-        (size_of::<graspspan_grasp>(), align_of::<graspspan_grasp>()),
-        (112, 4)
-    );
-    assert_eq!(
-        (
-            size_of::<graspspan_report>(),
-            align_of::<graspspan_report>()
-        ),
-        (68, 4)
-    );
-    assert_eq!(offset_of!(graspspan_report, torques_span), 1);
-    assert_eq!(offset_of!(graspspan_report, passes), 5);
-    assert_eq!(offset_of!(graspspan_report, force_certificate), 8);
-    assert_eq!(offset_of!(graspspan_report, torque_certificates), 20);
-    assert_eq!(size_of::<graspspan_status>(), 4);
-    assert_eq!(
-        (
-            size_of::<graspspan_closure>(),
-            align_of::<graspspan_closure>()
-        ),
-        (260, 4)
-    );
-    assert_eq!(offset_of!(graspspan_closure, verdict), 4);
-    assert_eq!(offset_of!(graspspan_closure, certificate_force), 8);
-    assert_eq!(offset_of!(graspspan_closure, witness_contacts), 44);
-    assert_eq!(offset_of!(graspspan_closure, witness_forces), 72);
-    assert_eq!(offset_of!(graspspan_closure, witness_extra_count), 156);
-    assert_eq!(offset_of!(graspspan_closure, witness_extra_contacts), 160);
-    assert_eq!(offset_of!(graspspan_closure, witness_extra_forces), 180);
-    assert_eq!(offset_of!(graspspan_closure, witness_extra_weights), 240);
-    assert_eq!(size_of::<graspspan_verdict>(), 4);
+    // Sizes with alignment 4, then field offsets, as the header states them.
+    macro_rules! assert_sizes {
+        ($($t:ty: $size:expr),+ $(,)?) => {
+            $(assert_eq!((size_of::<$t>(), align_of::<$t>()), ($size, 4), stringify!($t));)+
+        };
+    }
+    macro_rules! assert_offsets {
+        ($t:ty { $($field:ident: $offset:expr),+ $(,)? }) => {
+            $(assert_eq!(offset_of!($t, $field), $offset, stringify!($t.$field));)+
+        };
+    }
+    assert_sizes! {
+        graspspan_vec3: 12, graspspan_contact: 28, graspspan_grasp: 112, graspspan_report: 68,
+        graspspan_closure: 260, graspspan_status: 4, graspspan_verdict: 4,
+    }
+    assert_offsets!(graspspan_contact { normal: 12, mu: 24 });
+    assert_offsets! {
+        graspspan_report { torques_span: 1, passes: 5, force_certificate: 8, torque_certificates: 20 }
+    }
+    assert_offsets! {
+        graspspan_closure {
+            verdict: 4, certificate_force: 8, witness_contacts: 44, witness_forces: 72,
+            witness_extra_count: 156, witness_extra_contacts: 160, witness_extra_forces: 180,
+            witness_extra_weights: 240,
+        }
+    }
 }
 
 #[test]
@@ -262,7 +241,7 @@ fn witness_ok(g: &graspspan_grasp, c: &graspspan_closure) -> bool {
         && p == GRASPSPAN_STATUS_OK
         && holds
         && proof
-        && common::exact::witness_proves_closure(&kernel_grasp(g), &witness)
+        && graspspan_testkit::exact::witness_proves_closure(&kernel_grasp(g), &witness)
 }
 
 #[test]
@@ -438,70 +417,28 @@ fn null_pointers_are_refused_and_nothing_is_written() {
         passes: true,
         ..Default::default()
     };
-    // SAFETY: NULL pointers are part of the contract; others are valid.
-    unsafe {
-        assert_eq!(
-            graspspan_filter(ptr::null(), &mut passes),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
-            graspspan_filter(&g, ptr::null_mut()),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
-            graspspan_filter_report(ptr::null(), &mut r),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
-            graspspan_filter_report(&g, ptr::null_mut()),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
-            graspspan_filter_batch(ptr::null(), 1, &mut passes),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
-            graspspan_filter_batch(&g, 1, ptr::null_mut()),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        let c = g.contacts.as_ptr();
-        assert_eq!(
-            graspspan_forces_span(ptr::null(), 4, &mut passes),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
-            graspspan_forces_span(c, 4, ptr::null_mut()),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
-            graspspan_torques_span(ptr::null(), 4, ORIGIN, &mut passes),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
-            graspspan_torques_span(c, 4, ORIGIN, ptr::null_mut()),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-    }
+    let c = g.contacts.as_ptr();
     let mut cl = graspspan_closure::default();
-    // SAFETY: as above.
-    unsafe {
-        assert_eq!(
+    // SAFETY: NULL pointers are part of the contract; others are valid.
+    let statuses = unsafe {
+        [
+            graspspan_filter(ptr::null(), &mut passes),
+            graspspan_filter(&g, ptr::null_mut()),
+            graspspan_filter_report(ptr::null(), &mut r),
+            graspspan_filter_report(&g, ptr::null_mut()),
+            graspspan_filter_batch(ptr::null(), 1, &mut passes),
+            graspspan_filter_batch(&g, 1, ptr::null_mut()),
+            graspspan_forces_span(ptr::null(), 4, &mut passes),
+            graspspan_forces_span(c, 4, ptr::null_mut()),
+            graspspan_torques_span(ptr::null(), 4, ORIGIN, &mut passes),
+            graspspan_torques_span(c, 4, ORIGIN, ptr::null_mut()),
             graspspan_force_closure(ptr::null(), &mut cl),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
             graspspan_force_closure(&g, ptr::null_mut()),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
             graspspan_force_closure_gjk(ptr::null(), 32, &mut cl),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
             graspspan_force_closure_gjk(&g, 32, ptr::null_mut()),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-    }
+        ]
+    };
+    assert_statuses("NULL argument", &statuses, GRASPSPAN_STATUS_NULL_POINTER);
     assert_eq!(cl, graspspan_closure::default());
     assert!(passes && r.passes && !r.forces_span);
 }
@@ -560,52 +497,28 @@ fn misaligned_pointers_are_refused() {
     let mut buf = Buffer([0; 256]);
     let base = buf.0.as_mut_ptr();
     let mut passes = true;
+    let ok = closure_grasp();
+    let mut cl = graspspan_closure::default();
     // SAFETY: the misaligned pointers stay inside `buf` and must be refused
     // before they are dereferenced.
-    unsafe {
+    let statuses = unsafe {
         let g = base.add(1) as *const graspspan_grasp;
         let r = base.add(2) as *mut graspspan_report;
-        assert_eq!(
-            graspspan_filter(g, &mut passes),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
-        assert_eq!(
-            graspspan_filter_batch(g, 1, &mut passes),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
-        let ok = closure_grasp();
-        assert_eq!(
-            graspspan_filter_report(&ok, r),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
-        let mut cl = graspspan_closure::default();
-        assert_eq!(
-            graspspan_force_closure(g, &mut cl),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
-        assert_eq!(
-            graspspan_force_closure_gjk(g, 32, &mut cl),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
         let cr = base.add(1) as *mut graspspan_closure;
-        assert_eq!(
-            graspspan_force_closure(&ok, cr),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
-        assert_eq!(
-            graspspan_force_closure_gjk(&ok, 32, cr),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
         let c = base.add(3) as *const graspspan_contact;
-        assert_eq!(
+        [
+            graspspan_filter(g, &mut passes),
+            graspspan_filter_batch(g, 1, &mut passes),
+            graspspan_filter_report(&ok, r),
+            graspspan_force_closure(g, &mut cl),
+            graspspan_force_closure_gjk(g, 32, &mut cl),
+            graspspan_force_closure(&ok, cr),
+            graspspan_force_closure_gjk(&ok, 32, cr),
             graspspan_forces_span(c, 2, &mut passes),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
-        assert_eq!(
             graspspan_torques_span(c, 2, ORIGIN, &mut passes),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
-    }
+        ]
+    };
+    assert_statuses("misaligned", &statuses, GRASPSPAN_STATUS_INVALID_ARGUMENT);
     assert!(passes);
     assert!(buf.0.iter().all(|&b| b == 0));
 }
@@ -1058,36 +971,28 @@ fn verifiers_refuse_bad_input_and_write_nothing() {
             assert_eq!(s, GRASPSPAN_STATUS_NULL_POINTER, "{what}");
         }
         for count in [0, 5, usize::MAX] {
-            assert_eq!(
+            let statuses = [
                 graspspan_verify_force_certificate(c, count, cert, &mut holds),
-                GRASPSPAN_STATUS_INVALID_ARGUMENT
-            );
-            assert_eq!(
                 graspspan_verify_torque_certificate(c, count, ORIGIN, cert, &mut holds),
-                GRASPSPAN_STATUS_INVALID_ARGUMENT
-            );
+            ];
+            assert_statuses("count", &statuses, GRASPSPAN_STATUS_INVALID_ARGUMENT);
         }
         let misaligned = (c as *const u8).add(1) as *const graspspan_contact;
-        assert_eq!(
-            graspspan_verify_force_certificate(misaligned, 1, cert, &mut holds),
-            GRASPSPAN_STATUS_INVALID_ARGUMENT
-        );
+        let statuses = [graspspan_verify_force_certificate(
+            misaligned, 1, cert, &mut holds,
+        )];
+        assert_statuses("misaligned", &statuses, GRASPSPAN_STATUS_INVALID_ARGUMENT);
     }
     assert!(holds, "outputs must be untouched on error");
 }
 
 /// How far a direction is inside (> 0) or outside (< 0) the set of force,
 /// torque or wrench certificates, in f64 and relative to its scale: the
-/// smallest `(w·n̂ − |w| sin θ) / scale` over the contacts.
-fn margin(g: &graspspan_grasp, w_of: impl Fn([f64; 3]) -> ([f64; 3], f64)) -> f64 {
-    g.contacts
-        .iter()
-        .map(|k| {
-            let (w, scale) = w_of(f64s(k.position));
-            let n = f64s(k.normal);
-            (dot(w, n) / norm(n) - norm(w) * sin_half_angle(k.mu)) / scale
-        })
-        .fold(f64::INFINITY, f64::min)
+/// smallest `(w·n̂ − |w| sin θ) / scale` over the contacts, the negated
+/// relative violation of the kit's exact check (`violation`; 0 where it
+/// has none, a zero direction).
+fn margin(violation: Option<f64>) -> f64 {
+    violation.map_or(0.0, |x| -x)
 }
 
 /// A tiny deterministic generator (the tests need no statistics, only
@@ -1115,6 +1020,16 @@ fn verifiers_agree_with_f64_margins_away_from_the_boundary() {
     for (i, g) in grasps.iter().enumerate() {
         let (_, r) = report(g);
         let (_, c) = closure(g);
+        let contacts = kernel_contacts(&g.contacts);
+        // A verifier's answer, decided by the f64 margin `m` where that is
+        // clear of the slack and the certificate is not zero.
+        let mut judge = |what: String, (s, holds): (graspspan_status, bool), m: f64, nonzero| {
+            assert_eq!(s, GRASPSPAN_STATUS_OK);
+            if m.abs() > 1e-4 && nonzero {
+                decided += 1;
+                assert_eq!(holds, m > 0.0, "grasp {i}, {what}, margin {m}");
+            }
+        };
         let mut candidates = directions(i as u64, 12);
         // The library's own certificates and their opposites are the
         // directions nearest the boundary that matter.
@@ -1122,37 +1037,23 @@ fn verifiers_agree_with_f64_margins_away_from_the_boundary() {
         candidates.push(neg(r.force_certificate));
         for d in &candidates {
             let d64 = f64s(*d);
-            let m = margin(g, |_| (d64, norm(d64)));
-            let (s, holds) = verify_force(&g.contacts, *d);
-            assert_eq!(s, GRASPSPAN_STATUS_OK);
+            let m = margin(force_violation(&contacts, d64));
+            let answer = verify_force(&g.contacts, *d);
             checked += 1;
-            if m.abs() > 1e-4 && norm(d64) > 0.0 {
-                decided += 1;
-                assert_eq!(
-                    holds,
-                    m > 0.0,
-                    "grasp {i}, force direction {d:?}, margin {m}"
-                );
-            }
+            judge(format!("force direction {d:?}"), answer, m, norm(d64) > 0.0);
             let o = g.contacts[i % 4].position;
             let o64 = f64s(o);
-            let m = margin(g, |p| {
-                let r = [p[0] - o64[0], p[1] - o64[1], p[2] - o64[2]];
-                (cross(d64, r), norm(d64) * norm(r).max(f64::MIN_POSITIVE))
-            });
-            let (s, holds) = verify_torque(&g.contacts, o, *d);
-            assert_eq!(s, GRASPSPAN_STATUS_OK);
             // The contact at the origin has no lever: its condition is
             // 0 >= 0 whatever the direction, so the margin of the others
-            // decides; the f64 margin gives it 0 / tiny = 0.
-            if m.abs() > 1e-4 && norm(d64) > 0.0 {
-                decided += 1;
-                assert_eq!(
-                    holds,
-                    m > 0.0,
-                    "grasp {i}, torque direction {d:?}, margin {m}"
-                );
-            }
+            // decides, and the origin's own margin 0 bounds it above.
+            let m = margin(torque_violation(&contacts, o64, d64)).min(0.0);
+            let answer = verify_torque(&g.contacts, o, *d);
+            judge(
+                format!("torque direction {d:?}"),
+                answer,
+                m,
+                norm(d64) > 0.0,
+            );
         }
         let mut wrenches = vec![c];
         wrenches.push(graspspan_closure {
@@ -1175,21 +1076,15 @@ fn verifiers_agree_with_f64_margins_away_from_the_boundary() {
                 f64s(w.certificate_torque),
                 f64s(w.certificate_origin),
             );
-            let m = margin(g, |p| {
-                let r = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
-                let tr = cross(t, r);
-                (
-                    [f[0] + tr[0], f[1] + tr[1], f[2] + tr[2]],
-                    norm(f) + norm(t) * norm(r),
-                )
-            });
-            let (s, holds) = verify_wrench(g, w);
-            assert_eq!(s, GRASPSPAN_STATUS_OK);
+            let m = margin(wrench_violation(&contacts, o, f, t));
+            let answer = verify_wrench(g, w);
             checked += 1;
-            if m.abs() > 1e-4 && (norm(f) > 0.0 || norm(t) > 0.0) {
-                decided += 1;
-                assert_eq!(holds, m > 0.0, "grasp {i}, wrench {w:?}, margin {m}");
-            }
+            judge(
+                format!("wrench {w:?}"),
+                answer,
+                m,
+                norm(f) > 0.0 || norm(t) > 0.0,
+            );
         }
     }
     // The comparison must decide most directions, or it proves little.
@@ -1275,12 +1170,25 @@ fn indexed_batches_report_the_first_bad_grasp() {
     }
 }
 
+/// One grasp, one output of each kind and a first-error index of 77, for
+/// calls that must write nothing.
+fn one_grasp_and_outputs() -> (
+    [graspspan_grasp; 1],
+    [bool; 1],
+    [graspspan_closure; 1],
+    usize,
+) {
+    (
+        [closure_grasp()],
+        [false],
+        [graspspan_closure::default()],
+        77,
+    )
+}
+
 #[test]
 fn batches_refuse_null_and_oversized_arguments_and_write_nothing() {
-    let g = [closure_grasp()];
-    let mut passes = [false];
-    let mut results = [graspspan_closure::default()];
-    let mut first = 77usize;
+    let (g, mut passes, mut results, mut first) = one_grasp_and_outputs();
     let layout = aos_layout(&g);
     let gp = g.as_ptr();
     let pp = passes.as_mut_ptr();
@@ -1305,17 +1213,16 @@ fn batches_refuse_null_and_oversized_arguments_and_write_nothing() {
             graspspan_force_closure_batch_strided(&layout, 1, ptr::null_mut(), &mut first),
             graspspan_force_closure_batch_strided(&layout, 1, rp, nul),
         ];
-        for (i, s) in cases.into_iter().enumerate() {
-            assert_eq!(s, GRASPSPAN_STATUS_NULL_POINTER, "case {i}");
-        }
+        assert_statuses("NULL argument", &cases, GRASPSPAN_STATUS_NULL_POINTER);
         for count in [usize::MAX, usize::MAX / 8] {
-            assert_eq!(
+            let statuses = [
                 graspspan_filter_batch_indexed(gp, count, pp, &mut first),
-                GRASPSPAN_STATUS_INVALID_ARGUMENT
-            );
-            assert_eq!(
                 graspspan_force_closure_batch(gp, count, rp, &mut first),
-                GRASPSPAN_STATUS_INVALID_ARGUMENT
+            ];
+            assert_statuses(
+                "oversized count",
+                &statuses,
+                GRASPSPAN_STATUS_INVALID_ARGUMENT,
             );
         }
     }
@@ -1352,55 +1259,69 @@ fn aos_layout(g: &[graspspan_grasp]) -> graspspan_strided_grasps {
     }
 }
 
-fn strided_filter(l: &graspspan_strided_grasps, n: usize) -> (graspspan_status, Vec<bool>, usize) {
-    let mut passes = vec![false; n];
+/// A batch call's status, its `n` outputs (each first `T::default()`) and
+/// the first error index it wrote (`usize::MAX` where it wrote none).
+fn batch<T: Clone + Default>(
+    n: usize,
+    call: impl FnOnce(*mut T, *mut usize) -> graspspan_status,
+) -> (graspspan_status, Vec<T>, usize) {
+    let mut out = vec![T::default(); n];
     let mut first = usize::MAX;
-    // SAFETY: the layout describes `n` grasps; `n` bools, one size_t.
-    let s = unsafe { graspspan_filter_batch_strided(l, n, passes.as_mut_ptr(), &mut first) };
-    (s, passes, first)
+    let s = call(out.as_mut_ptr(), &mut first);
+    (s, out, first)
 }
 
-fn strided_closure(
+/// A batch entry point over an array of grasps.
+type ArrayBatch<T> =
+    unsafe extern "C" fn(*const graspspan_grasp, usize, *mut T, *mut usize) -> graspspan_status;
+
+/// A batch entry point over a strided layout.
+type StridedBatch<T> = unsafe extern "C" fn(
+    *const graspspan_strided_grasps,
+    usize,
+    *mut T,
+    *mut usize,
+) -> graspspan_status;
+
+/// `f` on the grasps of `g`.
+fn array_batch<T: Clone + Default>(
+    f: ArrayBatch<T>,
+    g: &[graspspan_grasp],
+) -> (graspspan_status, Vec<T>, usize) {
+    // SAFETY: `g.len()` grasps in, as many outputs and one index out.
+    batch(g.len(), |out, first| unsafe {
+        f(g.as_ptr(), g.len(), out, first)
+    })
+}
+
+/// `f` on the `n` grasps `l` describes.
+fn strided_batch<T: Clone + Default>(
+    f: StridedBatch<T>,
     l: &graspspan_strided_grasps,
     n: usize,
-) -> (graspspan_status, Vec<graspspan_closure>, usize) {
-    let mut results = vec![graspspan_closure::default(); n];
-    let mut first = usize::MAX;
-    // SAFETY: as in `strided_filter`.
-    let s =
-        unsafe { graspspan_force_closure_batch_strided(l, n, results.as_mut_ptr(), &mut first) };
-    (s, results, first)
-}
-
-fn array_filter(g: &[graspspan_grasp]) -> (graspspan_status, Vec<bool>, usize) {
-    let mut passes = vec![false; g.len()];
-    let mut first = usize::MAX;
-    // SAFETY: equal lengths.
-    let s = unsafe {
-        graspspan_filter_batch_indexed(g.as_ptr(), g.len(), passes.as_mut_ptr(), &mut first)
-    };
-    (s, passes, first)
-}
-
-fn array_closure(g: &[graspspan_grasp]) -> (graspspan_status, Vec<graspspan_closure>, usize) {
-    let mut results = vec![graspspan_closure::default(); g.len()];
-    let mut first = usize::MAX;
-    // SAFETY: equal lengths.
-    let s = unsafe {
-        graspspan_force_closure_batch(g.as_ptr(), g.len(), results.as_mut_ptr(), &mut first)
-    };
-    (s, results, first)
+) -> (graspspan_status, Vec<T>, usize) {
+    // SAFETY: the layout describes `n` grasps; `n` outputs, one index.
+    batch(n, |out, first| unsafe { f(l, n, out, first) })
 }
 
 #[test]
 fn strided_layouts_read_the_same_grasps() {
     let grasps = mixed_batch();
-    let expected = (array_filter(&grasps), array_closure(&grasps));
+    let expected = (
+        array_batch(graspspan_filter_batch_indexed, &grasps),
+        array_batch(graspspan_force_closure_batch, &grasps),
+    );
     assert_eq!(expected.0 .2, 1);
     let soa = Soa::of(&grasps);
     for layout in [aos_layout(&grasps), soa.layout()] {
-        assert_eq!(strided_filter(&layout, 5), expected.0);
-        assert_eq!(strided_closure(&layout, 5), expected.1);
+        assert_eq!(
+            strided_batch(graspspan_filter_batch_strided, &layout, 5),
+            expected.0
+        );
+        assert_eq!(
+            strided_batch(graspspan_force_closure_batch_strided, &layout, 5),
+            expected.1
+        );
     }
     // Stride 0 repeats one value: the same mu (0.5) for every contact, and
     // one grasp read four times.
@@ -1417,20 +1338,32 @@ fn strided_layouts_read_the_same_grasps() {
             c.mu = 0.5;
         }
     }
-    assert_eq!(strided_filter(&shared_mu, 5), array_filter(&fixed));
+    assert_eq!(
+        strided_batch(graspspan_filter_batch_strided, &shared_mu, 5),
+        array_batch(graspspan_filter_batch_indexed, &fixed)
+    );
     let one = [same_direction_grasp()];
     let mut repeated = aos_layout(&one);
     repeated.positions.grasp_stride = 0;
     repeated.normals.grasp_stride = 0;
     repeated.mu.grasp_stride = 0;
-    assert_eq!(strided_closure(&repeated, 4), array_closure(&[one[0]; 4]));
+    assert_eq!(
+        strided_batch(graspspan_force_closure_batch_strided, &repeated, 4),
+        array_batch(graspspan_force_closure_batch, &[one[0]; 4])
+    );
     // count = 0: nothing read, NULL bases allowed.
     let mut empty = soa.layout();
     empty.positions.base = ptr::null();
     empty.normals.base = ptr::null();
     empty.mu.base = ptr::null();
-    assert_eq!(strided_filter(&empty, 0), (GRASPSPAN_STATUS_OK, vec![], 0));
-    assert_eq!(strided_closure(&empty, 0), (GRASPSPAN_STATUS_OK, vec![], 0));
+    assert_eq!(
+        strided_batch(graspspan_filter_batch_strided, &empty, 0),
+        (GRASPSPAN_STATUS_OK, vec![], 0)
+    );
+    assert_eq!(
+        strided_batch(graspspan_force_closure_batch_strided, &empty, 0),
+        (GRASPSPAN_STATUS_OK, vec![], 0)
+    );
 }
 
 #[test]
@@ -1503,9 +1436,9 @@ fn batches_and_strided_batches_on_the_reference_set() {
         .lines()
         .map(|l| l.split_whitespace().last().unwrap().parse().unwrap())
         .collect();
-    let (s, passes, first) = array_filter(&grasps);
+    let (s, passes, first) = array_batch(graspspan_filter_batch_indexed, &grasps);
     assert_eq!((s, first), (GRASPSPAN_STATUS_OK, grasps.len()));
-    let (s, results, first) = array_closure(&grasps);
+    let (s, results, first) = array_batch(graspspan_force_closure_batch, &grasps);
     assert_eq!((s, first), (GRASPSPAN_STATUS_OK, grasps.len()));
     for (i, (g, r)) in grasps.iter().zip(&results).enumerate() {
         assert!(agrees(labels[i], r.force_closure), "grasp {}", i + 1);
@@ -1520,11 +1453,11 @@ fn batches_and_strided_batches_on_the_reference_set() {
     let soa = Soa::of(&grasps);
     let l = soa.layout();
     assert_eq!(
-        strided_filter(&l, grasps.len()),
+        strided_batch(graspspan_filter_batch_strided, &l, grasps.len()),
         (GRASPSPAN_STATUS_OK, passes, grasps.len())
     );
     assert_eq!(
-        strided_closure(&l, grasps.len()),
+        strided_batch(graspspan_force_closure_batch_strided, &l, grasps.len()),
         (GRASPSPAN_STATUS_OK, results, grasps.len())
     );
 }
@@ -1533,54 +1466,46 @@ fn batches_and_strided_batches_on_the_reference_set() {
 mod parallel {
     use super::*;
 
-    fn par_filter(g: &[graspspan_grasp], threads: usize) -> (graspspan_status, Vec<bool>, usize) {
-        let mut passes = vec![false; g.len()];
-        let mut first = usize::MAX;
-        // SAFETY: equal lengths.
-        let s = unsafe {
-            graspspan_filter_batch_parallel(
-                g.as_ptr(),
-                g.len(),
-                passes.as_mut_ptr(),
-                threads,
-                &mut first,
-            )
-        };
-        (s, passes, first)
-    }
+    /// A parallel batch entry point.
+    type ParallelBatch<T> = unsafe extern "C" fn(
+        *const graspspan_grasp,
+        usize,
+        *mut T,
+        usize,
+        *mut usize,
+    ) -> graspspan_status;
 
-    fn par_closure(
+    /// `f` on the grasps of `g` with `threads` threads.
+    fn par_batch<T: Clone + Default>(
+        f: ParallelBatch<T>,
         g: &[graspspan_grasp],
         threads: usize,
-    ) -> (graspspan_status, Vec<graspspan_closure>, usize) {
-        let mut results = vec![graspspan_closure::default(); g.len()];
-        let mut first = usize::MAX;
-        // SAFETY: equal lengths.
-        let s = unsafe {
-            graspspan_force_closure_batch_parallel(
-                g.as_ptr(),
-                g.len(),
-                results.as_mut_ptr(),
-                threads,
-                &mut first,
-            )
-        };
-        (s, results, first)
+    ) -> (graspspan_status, Vec<T>, usize) {
+        // SAFETY: `g.len()` grasps in, as many outputs and one index out.
+        batch(g.len(), |out, first| unsafe {
+            f(g.as_ptr(), g.len(), out, threads, first)
+        })
+    }
+
+    /// `n` grasps: the same-direction grasp (rejected) where `rejected(i)`,
+    /// the closure grasp elsewhere.
+    fn alternating(n: usize, rejected: impl Fn(usize) -> bool) -> Vec<graspspan_grasp> {
+        (0..n)
+            .map(|i| {
+                if rejected(i) {
+                    same_direction_grasp()
+                } else {
+                    closure_grasp()
+                }
+            })
+            .collect()
     }
 
     /// 40 grasps cycling through the mixed batch, with extra bad grasps
     /// only in the later chunks: the first error is the earliest, whatever
     /// thread finds it first.
     fn long_batch(first_bad: Option<usize>) -> Vec<graspspan_grasp> {
-        let mut g: Vec<graspspan_grasp> = (0..40)
-            .map(|i| {
-                if i % 2 == 0 {
-                    closure_grasp()
-                } else {
-                    same_direction_grasp()
-                }
-            })
-            .collect();
+        let mut g = alternating(40, |i| i % 2 == 1);
         if let Some(i) = first_bad {
             g[i].contacts[1].normal = ORIGIN;
             g[39].contacts[0].mu = -1.0;
@@ -1593,22 +1518,21 @@ mod parallel {
     /// earliest error across chunks.
     #[test]
     fn parallel_filter_on_a_dozen_grasps() {
-        let mut g: Vec<graspspan_grasp> = (0..12)
-            .map(|i| {
-                if i % 3 == 0 {
-                    same_direction_grasp()
-                } else {
-                    closure_grasp()
-                }
-            })
-            .collect();
-        assert_eq!(par_filter(&g, 3), array_filter(&g));
+        let mut g = alternating(12, |i| i % 3 == 0);
+        assert_eq!(
+            par_batch(graspspan_filter_batch_parallel, &g, 3),
+            array_batch(graspspan_filter_batch_indexed, &g)
+        );
         g[9].contacts[0].mu = -1.0;
         g[5].contacts[1].normal = ORIGIN;
-        let single = array_filter(&g);
+        let single = array_batch(graspspan_filter_batch_indexed, &g);
         assert_eq!(single.2, 5);
         for threads in [2, 3, 6] {
-            assert_eq!(par_filter(&g, threads), single, "{threads} threads");
+            assert_eq!(
+                par_batch(graspspan_filter_batch_parallel, &g, threads),
+                single,
+                "{threads} threads"
+            );
         }
     }
 
@@ -1620,17 +1544,17 @@ mod parallel {
     fn parallel_batches_answer_as_the_single_threaded_ones() {
         for first_bad in [None, Some(0), Some(3), Some(17), Some(38)] {
             let g = long_batch(first_bad);
-            let f = array_filter(&g);
-            let c = array_closure(&g);
+            let f = array_batch(graspspan_filter_batch_indexed, &g);
+            let c = array_batch(graspspan_force_closure_batch, &g);
             assert_eq!(f.2, first_bad.unwrap_or(40));
             for threads in [0, 1, 2, 3, 7, 20, 21, 1000, usize::MAX] {
                 assert_eq!(
-                    par_filter(&g, threads),
+                    par_batch(graspspan_filter_batch_parallel, &g, threads),
                     f,
                     "{first_bad:?}, {threads} threads"
                 );
                 assert_eq!(
-                    par_closure(&g, threads),
+                    par_batch(graspspan_force_closure_batch_parallel, &g, threads),
                     c,
                     "{first_bad:?}, {threads} threads"
                 );
@@ -1640,10 +1564,7 @@ mod parallel {
 
     #[test]
     fn parallel_batches_refuse_null_and_empty_is_fine() {
-        let g = [closure_grasp()];
-        let mut passes = [false];
-        let mut results = [graspspan_closure::default()];
-        let mut first = 77usize;
+        let (g, mut passes, mut results, mut first) = one_grasp_and_outputs();
         // SAFETY: NULL arguments are refused before anything is touched.
         unsafe {
             let cases = [
@@ -1692,11 +1613,17 @@ mod parallel {
             .lines()
             .map(parse_grasp)
             .collect();
-        let f = array_filter(&grasps);
-        let c = array_closure(&grasps);
+        let f = array_batch(graspspan_filter_batch_indexed, &grasps);
+        let c = array_batch(graspspan_force_closure_batch, &grasps);
         for threads in [2, 3] {
-            assert_eq!(par_filter(&grasps, threads), f);
-            assert_eq!(par_closure(&grasps, threads), c);
+            assert_eq!(
+                par_batch(graspspan_filter_batch_parallel, &grasps, threads),
+                f
+            );
+            assert_eq!(
+                par_batch(graspspan_force_closure_batch_parallel, &grasps, threads),
+                c
+            );
         }
     }
 }

@@ -29,8 +29,7 @@ use std::ffi::CStr;
 use graspspan::capi::graspspan_status::*;
 use graspspan::capi::*;
 
-mod capi_support;
-use capi_support::{tetrahedron, v, Soa};
+use graspspan_testkit::capi::{tetrahedron, v, Soa};
 
 /// Fingers on a regular tetrahedron pressing to its centre, mu = 0.5:
 /// force closure, every test spans.

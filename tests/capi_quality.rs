@@ -9,9 +9,8 @@ use core::ptr;
 
 use graspspan::capi::*;
 
-mod capi_support;
-use capi_support::{tetrahedron, v};
 use graspspan::{quality, Contact, Grasp, QualityConfig, Vec3};
+use graspspan_testkit::capi::{assert_statuses, tetrahedron, v};
 
 use graspspan_status::*;
 
@@ -178,28 +177,16 @@ fn bad_grasps_and_null_pointers() {
     }
     let mut c = good;
     let mut q = graspspan_quality::default();
-    unsafe {
-        assert_eq!(
+    let statuses = unsafe {
+        [
             graspspan_quality_config_default(ptr::null(), &mut c),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
             graspspan_quality_config_default(&g, ptr::null_mut()),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
             graspspan_grasp_quality(ptr::null(), &good, &mut q),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
             graspspan_grasp_quality(&g, ptr::null(), &mut q),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-        assert_eq!(
             graspspan_grasp_quality(&g, &good, ptr::null_mut()),
-            GRASPSPAN_STATUS_NULL_POINTER
-        );
-    }
+        ]
+    };
+    assert_statuses("NULL argument", &statuses, GRASPSPAN_STATUS_NULL_POINTER);
     assert_eq!(c, good);
     assert_eq!(q, graspspan_quality::default());
 }

@@ -13,15 +13,13 @@
 //! `GRASPSPAN_BASELINE_GRASPS` sets the count (default 8,000 LP-decided
 //! grasps that pass the filter, plus rejected ones sampled 1 in 8).
 
-mod common;
+use graspspan_testkit as kit;
+use graspspan_testkit::mesh;
 
-#[path = "../examples/support/mesh.rs"]
-mod mesh;
-
-use common::lp::positively_spans;
-use common::oracle::{cross3, dot3, sub3, unit3, v64};
-use common::Truth;
 use graspspan::{filter, force_closure_gjk, Grasp};
+use graspspan_testkit::lp::positively_spans;
+use graspspan_testkit::oracle::{cross3, dot3, sub3, unit3, v64};
+use graspspan_testkit::Truth;
 use rand::Rng;
 
 const BAND: f64 = 1e-3;
@@ -137,7 +135,7 @@ fn run_family(
     mut grasp: impl FnMut(&mut rand_chacha::ChaCha8Rng) -> Grasp,
     seed: u64,
 ) -> Tally {
-    let mut rng = common::rng(seed);
+    let mut rng = kit::rng(seed);
     let mut t = Tally::default();
     let mut drawn = 0usize;
     while t.yes + t.no + t.band < n {
@@ -153,13 +151,13 @@ fn run_family(
             Truth::Yes => {
                 t.yes += 1;
                 if !answer {
-                    t.missed.push(common::describe(&g));
+                    t.missed.push(kit::describe(&g));
                 }
             }
             Truth::No => {
                 t.no += 1;
                 if answer {
-                    t.unsound.push(common::describe(&g));
+                    t.unsound.push(kit::describe(&g));
                 }
             }
             Truth::Band => t.band += 1,
@@ -194,21 +192,21 @@ fn baseline_agrees_with_an_lp_on_its_own_pyramids() {
             (p.map(f64::from), n.map(f64::from))
         };
         if rng.gen_bool(0.5) {
-            common::gen::mesh_grasp(rng, sample, |_| mu10)
+            kit::gen::mesh_grasp(rng, sample, |_| mu10)
         } else {
-            common::gen::mesh_grasp(rng, sample, common::gen::mixed_mu)
+            kit::gen::mesh_grasp(rng, sample, kit::gen::mixed_mu)
         }
     };
     let tallies = [
         run_family("mesh", 32, n / 2, &mut on_mesh, 0xba5e_0032),
         run_family("mesh", 8, n / 4, &mut on_mesh, 0xba5e_0008),
-        run_family("sphere", 32, n / 8, common::gen::sphere_grasp, 0xba5e_5032),
-        run_family("box", 32, n / 16, common::gen::box_grasp, 0xba5e_b032),
+        run_family("sphere", 32, n / 8, kit::gen::sphere_grasp, 0xba5e_5032),
+        run_family("box", 32, n / 16, kit::gen::box_grasp, 0xba5e_b032),
         run_family(
             "mixed-mu",
             32,
             n / 16,
-            common::gen::mixed_mu_grasp,
+            kit::gen::mixed_mu_grasp,
             0xba5e_3032,
         ),
     ];

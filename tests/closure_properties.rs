@@ -4,41 +4,32 @@
 //! labels, which are robust to the f32 rounding of a transform), and
 //! errors for bad input.
 
-mod common;
-
 use graspspan::closure::{baseline_gjk, exact_gjk, GjkConfig, GjkExit};
 use graspspan::{
     force_closure, force_closure_gjk, verify_wrench_certificate, Closure, Contact, Error, Grasp,
     LinearizedClosure, Vec3, WrenchCertificate,
 };
+use graspspan_testkit as kit;
 use rand::Rng;
 
-fn tetrahedron(mu: f32) -> Grasp {
-    let p = [
-        Vec3::new(1.0, 1.0, 1.0),
-        Vec3::new(1.0, -1.0, -1.0),
-        Vec3::new(-1.0, 1.0, -1.0),
-        Vec3::new(-1.0, -1.0, 1.0),
-    ];
-    Grasp::new(p.map(|p| Contact::new(p, -p, mu)))
-}
+use graspspan_testkit::shapes::tetrahedron;
 
 fn parse(line: &str) -> Grasp {
-    common::parse_grasp(line)
+    kit::parse_grasp(line)
 }
 
 fn exactly_certified(g: &Grasp, answer: &Closure) -> bool {
     answer
         .certificate()
-        .is_some_and(|c| common::wrench_certificate_ok(&g.contacts, c.origin, c.force, c.torque))
+        .is_some_and(|c| kit::wrench_certificate_ok(&g.contacts, c.origin, c.force, c.torque))
 }
 
 /// A "force closure" answer whose witness passes the independent exact
-/// check of `tests/common/exact.rs`.
+/// check of `graspspan_testkit::exact`.
 fn exactly_witnessed(g: &Grasp, answer: &Closure) -> bool {
     answer
         .witness()
-        .is_some_and(|w| common::exact::witness_proves_closure(g, &w))
+        .is_some_and(|w| kit::exact::witness_proves_closure(g, &w))
 }
 
 #[test]
@@ -65,7 +56,7 @@ fn separated_exit_answers_with_an_exactly_verified_certificate() {
     let run = baseline_gjk(&g, 32, &GjkConfig::DEFAULT).unwrap();
     assert_eq!(run.exit, GjkExit::Separated);
     let c = run.closure.certificate().unwrap();
-    assert!(common::wrench_certificate_ok(
+    assert!(kit::wrench_certificate_ok(
         &g.contacts,
         c.origin,
         c.force,
@@ -142,7 +133,7 @@ fn degenerate_exit_on_a_weakly_separated_grasp() {
     assert!(run.closure.is_force_closure());
 }
 
-use common::motion::{apply, random_rotation as rotation};
+use graspspan_testkit::motion::{apply, random_rotation as rotation};
 
 fn agrees(label: u8, closure: bool) -> bool {
     match label {
@@ -154,9 +145,9 @@ fn agrees(label: u8, closure: bool) -> bool {
 
 #[test]
 fn invariant_under_rigid_motion_scaling_and_permutation() {
-    let mut rng = common::rng(0x1a7);
+    let mut rng = kit::rng(0x1a7);
     let mut checked = 0;
-    for r in common::load_reference() {
+    for r in kit::load_reference() {
         let original = force_closure(&r.grasp).unwrap();
         // Rotation + translation + scaling (rounded to f32: the answer must
         // still match every robust label).
@@ -177,7 +168,7 @@ fn invariant_under_rigid_motion_scaling_and_permutation() {
             r.line
         );
         if let Some(c) = answer.certificate() {
-            assert!(common::wrench_certificate_ok(
+            assert!(kit::wrench_certificate_ok(
                 &moved.contacts,
                 c.origin,
                 c.force,

@@ -1,13 +1,12 @@
 //! The complete test on random grasps: agreement with the f64 LP oracle
-//! (bracketing pyramids, `common::Oracle`) outside the 1e-3 rad band, every
+//! (bracketing pyramids, `graspspan_testkit::Oracle`) outside the 1e-3 rad band, every
 //! "no" certificate checked exactly, and the consistency chain
 //! exact yes ⇒ filter passes, baseline yes ⇒ exact yes, filter rejects ⇒
 //! baseline no. Counts: `GRASPSPAN_CLOSURE_ORACLE` (default 10^4) and
 //! `GRASPSPAN_CLOSURE_CONSISTENCY` (default 10^5).
 
-mod common;
-
 use graspspan::{filter, force_closure, force_closure_gjk, Closure, Grasp};
+use graspspan_testkit as kit;
 use rand::Rng;
 
 fn count(var: &str, default: usize) -> usize {
@@ -20,10 +19,10 @@ fn count(var: &str, default: usize) -> usize {
 /// A mix of the generators: spheres, boxes, mixed friction, wild.
 fn random_grasp<R: Rng>(rng: &mut R) -> Grasp {
     match rng.gen_range(0..4) {
-        0 => common::gen::sphere_grasp(rng),
-        1 => common::gen::box_grasp(rng),
-        2 => common::gen::mixed_mu_grasp(rng),
-        _ => common::gen::wild_grasp(rng),
+        0 => kit::gen::sphere_grasp(rng),
+        1 => kit::gen::box_grasp(rng),
+        2 => kit::gen::mixed_mu_grasp(rng),
+        _ => kit::gen::wild_grasp(rng),
     }
 }
 
@@ -31,9 +30,9 @@ fn random_grasp<R: Rng>(rng: &mut R) -> Grasp {
 /// independent exact check.
 fn certified(g: &Grasp, answer: &Closure) -> bool {
     match answer {
-        Closure::ForceClosure { witness } => common::exact::witness_proves_closure(g, witness),
+        Closure::ForceClosure { witness } => kit::exact::witness_proves_closure(g, witness),
         Closure::NotForceClosure { certificate: c } => {
-            common::wrench_certificate_ok(&g.contacts, c.origin, c.force, c.torque)
+            kit::wrench_certificate_ok(&g.contacts, c.origin, c.force, c.torque)
         }
         Closure::Undecided => true,
     }
@@ -42,8 +41,8 @@ fn certified(g: &Grasp, answer: &Closure) -> bool {
 #[test]
 fn exact_test_agrees_with_the_lp_oracle_outside_the_band() {
     let n = count("GRASPSPAN_CLOSURE_ORACLE", 10_000);
-    let oracle = common::Oracle::default();
-    let mut rng = common::rng(0x3c105e);
+    let oracle = kit::Oracle::default();
+    let mut rng = kit::rng(0x3c105e);
     let (mut yes, mut no, mut band, mut checked_after_filter) = (0, 0, 0, 0);
     let mut wrong = Vec::new();
     let mut drawn = 0;
@@ -54,7 +53,7 @@ fn exact_test_agrees_with_the_lp_oracle_outside_the_band() {
         assert!(
             certified(&g, &answer),
             "uncertified no: {}",
-            common::describe(&g)
+            kit::describe(&g)
         );
         // The oracle's LP in R^6 is the slow part: ask it for every grasp
         // the filter passes, and for a sample of the rejected ones (which
@@ -68,14 +67,14 @@ fn exact_test_agrees_with_the_lp_oracle_outside_the_band() {
         }
         let truth = oracle.closure_truth(&g);
         match truth {
-            common::Truth::Yes => yes += 1,
-            common::Truth::No => no += 1,
-            common::Truth::Band => band += 1,
+            kit::Truth::Yes => yes += 1,
+            kit::Truth::No => no += 1,
+            kit::Truth::Band => band += 1,
         }
         // Outside the band the answer is the truth, proven: never undecided.
         let decided_wrongly = !truth.accepts(answer.is_force_closure());
-        if decided_wrongly || (truth != common::Truth::Band && answer.is_undecided()) {
-            wrong.push(common::describe(&g));
+        if decided_wrongly || (truth != kit::Truth::Band && answer.is_undecided()) {
+            wrong.push(kit::describe(&g));
         }
     }
     println!(
@@ -95,14 +94,14 @@ fn exact_test_agrees_with_the_lp_oracle_outside_the_band() {
 #[test]
 fn consistency_of_filter_exact_test_and_baseline() {
     let n = count("GRASPSPAN_CLOSURE_CONSISTENCY", 100_000);
-    let mut rng = common::rng(0xc0de);
+    let mut rng = kit::rng(0xc0de);
     let (mut exact_yes, mut baseline_yes, mut rejected) = (0, 0, 0);
     for _ in 0..n {
         let g = random_grasp(&mut rng);
         let passes = filter(&g).unwrap();
         let exact = force_closure(&g).unwrap();
         let baseline = force_closure_gjk(&g, 32).unwrap();
-        let d = || common::describe(&g);
+        let d = || kit::describe(&g);
         if exact.is_force_closure() {
             exact_yes += 1;
             assert!(passes, "exact yes but filter rejects: {}", d());

@@ -2,20 +2,19 @@
 //! labelled independently by LP on bracketing pyramids): every `closure`
 //! label 0/1 matched by `force_closure` (never "undecided" outside the
 //! band), every "no" certified (checked in f64 by
-//! `common::wrench_certificate_ok`), every "yes" witnessed (checked in
-//! exact integer arithmetic by `common::exact`), every bad grasp
+//! `graspspan_testkit::wrench_certificate_ok`), every "yes" witnessed (checked in
+//! exact integer arithmetic by `graspspan_testkit::exact`), every bad grasp
 //! refused; the linearized baseline never contradicts a label in the
 //! direction it promises ("yes" implies force closure).
-
-mod common;
 
 use graspspan::{
     force_closure, force_closure_gjk, verify_closure_witness, verify_wrench_certificate, Closure,
 };
+use graspspan_testkit as kit;
 
 #[test]
 fn exact_test_matches_every_closure_label_and_certifies_every_no() {
-    let reference = common::load_reference();
+    let reference = kit::load_reference();
     assert_eq!(reference.len(), 2800);
     let mut wrong = Vec::new();
     let (mut yes, mut no, mut band, mut band_undecided) = (0, 0, 0, 0);
@@ -39,7 +38,7 @@ fn exact_test_matches_every_closure_label_and_certifies_every_no() {
         }
         if let Closure::NotForceClosure { certificate: c } = answer {
             assert!(
-                common::wrench_certificate_ok(&r.grasp.contacts, c.origin, c.force, c.torque),
+                kit::wrench_certificate_ok(&r.grasp.contacts, c.origin, c.force, c.torque),
                 "line {}: certificate fails the exact check: {c:?}",
                 r.line
             );
@@ -47,7 +46,7 @@ fn exact_test_matches_every_closure_label_and_certifies_every_no() {
         }
         if let Closure::ForceClosure { witness } = answer {
             assert!(
-                common::exact::witness_proves_closure(&r.grasp, &witness),
+                kit::exact::witness_proves_closure(&r.grasp, &witness),
                 "line {}: witness fails the exact check: {witness:?}",
                 r.line
             );
@@ -66,7 +65,7 @@ fn exact_test_matches_every_closure_label_and_certifies_every_no() {
 
 #[test]
 fn baseline_yes_is_never_a_no_label() {
-    let reference = common::load_reference();
+    let reference = kit::load_reference();
     let mut baseline_yes = 0;
     for r in &reference {
         let answer = force_closure_gjk(&r.grasp, 32).unwrap();
@@ -85,7 +84,7 @@ fn baseline_yes_is_never_a_no_label() {
 
 #[test]
 fn every_bad_grasp_is_refused() {
-    let bad = common::load_bad();
+    let bad = kit::load_bad();
     assert_eq!(bad.len(), 92);
     for g in &bad {
         assert!(force_closure(g).is_err(), "{g:?}");

@@ -6,7 +6,7 @@
 //! itself, rounded to f32), moved by a random rigid motion and scaling, and
 //! every answer of the force test, the four filter torque tests and the
 //! complete force-closure test is compared with the independent f64 LP
-//! oracle of `tests/common` (bracketing pyramids, 1e-3 rad band). Outside
+//! oracle of `graspspan_testkit` (bracketing pyramids, 1e-3 rad band). Outside
 //! the band every answer must match; every rejection's certificate must
 //! pass the exact check; the rate of "spans" / "force closure" answers
 //! inside the band (the conservative side) is recorded.
@@ -15,12 +15,11 @@
 //! `--release`). `GRASPSPAN_CAMPAIGN=1` runs 10^6 grasps per test;
 //! `GRASPSPAN_CAMPAIGN=<n>` (n > 1) runs n. `GRASPSPAN_THREADS=<t>` splits
 //! the work over t threads (default 1: the CI machine is shared).
-mod common;
 
-use common::margin::{self, Magnitude};
-use common::oracle::{dot3, norm3, sub3, unit3};
-use common::*;
 use graspspan::{filter_report, force_closure, forces_span, Closure, Contact, Grasp, Vec3};
+use graspspan_testkit::margin::{self, Magnitude};
+use graspspan_testkit::oracle::{dot3, norm3, sub3, unit3};
+use graspspan_testkit::*;
 use rand::Rng;
 
 /// Perturbation levels (relative); 0 is the degenerate grasp itself.
@@ -208,7 +207,7 @@ fn family<R: Rng>(rng: &mut R, f: usize) -> [C64; 4] {
     }
 }
 
-use common::motion::random_rotation as rotation;
+use graspspan_testkit::motion::random_rotation as rotation;
 
 fn apply(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     [dot3(m[0], v), dot3(m[1], v), dot3(m[2], v)]
@@ -267,7 +266,7 @@ struct Tally {
     /// Largest exact relative violation of a slack-only certificate.
     worst_violation: f64,
     /// Slack-only rejections inside the magnitude band, found by the
-    /// oracle's independent search (`common::margin`).
+    /// oracle's independent search (`graspspan_testkit::margin`).
     magnitude_band: u64,
     /// Slack-only rejections the search did not place in the magnitude
     /// band but whose own certificate proves it (exact violation <= σ).
@@ -279,7 +278,7 @@ struct Tally {
     /// (failures).
     over_kernel_slack: u64,
     /// "Force closure" answers whose witness passed the exact integer
-    /// check (`common::exact`).
+    /// check (`graspspan_testkit::exact`).
     witnessed: u64,
     /// "Undecided" answers inside the angle band.
     band_undecided: u64,
@@ -299,31 +298,19 @@ fn violation_bucket(v: f64) -> usize {
 
 impl Tally {
     fn add(&mut self, o: &Tally) {
-        self.questions += o.questions;
-        self.yes += o.yes;
-        self.no += o.no;
-        self.band += o.band;
-        self.band_spans += o.band_spans;
-        self.disagreements += o.disagreements;
-        self.slack_only += o.slack_only;
-        self.missed += o.missed;
-        self.bad_certificates += o.bad_certificates;
+        graspspan_testkit::add_counts!(self, o;
+            questions, yes, no, band, band_spans, disagreements, slack_only, missed,
+            bad_certificates, magnitude_band, witness_only, outside_both, over_kernel_slack,
+            witnessed, band_undecided, undecided_outside);
         for (a, b) in self.slack_violations.iter_mut().zip(&o.slack_violations) {
             *a += b;
         }
         self.worst_violation = self.worst_violation.max(o.worst_violation);
-        self.magnitude_band += o.magnitude_band;
-        self.witness_only += o.witness_only;
-        self.outside_both += o.outside_both;
-        self.over_kernel_slack += o.over_kernel_slack;
-        self.witnessed += o.witnessed;
-        self.band_undecided += o.band_undecided;
-        self.undecided_outside += o.undecided_outside;
     }
 
     /// Tallies one answer and says whether it is acceptable: outside the
     /// angle band it must match the oracle, except for a rejection that the
-    /// independent magnitude search (`common::margin`) places inside the
+    /// independent magnitude search (`graspspan_testkit::margin`) places inside the
     /// magnitude band σ (an exact certificate with relative slack σ exists
     /// on the true cones); every certificate must pass the published exact
     /// check and stay within σ.
@@ -500,7 +487,7 @@ fn ask(
                     }
                 }
                 Closure::ForceClosure { witness } => {
-                    let exact = common::exact::witness_proves_closure(g, &witness);
+                    let exact = graspspan_testkit::exact::witness_proves_closure(g, &witness);
                     tally.witnessed += exact as u64;
                     let judged = tally.judge(truth, true, exact, None, || Magnitude::Outside);
                     if !judged {
@@ -719,7 +706,7 @@ fn finite_positions_whose_differences_overflow_are_answered() {
         0x75757575, 0x75757575, 0x75757575, 0x75757575, 0x75757575, 0x75757575, 0x75757575,
     ];
     let f = words.map(f32::from_bits);
-    let g = common::grasp_of(&f);
+    let g = graspspan_testkit::grasp_of(&f);
     assert!(f.iter().all(|x| x.is_finite()), "every field is finite");
     assert_eq!(graspspan::filter(&g), Ok(false));
     let report = filter_report(&g);
@@ -765,18 +752,6 @@ fn huge_position_certificate_passes_the_library_verifier() {
     );
 }
 
-fn grasp_of_bits(words: [u32; 28]) -> Grasp {
-    let f = words.map(f32::from_bits);
-    Grasp::new([0, 1, 2, 3].map(|k| {
-        let b = 7 * k;
-        Contact::new(
-            Vec3::new(f[b], f[b + 1], f[b + 2]),
-            Vec3::new(f[b + 3], f[b + 4], f[b + 5]),
-            f[b + 6],
-        )
-    }))
-}
-
 /// Positions and normals around 1e-38 (subnormal and tiny normal values;
 /// input fuzz/regressions/force_closure/invalid-wrench-certificate-subnormal):
 /// any "not force closure" must carry a certificate that passes the exact
@@ -784,12 +759,9 @@ fn grasp_of_bits(words: [u32; 28]) -> Grasp {
 /// underflow.
 #[test]
 fn subnormal_grasp_gets_a_valid_wrench_certificate() {
-    let g = grasp_of_bits([
-        0x00bf0000, 0x013f8000, 0x00bf8000, 0x003f8000, 0x00bf8000, 0x003f8000, 0x00003100,
-        0x0000bf80, 0x0000bf20, 0x00003f80, 0x00003f80, 0x00003f00, 0x003f8080, 0x3f808000,
-        0x80000000, 0x00000000, 0x80000000, 0x3f000000, 0x3f800000, 0xbf800000, 0x3f800000,
-        0x003f0000, 0x00bf8000, 0x00bf8000, 0x24bf8000, 0x80000000, 0x8000003f, 0x000000bf,
-    ]);
+    let g = grasp_of_hex(
+        "00bf0000 013f8000 00bf8000 003f8000 00bf8000 003f8000 00003100 0000bf80 0000bf20 00003f80 00003f80 00003f00 003f8080 3f808000 80000000 00000000 80000000 3f000000 3f800000 bf800000 3f800000 003f0000 00bf8000 00bf8000 24bf8000 80000000 8000003f 000000bf",
+    );
     let answer = force_closure(&g).expect("valid grasp");
     if let Some(w) = answer.certificate() {
         assert!(
@@ -807,12 +779,9 @@ fn subnormal_grasp_gets_a_valid_wrench_certificate() {
 /// not reject.
 #[test]
 fn baseline_closure_is_never_rejected_by_the_exact_test() {
-    let g = grasp_of_bits([
-        0x3f170a9b, 0xc589c205, 0x3591903e, 0xa45fcc3f, 0x934753bf, 0x089110be, 0x6313a0bf,
-        0xa44fc03e, 0x89bbccbd, 0x75b4c7be, 0x3264b93f, 0xf09f383e, 0xd8140abe, 0x6313a0bf,
-        0x25ebce3e, 0x26d226bf, 0xc9c3123f, 0xc81ff2be, 0x0f41e23e, 0x07bbe1bf, 0x6313a03f,
-        0x7bbd753e, 0x2d2881bf, 0x87fd11be, 0xbc1bf13d, 0xb797aa3f, 0x82a5d43e, 0x6313a03e,
-    ]);
+    let g = grasp_of_hex(
+        "3f170a9b c589c205 3591903e a45fcc3f 934753bf 089110be 6313a0bf a44fc03e 89bbccbd 75b4c7be 3264b93f f09f383e d8140abe 6313a0bf 25ebce3e 26d226bf c9c3123f c81ff2be 0f41e23e 07bbe1bf 6313a03f 7bbd753e 2d2881bf 87fd11be bc1bf13d b797aa3f 82a5d43e 6313a03e",
+    );
     let baseline = graspspan::force_closure_gjk(&g, 32).expect("valid grasp");
     let exact = force_closure(&g).expect("valid grasp");
     let certificate_ok = exact

@@ -7,15 +7,13 @@
 //! for the batch as for the single call (labels are the independent
 //! ground truth). Each comparison requires both answers from every source
 //! of grasps in volume (minimum counts below: half of what they give).
-mod common;
 
-#[path = "../examples/support/mesh.rs"]
-mod mesh;
+use graspspan_testkit::mesh;
 
-use common::gen::{box_grasp, mixed_mu_grasp, sphere_grasp, wild_grasp};
-use common::*;
 use graspspan::filter::BATCH_LANES;
 use graspspan::{filter, filter_batch, Error, Grasp};
+use graspspan_testkit::gen::{box_grasp, mixed_mu_grasp, sphere_grasp, wild_grasp};
+use graspspan_testkit::*;
 use rand::SeedableRng;
 
 /// Sources of [`grasps`], in order, with their sizes.

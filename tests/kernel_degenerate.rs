@@ -7,10 +7,10 @@
 //! outside its tolerance band) and so confirmed the hand-derived answer
 //! independently: a case that silently stops being checked, or a catalogue
 //! the oracle no longer decides, fails.
-mod common;
 
-use common::*;
 use graspspan::{filter, filter_report, forces_span, torques_span, Contact, Grasp, Vec3};
+use graspspan_testkit::shapes::TETRAHEDRON;
+use graspspan_testkit::*;
 
 const SPANS: bool = true;
 const FAILS: bool = false;
@@ -198,12 +198,7 @@ fn antiparallel_normals() {
 /// positive dot product with (1,1,1): that separates.
 #[test]
 fn frictionless_rays() {
-    let t = [
-        v(1.0, 1.0, 1.0),
-        v(1.0, -1.0, -1.0),
-        v(-1.0, 1.0, -1.0),
-        v(-1.0, -1.0, 1.0),
-    ];
+    let t = TETRAHEDRON;
     force_case("tetrahedral rays", &t.map(|n| c(Vec3::ZERO, n, 0.0)), SPANS);
     let octant = [
         v(1.0, 0.0, 0.0),
@@ -325,12 +320,7 @@ fn offsets_and_scales() {
 /// with friction span).
 #[test]
 fn coincident_contacts() {
-    let t = [
-        v(1.0, 1.0, 1.0),
-        v(1.0, -1.0, -1.0),
-        v(-1.0, 1.0, -1.0),
-        v(-1.0, -1.0, 1.0),
-    ];
+    let t = TETRAHEDRON;
     let p = v(0.25, -3.0, 7.5);
     let g = Grasp::new(t.map(|n| c(p, n, 0.3)));
     grasp_case(
@@ -456,12 +446,7 @@ fn subnormal_normals() {
 #[test]
 fn subnormal_friction() {
     let tiny = 1e-40f32;
-    let t = [
-        v(1.0, 1.0, 1.0),
-        v(1.0, -1.0, -1.0),
-        v(-1.0, 1.0, -1.0),
-        v(-1.0, -1.0, 1.0),
-    ];
+    let t = TETRAHEDRON;
     force_case(
         "tetrahedral, subnormal mu",
         &t.map(|n| c(Vec3::ZERO, n, tiny)),

@@ -7,11 +7,10 @@
 //! The cases are repeatable: a fixed ChaCha seed, and every failure proptest
 //! finds is saved to (and replayed first from) the committed
 //! `proptest-regressions/kernel_properties.txt`.
-mod common;
 
-use common::gen::{box_grasp, mixed_mu_grasp, sphere_grasp, wild_grasp};
-use common::*;
 use graspspan::{filter_report, Contact, Grasp, Vec3};
+use graspspan_testkit::gen::{box_grasp, mixed_mu_grasp, sphere_grasp, wild_grasp};
+use graspspan_testkit::*;
 use proptest::prelude::*;
 use proptest::test_runner::{FileFailurePersistence, RngAlgorithm, RngSeed};
 
@@ -59,10 +58,10 @@ fn to32(a: [f64; 3]) -> Vec3 {
     Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32)
 }
 
-use common::motion::rotation;
+use graspspan_testkit::motion::rotation;
 
 fn rotate(m: &[[f64; 3]; 3], v: Vec3) -> Vec3 {
-    common::motion::apply(m, v, [0.0; 3], 1.0)
+    graspspan_testkit::motion::apply(m, v, [0.0; 3], 1.0)
 }
 
 /// Asserts equal answers on the questions outside the band.

@@ -9,13 +9,11 @@
 //!
 //! Default: 10^5 grasps in total. `GRASPSPAN_RANDOM_GRASPS=<n>` runs `n`
 //! (e.g. 10^6 for a longer campaign).
-mod common;
 
-#[path = "../examples/support/mesh.rs"]
-mod mesh;
+use graspspan_testkit::mesh;
 
-use common::*;
 use graspspan::{filter, filter_report, forces_span, torques_span, Contact, Grasp, Span, Vec3};
+use graspspan_testkit::*;
 use rand::Rng;
 
 /// Kinds of question: the filter's force test, its torque tests about the
@@ -258,11 +256,16 @@ fn kernel_agrees_with_lp_oracle_on_random_grasps() {
         tallies.push((family, t));
     }
     let mut sum = Tally::default();
+    for (_, t) in &tallies {
+        graspspan_testkit::add_counts!(sum, t;
+            grasps, agree, band, no, disagree, bad_certificates, closure_checked);
+    }
     eprintln!(
         "{:<9} {:>8} {:>9} {:>8} {:>7} {:>9} {:>9} {:>8}",
         "family", "grasps", "agree", "agree-no", "band", "disagree", "bad-cert", "closure"
     );
-    for (family, t) in &tallies {
+    let rows = tallies.iter().map(|(family, t)| (**family, t));
+    for (family, t) in rows.chain([("total", &sum)]) {
         eprintln!(
             "{:<9} {:>8} {:>9} {:>8} {:>7} {:>9} {:>9} {:>8}",
             family,
@@ -274,25 +277,7 @@ fn kernel_agrees_with_lp_oracle_on_random_grasps() {
             t.bad_certificates,
             t.closure_checked
         );
-        sum.grasps += t.grasps;
-        sum.agree += t.agree;
-        sum.band += t.band;
-        sum.no += t.no;
-        sum.disagree += t.disagree;
-        sum.bad_certificates += t.bad_certificates;
-        sum.closure_checked += t.closure_checked;
     }
-    eprintln!(
-        "{:<9} {:>8} {:>9} {:>8} {:>7} {:>9} {:>9} {:>8}",
-        "total",
-        sum.grasps,
-        sum.agree,
-        sum.no,
-        sum.band,
-        sum.disagree,
-        sum.bad_certificates,
-        sum.closure_checked
-    );
     for f in &campaign.failures {
         eprintln!("{f}");
     }

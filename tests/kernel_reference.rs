@@ -3,9 +3,8 @@
 //! the labels it met and requires both robust labels (0 and 1) of the force
 //! and of the torque questions in volume (minimum counts below: half of the
 //! reference set's, so a shrunken or one-sided reference set fails).
-mod common;
 
-use common::*;
+use graspspan_testkit::*;
 
 // Minimum counts: half of what the 2,800 grasps of tests/data/ give,
 // rounded down (observed in the comments).

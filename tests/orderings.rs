@@ -13,11 +13,10 @@
 //! Both tests count the answers they compared, per kind of question, and
 //! require both answers of each in volume (minimum counts below: half of
 //! what the reference set gives).
-mod common;
 
-use common::oracle::{dot3, v64};
-use common::*;
 use graspspan::{filter, filter_report, force_closure, Contact, FilterReport, Grasp, Vec3};
+use graspspan_testkit::oracle::{dot3, v64};
+use graspspan_testkit::*;
 use rand::Rng;
 
 /// The 24 permutations of 0..4 (Heap's algorithm would do; four nested
@@ -173,7 +172,7 @@ fn all_24_orderings_give_identical_verdicts() {
 }
 
 /// A random rotation (unit quaternion) as a matrix.
-use common::motion::random_rotation as rotation;
+use graspspan_testkit::motion::random_rotation as rotation;
 
 /// `g` rotated by `m` and translated by `t` (in f64, rounded to f32).
 fn moved(g: &Grasp, m: &[[f64; 3]; 3], t: [f64; 3]) -> Grasp {

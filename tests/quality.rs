@@ -6,11 +6,9 @@
 //! monotonicity in friction, agreement with the complete test on the
 //! reference set, refusals. The qhull brackets are checked by
 //! `tests/oracle/quality_oracle.py` (scripts/quality-oracle.sh).
-mod common;
-#[path = "../examples/support/mesh.rs"]
-mod mesh;
+use graspspan_testkit::mesh;
 
-use common::{data::parse_grasp, motion};
+use graspspan_testkit::{data::parse_grasp, motion};
 
 use graspspan::{
     force_closure, quality, quality_in, verify_wrench_certificate, Contact, Error, Grasp, Quality,
@@ -22,15 +20,7 @@ fn q(g: &Grasp) -> Quality {
     quality(g, &QualityConfig::for_grasp(g)).expect("valid grasp")
 }
 
-fn tetrahedron(mu: f32) -> Grasp {
-    let p = [
-        Vec3::new(1.0, 1.0, 1.0),
-        Vec3::new(1.0, -1.0, -1.0),
-        Vec3::new(-1.0, 1.0, -1.0),
-        Vec3::new(-1.0, -1.0, 1.0),
-    ];
-    Grasp::new(p.map(|p| Contact::new(p, -p, mu)))
-}
+use graspspan_testkit::shapes::tetrahedron;
 
 /// `h_W(u)/|u|` in f64, written out independently of the library: for each
 /// contact `g = a + b × (p − c)/L`, `h = g·n̂ + mu|g − (g·n̂)n̂|`.

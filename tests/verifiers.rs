@@ -7,7 +7,7 @@
 //! (`filter_report`, `force_closure`) and from hand-derived grasps whose
 //! boundary has a closed form. Each is then moved along a path (a rotation
 //! out of the dual cones, in a random direction or away from the binding
-//! contact) to points where the exact f64 check (`tests/common/check.rs`:
+//! contact) to points where the exact f64 check (`graspspan_testkit::check`:
 //! every product of two f32 values is exact in f64) measures a chosen
 //! relative violation `V` of the dual-cone inequality, and each point,
 //! rounded to f32 and measured again, must get the verdict its measure
@@ -28,16 +28,16 @@
 //! Zero, NaN, infinite and negated certificates are refused, and scaling a
 //! certificate by an exact power of two changes no verdict. Each test
 //! asserts how many mutations of each kind it judged.
-mod common;
 
-use common::check::{force_violation, torque_violation, wrench_violation, SLACK};
-use common::gen::{box_grasp, mixed_mu_grasp, random_unit, sphere_grasp, wild_grasp};
-use common::oracle::v64;
-use common::rng;
 use graspspan::{
     filter_report, force_closure, verify_force_certificate, verify_torque_certificate,
     verify_wrench_certificate, Contact, Error, Grasp, Vec3, WrenchCertificate, CERTIFICATE_SLACK,
 };
+use graspspan_testkit as kit;
+use graspspan_testkit::check::{force_violation, torque_violation, wrench_violation, SLACK};
+use graspspan_testkit::gen::{box_grasp, mixed_mu_grasp, random_unit, sphere_grasp, wild_grasp};
+use graspspan_testkit::oracle::v64;
+use graspspan_testkit::rng;
 use rand::Rng;
 
 /// Bound on the verifiers' f32 rounding, relative to the check's scale
@@ -221,6 +221,21 @@ fn orthogonal_direction<const D: usize, R: Rng>(rng: &mut R, x: &[f64; D]) -> [f
 }
 
 impl<const D: usize> Subject<'_, D> {
+    /// Tallies a failure unless the verifier answers `Ok(want)` for `c`;
+    /// `what` states the case from the verifier's answer.
+    fn demand(
+        &self,
+        t: &mut Tally,
+        c: [f32; D],
+        want: bool,
+        what: impl FnOnce(&Result<bool, Error>) -> String,
+    ) {
+        let got = (self.verify)(c);
+        if got != Ok(want) {
+            t.fail(format!("{}\n{}", what(&got), (self.describe)()));
+        }
+    }
+
     /// Judges one f32 certificate by its exact measure; returns its kind.
     fn judge(&self, t: &mut Tally, what: &str, c: [f32; D]) -> Option<Kind> {
         let v = (self.violation)(to_f64(c))?;
@@ -326,13 +341,9 @@ impl<const D: usize> Subject<'_, D> {
                 continue; // not exact (a component under- or overflowed)
             }
             t.scaled += 1;
-            let got = (self.verify)(m);
-            if got != Ok(want) {
-                t.fail(format!(
-                    "scaled by 2^{k}: wants Ok({want}), verifier {got:?}; certificate {c:?}\n{}",
-                    (self.describe)()
-                ));
-            }
+            self.demand(t, m, want, |got| {
+                format!("scaled by 2^{k}: wants Ok({want}), verifier {got:?}; certificate {c:?}")
+            });
         }
     }
 
@@ -356,13 +367,9 @@ impl<const D: usize> Subject<'_, D> {
             } else {
                 t.non_finite += 1;
             }
-            let got = (self.verify)(m);
-            if got != Ok(false) {
-                t.fail(format!(
-                    "{name} certificate {m:?} not refused: {got:?}\n{}",
-                    (self.describe)()
-                ));
-            }
+            self.demand(t, m, false, |got| {
+                format!("{name} certificate {m:?} not refused: {got:?}")
+            });
         }
     }
 }
@@ -378,7 +385,7 @@ fn away_from_binding_axis(contacts: &[Contact], v: Vec3) -> Vec<[f64; 3]> {
             let n = v64(c.normal);
             let n_hat = n.map(|x| x / norm(&n));
             let cos = n_hat.iter().zip(&v).map(|(a, b)| a * b).sum::<f64>() / vn;
-            (cos - common::check::sin_half_angle(c.mu), n_hat)
+            (cos - kit::check::sin_half_angle(c.mu), n_hat)
         })
         .min_by(|a, b| a.0.total_cmp(&b.0));
     let Some((_, n_hat)) = binding else {
@@ -406,7 +413,7 @@ fn parts(a: [f32; 6]) -> (Vec3, Vec3) {
 fn mutate_force<R: Rng>(t: &mut Tally, rng: &mut R, contacts: &[Contact], v: Vec3) {
     let violation = |x: [f64; 3]| force_violation(contacts, x);
     let verify = |x: [f32; 3]| verify_force_certificate(contacts, vec3(x));
-    let describe = || common::describe(&pad(contacts));
+    let describe = || kit::describe(&pad(contacts));
     let s = Subject {
         violation: &violation,
         verify: &verify,
@@ -425,7 +432,7 @@ fn mutate_torque<R: Rng>(t: &mut Tally, rng: &mut R, contacts: &[Contact], origi
     let o = v64(origin);
     let violation = |x: [f64; 3]| torque_violation(contacts, o, x);
     let verify = |x: [f32; 3]| verify_torque_certificate(contacts, origin, vec3(x));
-    let describe = || format!("origin {origin:?}\n{}", common::describe(&pad(contacts)));
+    let describe = || format!("origin {origin:?}\n{}", kit::describe(&pad(contacts)));
     let s = Subject {
         violation: &violation,
         verify: &verify,
@@ -443,7 +450,7 @@ fn mutate_wrench<R: Rng>(t: &mut Tally, rng: &mut R, g: &Grasp, c: WrenchCertifi
         let (force, torque) = parts(x);
         verify_wrench_certificate(g, &WrenchCertificate::new(force, torque, c.origin))
     };
-    let describe = || format!("origin {:?}\n{}", c.origin, common::describe(g));
+    let describe = || format!("origin {:?}\n{}", c.origin, kit::describe(g));
     let s = Subject {
         violation: &violation,
         verify: &verify,
@@ -483,15 +490,33 @@ fn random_grasp<R: Rng>(rng: &mut R, i: usize) -> Grasp {
 /// sources).
 const GRASPS: usize = 1500;
 
-#[test]
-fn force_verifier_holds_exactly_the_published_slack() {
-    let mut rng = rng(0x7e71_f000);
+/// Draws [`GRASPS`] grasps of the random families from `seed`, lets
+/// `mutate` tally the mutations of each grasp's certificates, and asserts
+/// that at least `min` of each judged kind and `min_negated` negations were
+/// seen.
+fn verifier_campaign(
+    what: &str,
+    seed: u64,
+    min: usize,
+    min_negated: usize,
+    mut mutate: impl FnMut(&mut Tally, &mut rand_chacha::ChaCha8Rng, &Grasp, usize),
+) {
+    let mut rng = rng(seed);
     let mut t = Tally::default();
     for i in 0..GRASPS {
         let g = random_grasp(&mut rng, i);
-        let report = filter_report(&g).expect("valid grasp");
+        mutate(&mut t, &mut rng, &g, i);
+    }
+    t.assert_exercised(what, min, min_negated);
+}
+
+#[test]
+fn force_verifier_holds_exactly_the_published_slack() {
+    // Observed (this seed): >= 10,603 of each judged kind, 1,610 negations.
+    verifier_campaign("force", 0x7e71_f000, 5000, 1000, |t, rng, g, i| {
+        let report = filter_report(g).expect("valid grasp");
         if let Some(v) = report.forces.certificate() {
-            mutate_force(&mut t, &mut rng, &g.contacts, v);
+            mutate_force(t, rng, &g.contacts, v);
         }
         // Subsets of the contacts reject more often.
         let n = 1 + i % 3;
@@ -499,42 +524,32 @@ fn force_verifier_holds_exactly_the_published_slack() {
             .expect("valid contacts")
             .certificate()
         {
-            mutate_force(&mut t, &mut rng, &g.contacts[..n], v);
+            mutate_force(t, rng, &g.contacts[..n], v);
         }
-    }
-    // Observed (this seed): >= 10,603 of each judged kind, 1,610 negations.
-    t.assert_exercised("force", 5000, 1000);
+    });
 }
 
 #[test]
 fn torque_verifier_holds_exactly_the_published_slack() {
-    let mut rng = rng(0x7e71_f001);
-    let mut t = Tally::default();
-    for i in 0..GRASPS {
-        let g = random_grasp(&mut rng, i);
-        let report = filter_report(&g).expect("valid grasp");
+    // Observed (this seed): >= 7,643 of each judged kind, 2,961 negations.
+    verifier_campaign("torque", 0x7e71_f001, 4000, 1500, |t, rng, g, _| {
+        let report = filter_report(g).expect("valid grasp");
         for (k, span) in report.torques.iter().enumerate() {
             if let Some(v) = span.certificate() {
-                mutate_torque(&mut t, &mut rng, &g.contacts, g.contacts[k].position, v);
+                mutate_torque(t, rng, &g.contacts, g.contacts[k].position, v);
             }
         }
-    }
-    // Observed (this seed): >= 7,643 of each judged kind, 2,961 negations.
-    t.assert_exercised("torque", 4000, 1500);
+    });
 }
 
 #[test]
 fn wrench_verifier_holds_exactly_the_published_slack() {
-    let mut rng = rng(0x7e71_f002);
-    let mut t = Tally::default();
-    for i in 0..GRASPS {
-        let g = random_grasp(&mut rng, i);
-        if let Some(c) = force_closure(&g).expect("valid grasp").certificate() {
-            mutate_wrench(&mut t, &mut rng, &g, c);
-        }
-    }
     // Observed (this seed): >= 6,112 of each judged kind, 1,118 negations.
-    t.assert_exercised("wrench", 3000, 600);
+    verifier_campaign("wrench", 0x7e71_f002, 3000, 600, |t, rng, g, _| {
+        if let Some(c) = force_closure(g).expect("valid grasp").certificate() {
+            mutate_wrench(t, rng, g, c);
+        }
+    });
 }
 
 /// `(sin α·cos β, sin α·sin β, cos α)` in f32 and the exact cosine of its
@@ -564,7 +579,7 @@ fn verifiers_hold_the_closed_form_boundary() {
     assert!((f64::from(CERTIFICATE_SLACK) - SLACK).abs() < 1e-12);
     let mut judged = [0usize; 2];
     for mu in [0.0f32, 0.05, 0.3, 1.0, 4.0, 50.0] {
-        let sin_theta = common::check::sin_half_angle(mu);
+        let sin_theta = kit::check::sin_half_angle(mu);
         let contacts: [Contact; 4] = [0.5f32, 1.0, 2.0, 7.0]
             .map(|x| Contact::new(Vec3::new(x, 0.0, 0.0), Vec3::new(0.0, 0.0, x), mu));
         let g = Grasp::new(contacts);

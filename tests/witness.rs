@@ -1,5 +1,5 @@
 //! `verify_closure_witness` against the exact integer check of
-//! `tests/common/exact.rs`, on mutations of real witnesses.
+//! `graspspan_testkit::exact`, on mutations of real witnesses.
 //!
 //! The witnesses are those `force_closure` returns on the reference set's
 //! force-closure grasps (label 1) and on random force-closure grasps of the
@@ -28,15 +28,14 @@
 //! extra's contact outside `0..4`.
 //!
 //! Each test asserts how many mutations of each kind it judged.
-mod common;
 
-use common::exact::{force_in_cone, witness_proves_closure};
-use common::gen::{box_grasp, mixed_mu_grasp, random_unit, sphere_grasp};
-use common::rng;
 use graspspan::{
-    force_closure, verify_closure_witness, Closure, ClosureWitness, Contact, Error, Grasp, Vec3,
+    force_closure, verify_closure_witness, Closure, ClosureWitness, Error, Grasp, Vec3,
     WITNESS_EXTRAS, WITNESS_FORCES,
 };
+use graspspan_testkit::exact::{force_in_cone, witness_proves_closure};
+use graspspan_testkit::gen::{box_grasp, mixed_mu_grasp, random_unit, sphere_grasp};
+use graspspan_testkit::rng;
 use rand::seq::SliceRandom;
 use rand::Rng;
 use std::collections::BTreeMap;
@@ -524,7 +523,10 @@ fn reference_witnesses_pass_and_their_mutations_get_the_exact_verdict() {
     let mut t = Tally::default();
     let mut r = rng(0x5717_0001);
     let mut not_witnessed = Vec::new();
-    for l in common::load_reference().iter().filter(|l| l.closure == 1) {
+    for l in graspspan_testkit::load_reference()
+        .iter()
+        .filter(|l| l.closure == 1)
+    {
         match force_closure(&l.grasp) {
             Ok(Closure::ForceClosure { witness }) => exercise(
                 &mut t,
@@ -581,19 +583,7 @@ fn face_layouts() -> Vec<(&'static str, Grasp)> {
         .lines()
         .map(|line| {
             let (name, words) = line.split_once(": ").unwrap();
-            let v: Vec<f32> = words
-                .split(' ')
-                .map(|w| f32::from_bits(u32::from_str_radix(w, 16).unwrap()))
-                .collect();
-            let contact = |k: usize| {
-                let c = &v[7 * k..7 * k + 7];
-                Contact::new(
-                    Vec3::new(c[0], c[1], c[2]),
-                    Vec3::new(c[3], c[4], c[5]),
-                    c[6],
-                )
-            };
-            (name, Grasp::new([0, 1, 2, 3].map(contact)))
+            (name, graspspan_testkit::grasp_of_hex(words))
         })
         .collect()
 }

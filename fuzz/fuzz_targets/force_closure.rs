@@ -2,7 +2,7 @@
 //! contract's error for bad input, the same answer and certificate from C,
 //! every "not force closure" certified (exact wrench check) and accepted by
 //! `verify_wrench_certificate`; every "force closure" witnessed (exact
-//! integer check of `tests/common/exact.rs`) and accepted by
+//! integer check of `graspspan_testkit::exact`) and accepted by
 //! `verify_closure_witness` (and a mutation of it accepted only where the
 //! exact check holds); the C verdict and witness equal to Rust's;
 //! consistency with the filter (force closure ⇒ the filter passes; a
@@ -46,7 +46,10 @@ fuzz_target!(|data: &[u8]| {
             w.forces.map(bits)
         );
         assert_eq!(out.witness_extra_count as usize, w.extras, "C extra count");
-        assert_eq!(out.witness_extra_contacts, w.extra_contacts.map(|i| i as u32));
+        assert_eq!(
+            out.witness_extra_contacts,
+            w.extra_contacts.map(|i| i as u32)
+        );
         assert_eq!(
             out.witness_extra_forces.map(|f| bits(rust_vec3(f))),
             w.extra_forces.map(bits)
@@ -56,7 +59,7 @@ fuzz_target!(|data: &[u8]| {
             w.extra_weights.map(f32::to_bits)
         );
         assert!(
-            common::exact::witness_proves_closure(&g, &w),
+            graspspan_testkit::exact::witness_proves_closure(&g, &w),
             "witness {w:?} fails the exact check; grasp {:#x?}",
             grasp_bits(&g)
         );
@@ -74,7 +77,7 @@ fuzz_target!(|data: &[u8]| {
             }
             if verify_closure_witness(&g, &m) == Ok(true) {
                 assert!(
-                    common::exact::witness_proves_closure(&g, &m),
+                    graspspan_testkit::exact::witness_proves_closure(&g, &m),
                     "mutated witness {m:?} accepted against the exact check; grasp {:#x?}",
                     grasp_bits(&g)
                 );

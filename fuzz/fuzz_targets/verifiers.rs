@@ -18,9 +18,9 @@ use graspspan::{
     verify_force_certificate, verify_torque_certificate, verify_wrench_certificate, Contact, Error,
     Grasp, Vec3, WrenchCertificate,
 };
-use graspspan_fuzz::common::check::{force_violation, torque_violation, wrench_violation, SLACK};
-use graspspan_fuzz::common::oracle::v64;
 use graspspan_fuzz::*;
+use graspspan_testkit::check::{force_violation, torque_violation, wrench_violation, SLACK};
+use graspspan_testkit::oracle::v64;
 use libfuzzer_sys::fuzz_target;
 
 fn assert_c_string(p: *const std::ffi::c_char) {

@@ -2,18 +2,17 @@
 //! f32 bit patterns (NaN payloads, infinities, subnormals, ±0, any exponent),
 //! an independent statement of the input contract (which input must be
 //! refused, with which error and which C status), and the exact certificate
-//! checks of `tests/common/check.rs`, included by path so there is one copy.
+//! checks of the test kit (`graspspan_testkit::check`, the one copy).
 //!
 //! Every helper asserts: a violated assertion is a libFuzzer crash and the
 //! input is saved under `fuzz/artifacts/<target>/`.
 
-#[path = "../../tests/common/mod.rs"]
-pub mod common;
-
 use graspspan::capi::{graspspan_contact, graspspan_grasp, graspspan_vec3};
 use graspspan::{Contact, Error, Grasp, Vec3};
 
-pub use common::{force_certificate_ok, torque_certificate_ok, wrench_certificate_ok};
+pub use graspspan_testkit::check::{
+    force_certificate_ok, torque_certificate_ok, wrench_certificate_ok,
+};
 
 /// Reads little-endian values from the fuzzer's bytes; `None` once they run
 /// out (the target then returns: short inputs are not interesting).

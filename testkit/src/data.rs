@@ -4,7 +4,7 @@ use graspspan::{Contact, Grasp, Vec3};
 
 /// Directory of the reference set.
 pub fn data_dir() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data")
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data")
 }
 
 /// One labelled reference grasp. Labels: 1 yes, 0 no, 2 band.
@@ -63,6 +63,23 @@ pub fn grasp_of(v: &[f32; 28]) -> Grasp {
         )
     };
     Grasp::new([c(0), c(1), c(2), c(3)])
+}
+
+/// The grasp of 28 f32 bit patterns written as hexadecimal words separated
+/// by white space (`3f800000 80000000 …`), in the order of [`grasp_of`].
+pub fn grasp_of_hex(words: &str) -> Grasp {
+    let v: Vec<f32> = words
+        .split_whitespace()
+        .map(|w| {
+            let bits = u32::from_str_radix(w, 16)
+                .unwrap_or_else(|e| panic!("bad hexadecimal word {w:?}: {e}"));
+            f32::from_bits(bits)
+        })
+        .collect();
+    let numbers: [f32; 28] = v
+        .try_into()
+        .unwrap_or_else(|v: Vec<f32>| panic!("expected 28 words, got {}: {words}", v.len()));
+    grasp_of(&numbers)
 }
 
 fn read(name: &str) -> String {

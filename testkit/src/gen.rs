@@ -132,7 +132,7 @@ pub fn wild_grasp<R: Rng>(rng: &mut R) -> Grasp {
     Grasp::new([contact(rng), contact(rng), contact(rng), contact(rng)])
 }
 
-/// Contacts sampled on a triangle mesh (e.g. `examples/support/mesh.rs`):
+/// Contacts sampled on a triangle mesh (e.g. [`crate::mesh`]):
 /// `sample` returns (point, unit inward normal); the normal is tilted by up
 /// to 10°.
 pub fn mesh_grasp<R: Rng>(

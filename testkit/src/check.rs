@@ -4,7 +4,7 @@
 //! relative) are far below the 1e-5 slack. Conditions are multiplied through by `|n|` so that the normal
 //! is never divided.
 
-use super::oracle::{cross3, dot3, norm3, sub3, v64};
+use crate::oracle::{cross3, dot3, norm3, sub3, v64};
 use graspspan::{Contact, Vec3};
 
 /// The published relative slack.
@@ -16,18 +16,29 @@ pub fn sin_half_angle(mu: f32) -> f64 {
     mu / (1.0 + mu * mu).sqrt()
 }
 
+/// The dual-cone condition every certificate check shares: `total` (the
+/// certificate's norm) is positive and finite, and for every contact, with
+/// `(g_i, scale_i) = g_and_scale(contact)`,
+/// `g_i·n_i >= |n_i| (|g_i| sin θ_i − 1e-5 scale_i)`.
+fn dual_cone_ok(
+    contacts: &[Contact],
+    total: f64,
+    g_and_scale: impl Fn(&Contact) -> ([f64; 3], f64),
+) -> bool {
+    usable(total)
+        && contacts.iter().all(|c| {
+            let (g, scale) = g_and_scale(c);
+            let n = v64(c.normal);
+            dot3(g, n) >= norm3(n) * (norm3(g) * sin_half_angle(c.mu) - SLACK * scale)
+        })
+}
+
 /// Force certificate: `v ≠ 0` and `v·n̂ >= |v| sin θ − 1e-5|v|` for every
 /// contact.
 pub fn force_certificate_ok(contacts: &[Contact], v: Vec3) -> bool {
     let v = v64(v);
     let vn = norm3(v);
-    if vn.is_nan() || vn <= 0.0 || !vn.is_finite() {
-        return false;
-    }
-    contacts.iter().all(|c| {
-        let n = v64(c.normal);
-        dot3(v, n) >= norm3(n) * (vn * sin_half_angle(c.mu) - SLACK * vn)
-    })
+    dual_cone_ok(contacts, vn, |_| (v, vn))
 }
 
 /// Torque certificate about `o`: `v ≠ 0` and, with `u = v × (p_i − o)`,
@@ -35,15 +46,10 @@ pub fn force_certificate_ok(contacts: &[Contact], v: Vec3) -> bool {
 pub fn torque_certificate_ok(contacts: &[Contact], origin: Vec3, v: Vec3) -> bool {
     let v = v64(v);
     let vn = norm3(v);
-    if vn.is_nan() || vn <= 0.0 || !vn.is_finite() {
-        return false;
-    }
     let o = v64(origin);
-    contacts.iter().all(|c| {
+    dual_cone_ok(contacts, vn, |c| {
         let r = sub3(v64(c.position), o);
-        let u = cross3(v, r);
-        let n = v64(c.normal);
-        dot3(u, n) >= norm3(n) * (norm3(u) * sin_half_angle(c.mu) - SLACK * vn * norm3(r))
+        (cross3(v, r), vn * norm3(r))
     })
 }
 
@@ -59,18 +65,14 @@ pub fn wrench_certificate_ok(
     let f = v64(force);
     let t = v64(torque);
     let (fnorm, tnorm) = (norm3(f), norm3(t));
-    let total = fnorm + tnorm;
-    if total.is_nan() || total <= 0.0 || !total.is_finite() {
-        return false;
-    }
     let o = v64(origin);
-    contacts.iter().all(|c| {
+    dual_cone_ok(contacts, fnorm + tnorm, |c| {
         let r = sub3(v64(c.position), o);
         let tr = cross3(t, r);
-        let g = [f[0] + tr[0], f[1] + tr[1], f[2] + tr[2]];
-        let n = v64(c.normal);
-        dot3(g, n)
-            >= norm3(n) * (norm3(g) * sin_half_angle(c.mu) - SLACK * (fnorm + tnorm * norm3(r)))
+        (
+            [f[0] + tr[0], f[1] + tr[1], f[2] + tr[2]],
+            fnorm + tnorm * norm3(r),
+        )
     })
 }
 

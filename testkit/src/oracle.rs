@@ -13,7 +13,7 @@
 //! fails" proves the grown cones fail (`Truth::No`: the kernel must say
 //! DoesNotSpan). Anything else is `Truth::Band`.
 
-use super::lp::positively_spans;
+use crate::lp::positively_spans;
 use graspspan::{Contact, Grasp, Vec3};
 
 /// Half-angle margin of the tolerance band (rad).

@@ -1,10 +1,16 @@
-//! Shared support of the C-layer tests (`tests/capi*.rs`): vector and grasp
+//! Support of the C-layer tests (`tests/capi*.rs`): vector and grasp
 //! builders in the C types, and grasps laid out as struct-of-arrays for the
-//! strided entry points. Kept apart from `tests/common` (which speaks the
-//! Rust API) so that the Miri run compiles only this.
-#![allow(dead_code)]
+//! strided entry points (the rest of the kit speaks the Rust API).
 
 use graspspan::capi::*;
+
+/// Asserts that every call of a table answered `expected`; a failure names
+/// the table (`what`) and the call by its index.
+pub fn assert_statuses(what: &str, statuses: &[graspspan_status], expected: graspspan_status) {
+    for (i, s) in statuses.iter().enumerate() {
+        assert_eq!(*s, expected, "{what}: call {i} of the table");
+    }
+}
 
 /// A C vector.
 pub const fn v(x: f32, y: f32, z: f32) -> graspspan_vec3 {

@@ -27,8 +27,8 @@
 //! `−2√D·σ` on every face (the first-order relation between the two margins
 //! leaves a factor of at most `√D` from `|d|`; the 2 covers second order).
 
-use super::check::{force_violation, torque_violation, wrench_violation};
-use super::oracle::{cross3, dot3, norm3, sub3, unit3, v64};
+use crate::check::{force_violation, torque_violation, wrench_violation};
+use crate::oracle::{cross3, dot3, norm3, sub3, unit3, v64};
 use graspspan::{Contact, Grasp};
 
 /// What the search found.
@@ -43,13 +43,12 @@ pub enum Magnitude {
     Undecided,
 }
 
-/// One contact as the search sees it: `g = M d`, scale `S(d) =
-/// a·|d[..split]| + b·|d[split..]|`, unit axis, `sin θ`, `cos θ`.
+/// One contact as the search sees it: `g = M d`, unit axis, `sin θ`,
+/// `cos θ`, and the weight from its nominal scale (`a` for a direction
+/// `d[..split]` alone, `a + b` when `d[split..]` adds a second part scaled
+/// by `b`).
 struct Row<const D: usize> {
     m: [[f64; D]; 3],
-    split: usize,
-    a: f64,
-    b: f64,
     axis: [f64; 3],
     sin: f64,
     cos: f64,
@@ -63,9 +62,6 @@ impl<const D: usize> Row<D> {
         let nominal = if split == D { a } else { a + b };
         Row {
             m,
-            split,
-            a,
-            b,
             axis: unit3(v64(c.normal)),
             sin,
             cos,

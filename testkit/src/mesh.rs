@@ -3,19 +3,17 @@
 //! four-contact grasps (four independent surface samples, friction cones of a
 //! given half-angle).
 //!
-//! Self-contained so tests can include it with
-//! `#[path = "../../examples/support/mesh.rs"] mod mesh;`.
-//!
-//! ```ignore
+//! ```no_run
+//! use graspspan_testkit::mesh;
 //! let mesh = mesh::Mesh::load_model("spot")?;
 //! let mut rng = mesh::seeded_rng(1);
 //! let mu = mesh::mu_of_half_angle_deg(10.0);
 //! let grasp: graspspan::Grasp = mesh::random_grasp(&mesh, mu, &mut rng);
+//! # Ok::<(), String>(())
 //! ```
 //!
 //! Faces of the shipped models are wound so that the right-hand normal points
 //! out of the object; the inward contact normal is the negated face normal.
-#![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 
@@ -36,10 +34,10 @@ pub fn seeded_rng(seed: u64) -> SeededRng {
     ChaCha8Rng::seed_from_u64(seed)
 }
 
-/// Path of a shipped model, `<crate>/models/<name>.obj`.
+/// Path of a shipped model, `models/<name>.obj` of the repository.
 pub fn model_path(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("models")
+        .join("../models")
         .join(format!("{name}.obj"))
 }
 
