@@ -32,67 +32,40 @@ struct Reference {
     labels: [u8; 6],
 }
 
+/// Every `STRIDE`-th reference grasp, read by the test kit's loaders (the
+/// same reading every host test makes of the set).
 fn read_references(data: &Path) -> Vec<Reference> {
-    let grasps = fs::read_to_string(data.join("grasps.txt")).expect("tests/data/grasps.txt");
-    let labels = fs::read_to_string(data.join("labels.txt")).expect("tests/data/labels.txt");
-    println!(
-        "cargo:rerun-if-changed={}",
-        data.join("grasps.txt").display()
-    );
-    println!(
-        "cargo:rerun-if-changed={}",
-        data.join("labels.txt").display()
-    );
-    let grasp_lines: Vec<&str> = grasps.lines().collect();
-    let label_lines: Vec<&str> = labels.lines().collect();
-    assert_eq!(
-        grasp_lines.len(),
-        label_lines.len(),
-        "grasps/labels line count"
-    );
-    (0..grasp_lines.len())
+    for file in ["grasps.txt", "labels.txt"] {
+        println!("cargo:rerun-if-changed={}", data.join(file).display());
+    }
+    graspspan_testkit::load_reference()
+        .iter()
         .step_by(STRIDE)
-        .map(|i| parse_reference(i, grasp_lines[i], label_lines[i]))
+        .map(|r| Reference {
+            line: r.line - 1,
+            values: values_of(&r.grasp),
+            labels: [
+                r.force,
+                r.torques[0],
+                r.torques[1],
+                r.torques[2],
+                r.torques[3],
+                r.closure,
+            ],
+        })
         .collect()
 }
 
-fn parse_reference(line: usize, grasp: &str, label: &str) -> Reference {
-    let numbers: Vec<f32> = grasp
-        .split_whitespace()
-        .map(|s| s.parse().expect("f32 in grasps.txt"))
-        .collect();
-    let fields: Vec<&str> = label.split_whitespace().collect();
-    assert_eq!(numbers.len(), 28, "line {line}: 28 numbers");
-    assert_eq!(fields.len(), 7, "line {line}: family + 6 labels");
-    let mut values = [0.0f32; 28];
-    values.copy_from_slice(&numbers);
-    let mut labels = [0u8; 6];
-    for (l, f) in labels.iter_mut().zip(&fields[1..]) {
-        *l = f.parse().expect("label 0/1/2");
-        assert!(*l <= 2, "line {line}: label {l}");
-    }
-    Reference {
-        line,
-        values,
-        labels,
-    }
-}
-
-fn grasp_of(values: &[f32; 28]) -> graspspan::Grasp {
-    let v = |i: usize, k: usize| values[7 * i + k];
-    graspspan::Grasp::new(core::array::from_fn(|i| {
-        graspspan::Contact::new(
-            graspspan::Vec3::new(v(i, 0), v(i, 1), v(i, 2)),
-            graspspan::Vec3::new(v(i, 3), v(i, 4), v(i, 5)),
-            v(i, 6),
-        )
-    }))
+/// The 28 numbers of a grasp: each contact's seven fields in turn.
+fn values_of(grasp: &graspspan::Grasp) -> [f32; 28] {
+    let fields = grasp.contacts.map(|c| graspspan_testkit::fields(&c));
+    core::array::from_fn(|i| fields[i / 7][i % 7])
 }
 
 /// The host's verdicts as bits: 0 forces, 1..=4 torques about contact
 /// 0..=3, 5 force closure.
 fn host_answers(values: &[f32; 28]) -> u8 {
-    let grasp = grasp_of(values);
+    let grasp = graspspan_testkit::grasp_of(values);
     let report = graspspan::filter_report(&grasp).expect("reference grasps are valid");
     let closure = graspspan::force_closure(&grasp).expect("reference grasps are valid");
     let mut bits = u8::from(report.forces.spans());
@@ -151,19 +124,13 @@ fn flip_label_for_self_test(references: &mut [Reference]) {
 /// `bad.txt`: grasps every entry point must refuse (NaN/infinity in each
 /// field, zero normals, negative friction).
 fn write_bad(data: &Path, src: &mut String) {
-    let bad = fs::read_to_string(data.join("bad.txt")).expect("tests/data/bad.txt");
     println!("cargo:rerun-if-changed={}", data.join("bad.txt").display());
-    let rows: Vec<Vec<String>> = bad
-        .lines()
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| {
-            l.split_whitespace()
-                .map(|s| {
-                    format!(
-                        "{:#010x}",
-                        s.parse::<f32>().expect("f32 in bad.txt").to_bits()
-                    )
-                })
+    let rows: Vec<Vec<String>> = graspspan_testkit::load_bad()
+        .iter()
+        .map(|g| {
+            values_of(g)
+                .iter()
+                .map(|x| format!("{:#010x}", x.to_bits()))
                 .collect()
         })
         .collect();
