@@ -688,24 +688,25 @@ static void test_closure_proof(void) {
   m = c;
   m.witness_extra_count = 0;
   CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_OK && !holds, 2);
-  m = c;
-  m.witness_extra_count = 6;
-  poison(&holds);
-  CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_INVALID_ARGUMENT &&
-            untouched(&holds),
-        3);
-  m = c;
-  m.witness_extra_contacts[0] = 4;
-  poison(&holds);
-  CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_INVALID_ARGUMENT &&
-            untouched(&holds),
-        4);
-  m = c;
-  m.verdict = 3;
-  poison(&holds);
-  CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_INVALID_ARGUMENT &&
-            untouched(&holds),
-        5);
+  /* An extra count above 5, an extra contact above 3, a verdict code
+   * above 2. */
+  {
+    int k;
+    for (k = 0; k < 3; k++) {
+      m = c;
+      if (k == 0) {
+        m.witness_extra_count = 6;
+      } else if (k == 1) {
+        m.witness_extra_contacts[0] = 4;
+      } else {
+        m.verdict = 3;
+      }
+      poison(&holds);
+      CHECK(LIB(graspspan_verify_closure_proof(&g, &m, &holds)) == GRASPSPAN_STATUS_INVALID_ARGUMENT &&
+                untouched(&holds),
+            3 + k);
+    }
+  }
   poison(&holds);
   CHECK(LIB(graspspan_verify_closure_proof(NULL, &c, &holds)) == GRASPSPAN_STATUS_NULL_POINTER && untouched(&holds),
         6);
