@@ -305,9 +305,13 @@ fn wrenches_span(
     {
         return false;
     }
-    let alpha = deepest_normalisation(&a, &rhs.value);
-    if let Some(slot) = rhs.value.get_mut(N - 1) {
-        *slot = alpha;
+    // Without extras every normalisation gives the same signs: `α = 1`,
+    // and no second elimination.
+    if extras.count > 0 {
+        let alpha = deepest_normalisation(&a, &rhs.value);
+        if let Some(slot) = rhs.value.get_mut(N - 1) {
+            *slot = alpha;
+        }
     }
     enclosed_positive_solution(&a, &err, &rhs)
 }
