@@ -43,9 +43,8 @@ TARGETS=${GRASPSPAN_FUZZ_TARGETS:-"force_closure_gjk filter_report filter filter
 PARALLEL=${GRASPSPAN_FUZZ_PARALLEL:-$(nproc 2>/dev/null || echo 2)}
 TIME_LIMIT=${GRASPSPAN_FUZZ_TIME_LIMIT:-2400}
 
-passed=0
-failed=0
-failures=()
+# shellcheck source=scripts/tally.sh
+source "$ROOT/scripts/tally.sh"
 TIMEFORMAT='%R %U %S'
 # fds 3 and 4: the steps' own output, while `time`'s goes to a variable.
 exec 3>&1 4>&2
@@ -68,14 +67,7 @@ record() {
   read -r wall user sys <<<"$3"
   local cpu
   cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.1f", u + s }')
-  if [ "$rc" -eq 0 ]; then
-    passed=$((passed + 1))
-    echo "--- PASS $name (wall ${wall} s, cpu ${cpu} s)"
-  else
-    failed=$((failed + 1))
-    failures+=("$name")
-    echo "--- FAIL $name (wall ${wall} s, cpu ${cpu} s, exit $rc)"
-  fi
+  tally "$name" "$rc" "wall ${wall} s, cpu ${cpu} s"
 }
 
 install_nightly() {
@@ -193,8 +185,4 @@ if [ "${GRASPSPAN_SKIP_MIRI:-0}" != 1 ]; then
   fi
 fi
 
-if [ ${#failures[@]} -gt 0 ]; then
-  printf 'failed: %s\n' "${failures[@]}"
-fi
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+tally_summary

@@ -113,9 +113,8 @@ step_miri() { GRASPSPAN_SKIP_FUZZ=1 bash scripts/ci-verify.sh; }
 step_differential() { cargo test --release --features capi,std --test differential -- --nocapture; }
 step_orderings() { cargo test --release --features capi,std --test orderings -- --nocapture; }
 
-passed=0
-failed=0
-failures=()
+# shellcheck source=scripts/tally.sh
+source scripts/tally.sh
 
 run() {
   local name=$1 start=$SECONDS
@@ -125,14 +124,8 @@ run() {
     exit 2
   fi
   printf '\n=== %s (at %s s)\n' "$name" "$SECONDS"
-  if "$fn"; then
-    passed=$((passed + 1))
-    echo "--- PASS $name ($((SECONDS - start)) s)"
-  else
-    failed=$((failed + 1))
-    failures+=("$name")
-    echo "--- FAIL $name ($((SECONDS - start)) s)"
-  fi
+  "$fn"
+  tally "$name" $? "$((SECONDS - start)) s"
 }
 
 if [ $# -eq 0 ]; then
@@ -148,8 +141,4 @@ steps=("$@")
 for s in "${steps[@]}"; do
   run "$s"
 done
-if [ ${#failures[@]} -gt 0 ]; then
-  printf 'failed: %s\n' "${failures[@]}"
-fi
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+tally_summary
