@@ -2,7 +2,7 @@
 # The project's checks behind one entry, each suite run once:
 #
 #   scripts/ci.sh provision      what a fresh machine lacks (below), nothing else
-#   scripts/ci.sh all            every check in CI's order (all but header, which ffi runs)
+#   scripts/ci.sh all            every check, in two lanes side by side (all but header, which ffi runs)
 #   scripts/ci.sh STEP [STEP…]   single checks:
 #     lint      cargo fmt, clippy on every feature set (warnings denied)
 #     msrv      build on the declared rust-version (Cargo.toml)
@@ -44,7 +44,9 @@ APT_PACKAGES="cmake gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm qe
   libbullet-dev libfcl-dev libqhull-dev libeigen3-dev pkg-config python3-venv"
 PIP_PACKAGES="numpy scipy maturin pytest hypothesis trimesh matplotlib tqdm"
 MCU_TARGETS="thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imac-unknown-none-elf"
-ALL="lint msrv no-std test quality python docs package ffi qemu fuzz miri"
+LANE1="lint msrv no-std test docs package ffi qemu"
+LANE2="quality python fuzz miri"
+ALL="$LANE1 $LANE2"
 
 msrv() { sed -n 's/^rust-version = "\(.*\)"/\1/p' Cargo.toml; }
 
@@ -125,7 +127,9 @@ run() {
   fi
   printf '\n=== %s (at %s s)\n' "$name" "$SECONDS"
   "$fn"
-  tally "$name" $? "$((SECONDS - start)) s"
+  rc_of_last=$?
+  detail_of_last="$((SECONDS - start)) s"
+  tally "$name" "$rc_of_last" "$detail_of_last"
 }
 
 if [ $# -eq 0 ]; then
@@ -136,9 +140,39 @@ if [ "$1" = provision ]; then
   provision
   exit $?
 fi
-steps=("$@")
-[ "$1" = all ] && read -r -a steps <<<"$ALL"
-for s in "${steps[@]}"; do
-  run "$s"
-done
+# `all` runs two lanes side by side: the steps whose running is one
+# process on one core (libFuzzer, Miri, the qhull oracle, pytest) beside
+# the cargo builds and the multi-threaded suites, so neither core idles.
+# The second lane's output is printed, whole, after the first lane's;
+# its results join the tally.
+all() {
+  local lane2=$CARGO_TARGET_DIR/ci-lane2
+  mkdir -p "$CARGO_TARGET_DIR" && : >"$lane2.log" && : >"$lane2.results"
+  (
+    for s in $LANE2; do
+      run "$s"
+      echo "$s $rc_of_last $detail_of_last" >>"$lane2.results"
+    done
+  ) >"$lane2.log" 2>&1 &
+  local pid=$!
+  for s in $LANE1; do
+    run "$s"
+  done
+  wait "$pid"
+  printf '\n=== the second lane (%s), started at 0 s\n' "$LANE2"
+  cat "$lane2.log"
+  printf '\n=== both lanes done at %s s\n' "$SECONDS"
+  local name rc detail
+  while read -r name rc detail; do
+    tally "$name" "$rc" "$detail, second lane" >/dev/null
+  done <"$lane2.results"
+}
+
+if [ "$1" = all ]; then
+  all
+else
+  for s in "$@"; do
+    run "$s"
+  done
+fi
 tally_summary
