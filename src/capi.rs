@@ -1112,6 +1112,8 @@ pub struct graspspan_strided_grasps {
 trait GraspSource: Sync {
     /// Grasp `i`, for `i` below the batch's (checked) count.
     fn grasp(&self, i: usize) -> Grasp;
+    /// The batch's (checked) count.
+    fn len(&self) -> usize;
 }
 
 impl GraspSource for [graspspan_grasp] {
@@ -1119,6 +1121,18 @@ impl GraspSource for [graspspan_grasp] {
         // Never out of range (the batch loops stop at its length); a
         // default grasp would be refused as having zero normals.
         self.get(i).map(Grasp::from).unwrap_or_default()
+    }
+    fn len(&self) -> usize {
+        <[graspspan_grasp]>::len(self)
+    }
+}
+
+impl<S: GraspSource + ?Sized> GraspSource for &S {
+    fn grasp(&self, i: usize) -> Grasp {
+        (**self).grasp(i)
+    }
+    fn len(&self) -> usize {
+        (**self).len()
     }
 }
 
@@ -1219,6 +1233,9 @@ impl StridedGrasps {
 }
 
 impl GraspSource for StridedGrasps {
+    fn len(&self) -> usize {
+        self.positions.count
+    }
     fn grasp(&self, i: usize) -> Grasp {
         let contact = |k: usize| {
             // SAFETY: `i` and `k` within the checked count (the batch loops
@@ -1316,29 +1333,68 @@ enum Threads {
     Up(usize),
 }
 
+use Threads::Calling;
+#[cfg(feature = "std")]
+use Threads::Up;
+
+/// What a batch runs on each grasp, and what an invalid grasp gets.
+#[derive(Clone, Copy)]
+struct Test<T> {
+    run: fn(&Grasp) -> Result<T, Error>,
+    refused: T,
+}
+
+/// The filter's batches: `passes[i]`, `false` for an invalid grasp.
+const FILTER: Test<bool> = Test {
+    run: crate::filter,
+    refused: false,
+};
+
+/// The complete test's batches: `results[i]`, [`REFUSED_CLOSURE`] for an
+/// invalid grasp.
+const CLOSURE: Test<graspspan_closure> = Test {
+    run: closure_answer,
+    refused: REFUSED_CLOSURE,
+};
+
 /// Body of every batch entry point: checks the pointers, runs `test` on
-/// every grasp of `source`, writes the outputs and the first error index.
+/// every grasp of `source`, writes the outputs and the first error index,
+/// and returns the status (nothing is written on a pointer error).
 ///
 /// # Safety
-/// `out` valid for `count` writes of `T` not overlapping the inputs;
+/// `out` valid for `source.len()` writes of `T` not overlapping the inputs;
 /// `first_error_index` valid for one write.
-unsafe fn batch_into<S: GraspSource + ?Sized, T: Copy + Send>(
-    source: Result<&S, graspspan_status>,
-    count: usize,
+unsafe fn batch<S: GraspSource, T: Copy + Send>(
+    source: Result<S, graspspan_status>,
     out: *mut T,
     first_error_index: *mut usize,
     threads: Threads,
-    test: impl Fn(&Grasp) -> Result<T, Error> + Sync,
-    refused: T,
+    test: Test<T>,
+) -> graspspan_status {
+    // SAFETY: forwarded contract.
+    status(unsafe { batch_into(source, out, first_error_index, threads, test) })
+}
+
+/// [`batch`] before its status.
+///
+/// # Safety
+/// As [`batch`].
+unsafe fn batch_into<S: GraspSource, T: Copy + Send>(
+    source: Result<S, graspspan_status>,
+    out: *mut T,
+    first_error_index: *mut usize,
+    threads: Threads,
+    test: Test<T>,
 ) -> Result<(), graspspan_status> {
     let source = source?;
+    let count = source.len();
     // SAFETY: forwarded contract.
     let out = unsafe { output_array(out, count) }?;
     let first_error_index = output(first_error_index)?;
     let first = match threads {
-        Threads::Calling => run_batch(source, 0, out, &test, refused),
+        Threads::Calling => run_batch(&source, 0, out, &test.run, test.refused),
         #[cfg(feature = "std")]
-        Threads::Up(n) => parallel::run(source, out, &test, refused, n),
+        Threads::Up(n) => parallel::run(&source, out, &test.run, test.refused, n),
     };
     // SAFETY: checked by `output`, valid by the contract.
     unsafe { batch_status(first, count, first_error_index) }
@@ -1362,17 +1418,9 @@ pub unsafe extern "C" fn graspspan_filter_batch_indexed(
     first_error_index: *mut usize,
 ) -> graspspan_status {
     // SAFETY: forwarded contract.
-    status(unsafe {
-        batch_into(
-            input_array(grasps, count),
-            count,
-            passes,
-            first_error_index,
-            Threads::Calling,
-            crate::filter,
-            false,
-        )
-    })
+    let grasps = unsafe { input_array(grasps, count) };
+    // SAFETY: forwarded contract.
+    unsafe { batch(grasps, passes, first_error_index, Calling, FILTER) }
 }
 
 /// The complete test (`graspspan_force_closure`) on `count` grasps:
@@ -1393,17 +1441,9 @@ pub unsafe extern "C" fn graspspan_force_closure_batch(
     first_error_index: *mut usize,
 ) -> graspspan_status {
     // SAFETY: forwarded contract.
-    status(unsafe {
-        batch_into(
-            input_array(grasps, count),
-            count,
-            results,
-            first_error_index,
-            Threads::Calling,
-            closure_answer,
-            REFUSED_CLOSURE,
-        )
-    })
+    let grasps = unsafe { input_array(grasps, count) };
+    // SAFETY: forwarded contract.
+    unsafe { batch(grasps, results, first_error_index, Calling, CLOSURE) }
 }
 
 /// `graspspan_filter_batch_indexed` on grasps read in place from the
@@ -1423,19 +1463,9 @@ pub unsafe extern "C" fn graspspan_filter_batch_strided(
     first_error_index: *mut usize,
 ) -> graspspan_status {
     // SAFETY: forwarded contract.
-    let source = unsafe { strided(layout, count) };
+    let grasps = unsafe { strided(layout, count) };
     // SAFETY: forwarded contract.
-    status(unsafe {
-        batch_into(
-            source.as_ref().map_err(|s| *s),
-            count,
-            passes,
-            first_error_index,
-            Threads::Calling,
-            crate::filter,
-            false,
-        )
-    })
+    unsafe { batch(grasps, passes, first_error_index, Calling, FILTER) }
 }
 
 /// `graspspan_force_closure_batch` on grasps read in place from the
@@ -1452,19 +1482,9 @@ pub unsafe extern "C" fn graspspan_force_closure_batch_strided(
     first_error_index: *mut usize,
 ) -> graspspan_status {
     // SAFETY: forwarded contract.
-    let source = unsafe { strided(layout, count) };
+    let grasps = unsafe { strided(layout, count) };
     // SAFETY: forwarded contract.
-    status(unsafe {
-        batch_into(
-            source.as_ref().map_err(|s| *s),
-            count,
-            results,
-            first_error_index,
-            Threads::Calling,
-            closure_answer,
-            REFUSED_CLOSURE,
-        )
-    })
+    unsafe { batch(grasps, results, first_error_index, Calling, CLOSURE) }
 }
 
 /// Reads and checks a strided layout for `count` grasps.
@@ -1501,17 +1521,9 @@ pub unsafe extern "C" fn graspspan_filter_batch_parallel(
     first_error_index: *mut usize,
 ) -> graspspan_status {
     // SAFETY: forwarded contract.
-    status(unsafe {
-        batch_into(
-            input_array(grasps, count),
-            count,
-            passes,
-            first_error_index,
-            Threads::Up(threads),
-            crate::filter,
-            false,
-        )
-    })
+    let grasps = unsafe { input_array(grasps, count) };
+    // SAFETY: forwarded contract.
+    unsafe { batch(grasps, passes, first_error_index, Up(threads), FILTER) }
 }
 
 /// `graspspan_force_closure_batch` on up to `threads` threads, as
@@ -1529,17 +1541,9 @@ pub unsafe extern "C" fn graspspan_force_closure_batch_parallel(
     first_error_index: *mut usize,
 ) -> graspspan_status {
     // SAFETY: forwarded contract.
-    status(unsafe {
-        batch_into(
-            input_array(grasps, count),
-            count,
-            results,
-            first_error_index,
-            Threads::Up(threads),
-            closure_answer,
-            REFUSED_CLOSURE,
-        )
-    })
+    let grasps = unsafe { input_array(grasps, count) };
+    // SAFETY: forwarded contract.
+    unsafe { batch(grasps, results, first_error_index, Up(threads), CLOSURE) }
 }
 
 /// The threads of the parallel batches (feature `std`).
