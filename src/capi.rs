@@ -1371,33 +1371,21 @@ unsafe fn batch<S: GraspSource, T: Copy + Send>(
     threads: Threads,
     test: Test<T>,
 ) -> graspspan_status {
-    // SAFETY: forwarded contract.
-    status(unsafe { batch_into(source, out, first_error_index, threads, test) })
-}
-
-/// [`batch`] before its status.
-///
-/// # Safety
-/// As [`batch`].
-unsafe fn batch_into<S: GraspSource, T: Copy + Send>(
-    source: Result<S, graspspan_status>,
-    out: *mut T,
-    first_error_index: *mut usize,
-    threads: Threads,
-    test: Test<T>,
-) -> Result<(), graspspan_status> {
-    let source = source?;
-    let count = source.len();
-    // SAFETY: forwarded contract.
-    let out = unsafe { output_array(out, count) }?;
-    let first_error_index = output(first_error_index)?;
-    let first = match threads {
-        Threads::Calling => run_batch(&source, 0, out, &test.run, test.refused),
-        #[cfg(feature = "std")]
-        Threads::Up(n) => parallel::run(&source, out, &test.run, test.refused, n),
+    let body = || {
+        let source = source?;
+        let count = source.len();
+        // SAFETY: forwarded contract.
+        let out = unsafe { output_array(out, count) }?;
+        let first_error_index = output(first_error_index)?;
+        let first = match threads {
+            Threads::Calling => run_batch(&source, 0, out, &test.run, test.refused),
+            #[cfg(feature = "std")]
+            Threads::Up(n) => parallel::run(&source, out, &test.run, test.refused, n),
+        };
+        // SAFETY: checked by `output`, valid by the contract.
+        unsafe { batch_status(first, count, first_error_index) }
     };
-    // SAFETY: checked by `output`, valid by the contract.
-    unsafe { batch_status(first, count, first_error_index) }
+    status(body())
 }
 
 /// Section III on `count` grasps, like `graspspan_filter_batch`, and the
