@@ -136,9 +136,12 @@ fn unit(a: [f64; 3]) -> [f64; 3] {
     a.map(|x| x / n)
 }
 
+/// An orthonormal frame (axis first).
+type Frame = ([f64; 3], [f64; 3], [f64; 3]);
+
 /// An orthonormal frame `(n̂, u, v)` with `u` along the part of `f`
 /// orthogonal to `n` (a random tangent when `f` is on the axis).
-fn frame<R: Rng>(rng: &mut R, n: Vec3, f: Vec3) -> ([f64; 3], [f64; 3], [f64; 3]) {
+fn frame<R: Rng>(rng: &mut R, n: Vec3, f: Vec3) -> Frame {
     let n = unit(wide(n));
     let tangent = |a: [f64; 3]| {
         let d = dot(a, n);
@@ -165,7 +168,7 @@ fn frame<R: Rng>(rng: &mut R, n: Vec3, f: Vec3) -> ([f64; 3], [f64; 3], [f64; 3]
 
 /// The force of length `len` at angle `beta` from `n̂`, azimuth `phi` from
 /// `u` in the frame.
-fn at_angle(frame: ([f64; 3], [f64; 3], [f64; 3]), len: f64, beta: f64, phi: f64) -> Vec3 {
+fn at_angle(frame: Frame, len: f64, beta: f64, phi: f64) -> Vec3 {
     let (n, u, v) = frame;
     let (sb, cb) = beta.sin_cos();
     let (sp, cp) = phi.sin_cos();
@@ -191,9 +194,6 @@ fn judge(t: &mut Tally, g: &Grasp, w: &ClosureWitness, demand: Option<bool>, kin
     }
     ok
 }
-
-/// An orthonormal frame (axis first).
-type Frame = ([f64; 3], [f64; 3], [f64; 3]);
 
 /// Entry `j`'s contact, a frame about its normal through its force, the
 /// force's length and the cone's half-angle.

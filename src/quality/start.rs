@@ -23,11 +23,12 @@
 //! `λ_j > 0`: `A` is invertible and the origin strictly inside.
 
 use super::disks::Disks;
-use super::round::{swap_rows, Point, MARGIN};
+use super::round::{Point, MARGIN};
 use crate::closure::gjk::GjkConfig;
 use crate::closure::interior::search_with_simplex;
 use crate::closure::space::{dot6, SupportMap, Vec6};
 use crate::closure::{last_simplex, SEARCH_PIVOTS};
+use crate::math::linear::{self, Matrix};
 use crate::witness::ClosureWitness;
 
 /// A starting simplex: seven disk points with the origin proved strictly
@@ -147,49 +148,12 @@ fn proved_inside(points: &[Point; 7]) -> Option<[[f64; 7]; 7]> {
     lambda.iter().all(|&l| l > bound).then_some(x)
 }
 
-/// Gauss–Jordan inverse with partial pivoting of the matrix with columns
-/// `(p_c, 1)`; `None` if a pivot vanishes or anything is not finite.
-fn inverse(points: &[Point; 7]) -> Option<[[f64; 7]; 7]> {
-    let mut m = [[0.0f64; 14]; 7];
-    for (r, row) in m.iter_mut().enumerate() {
-        for (c, slot) in row.iter_mut().take(7).enumerate() {
-            *slot = column_entry(points, r, c);
-        }
-        if let Some(slot) = row.get_mut(7 + r) {
-            *slot = 1.0;
-        }
-    }
-    for c in 0..7 {
-        let p = (c..7).max_by(|&a, &b| {
-            let va = m.get(a).and_then(|r| r.get(c)).map_or(0.0, |v| v.abs());
-            let vb = m.get(b).and_then(|r| r.get(c)).map_or(0.0, |v| v.abs());
-            va.total_cmp(&vb)
-        })?;
-        swap_rows(&mut m, c, p);
-        let pivot_row = *m.get(c)?;
-        let pivot = *pivot_row.get(c)?;
-        if !(pivot.abs() > 0.0) || !pivot.is_finite() {
-            return None;
-        }
-        let unit = pivot_row.map(|v| v / pivot);
-        for (r, row) in m.iter_mut().enumerate() {
-            if r == c {
-                *row = unit;
-                continue;
-            }
-            let factor = row.get(c).copied().unwrap_or(0.0);
-            for (x, u) in row.iter_mut().zip(unit.iter()) {
-                *x -= factor * u;
-            }
-        }
-    }
-    let mut out = [[0.0f64; 7]; 7];
-    for (o, row) in out.iter_mut().zip(m.iter()) {
-        for (x, v) in o.iter_mut().zip(row.iter().skip(7)) {
-            *x = *v;
-        }
-    }
-    out.iter().flatten().all(|v| v.is_finite()).then_some(out)
+/// The inverse of the matrix with columns `(p_c, 1)` by the kernel's
+/// Gauss–Jordan elimination ([`linear::inverse`]); `None` if a pivot
+/// vanishes or anything is not finite.
+fn inverse(points: &[Point; 7]) -> Option<Matrix> {
+    let a: Matrix = core::array::from_fn(|r| core::array::from_fn(|c| column_entry(points, r, c)));
+    linear::inverse(&a, 0.0).filter(|x| x.iter().flatten().all(|v| v.is_finite()))
 }
 
 #[cfg(test)]
