@@ -148,9 +148,6 @@ impl<const L: usize> Block<L> {
                 |a, nn| a * nn,
             );
             ok = and(&ok, &strictly_inside(&d, &bound));
-            if none(&ok) {
-                break; // every lane has failed: the rest cannot help
-            }
         }
         ok
     }
@@ -167,9 +164,6 @@ impl<const L: usize> Block<L> {
             let e = u.dot(pick(&self.normals, j));
             let fits = self.squared_torque_bound(&e, &u.norm_squared(), j, &vv, rr);
             ok = and(&ok, &and(&fits, &positive(&e, false)));
-            if none(&ok) {
-                break; // every lane has failed: the rest cannot help
-            }
         }
         ok
     }
@@ -331,12 +325,6 @@ impl<const L: usize> Block<L> {
         }
         ok
     }
-}
-
-/// No lane is set.
-#[inline(always)]
-fn none<const L: usize>(m: &Mask<L>) -> bool {
-    !m.iter().any(|&b| b != 0)
 }
 
 /// Every lane is set.
