@@ -53,40 +53,33 @@ pub enum Rejection {
 /// The filter with early exit: `None` when all five tests span (the grasp
 /// may be force closure), else a rejection and its certificate.
 ///
-/// The first cheap certificate of each test is tried first (the screen of
-/// the crate's `screen` module), then the tests in order (forces, then
+/// The first cheap certificate of the force test is tried first, then those
+/// of the four torque tests at once (the screen of the crate's `screen`
+/// module, one lane per test), then the tests in order (forces, then
 /// torques about `p_0..p_3`), each as: its quick "spans" proof, its further
 /// cheap certificates, its exhaustive search. The rejection returned is the
-/// first one found, so a grasp that several tests reject may be reported by
-/// any of them.
+/// first one found in that order, so a grasp that several tests reject may
+/// be reported by any of them.
 pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
     grasp.validate()?;
-    let block = Block::<1>::of_grasps(&[grasp]);
-    if let Some(rejection) = first_candidates(&block) {
+    let block = Block::of_origins(grasp);
+    if let Some(v) = accepted(&block.force_certificate(), 0) {
+        return Ok(Some(Rejection::Forces(v)));
+    }
+    let torques = block.first_torque_certificates();
+    if let Some(rejection) = (0..4).find_map(|about| {
+        accepted(&torques, about).map(|certificate| Rejection::Torques { about, certificate })
+    }) {
         return Ok(Some(rejection));
     }
-    staged_rejection(grasp, &block)
+    staged_rejection(grasp, &mut Further::origins(&block))
 }
 
-/// The screen's first candidates of the five tests on a one-grasp block
-/// (forces, then torques about `p_0..p_3`).
+/// The unit certificate in lane `l` of a screen answer, if accepted.
 #[inline]
-fn first_candidates(block: &Block<1>) -> Option<Rejection> {
-    accepted(block.force_certificate())
-        .map(Rejection::Forces)
-        .or_else(|| {
-            (0..4).find_map(|about| {
-                accepted(block.torque_certificate(&block.levers(about)))
-                    .map(|certificate| Rejection::Torques { about, certificate })
-            })
-        })
-}
-
-/// The unit certificate of a one-lane screen answer, if accepted.
-#[inline]
-fn accepted((v, ok): (V3s<1>, Mask<1>)) -> Option<Vec3> {
-    if ok[0] != 0 {
-        v.lane(0).normalized()
+fn accepted<const L: usize>((v, ok): &(V3s<L>, Mask<L>), l: usize) -> Option<Vec3> {
+    if ok.get(l).is_some_and(|&ok| ok != 0) {
+        v.lane(l).normalized()
     } else {
         None
     }
@@ -94,13 +87,16 @@ fn accepted((v, ok): (V3s<1>, Mask<1>)) -> Option<Vec3> {
 
 /// The five tests in order on a validated grasp whose first candidates
 /// failed.
-fn staged_rejection(grasp: &Grasp, block: &Block<1>) -> Result<Option<Rejection>, Error> {
+fn staged_rejection<const L: usize>(
+    grasp: &Grasp,
+    further: &mut Further<'_, L>,
+) -> Result<Option<Rejection>, Error> {
     let prepared = Prepared::new(grasp)?;
-    if let Some(v) = prepared.forces(block).certificate() {
+    if let Some(v) = prepared.forces(further).certificate() {
         return Ok(Some(Rejection::Forces(v)));
     }
     for about in 0..4 {
-        if let Some(certificate) = prepared.torques(block, about)?.certificate() {
+        if let Some(certificate) = prepared.torques(further, about)?.certificate() {
             return Ok(Some(Rejection::Torques { about, certificate }));
         }
     }
@@ -120,26 +116,97 @@ fn staged_rejection(grasp: &Grasp, block: &Block<1>) -> Result<Option<Rejection>
 /// assert_eq!(filter(&grasp), Ok(true));
 /// ```
 pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
-    Ok(first_rejection(grasp)?.is_none())
+    grasp.validate()?;
+    let block = Block::of_origins(grasp);
+    Ok(
+        survives_screen(&block)
+            && staged_rejection(grasp, &mut Further::origins(&block))?.is_none(),
+    )
+}
+
+/// Whether no first candidate of the five tests is accepted on a
+/// [`Block::of_origins`] block: the force test's (lane 0), then the four
+/// torque tests' together, so that one branch follows each.
+#[inline]
+fn survives_screen(block: &Block<4>) -> bool {
+    block.force_certificate().1[0] == 0
+        && block
+            .first_torque_certificates()
+            .1
+            .iter()
+            .all(|&ok| ok == 0)
 }
 
 /// All five tests, with their certificates.
 pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
     grasp.validate()?;
-    let block = Block::<1>::of_grasps(&[grasp]);
+    let block = Block::of_origins(grasp);
     let prepared = Prepared::new(grasp)?;
-    let forces = match accepted(block.force_certificate()) {
+    let forces = match accepted(&block.force_certificate(), 0) {
         Some(certificate) => Span::DoesNotSpan { certificate },
-        None => prepared.forces(&block),
+        None => prepared.forces(&Further::origins(&block)),
     };
+    let first = block.first_torque_certificates();
     let mut torques = [Span::Spans; 4];
+    let mut further = Further::origins(&block);
     for (k, t) in torques.iter_mut().enumerate() {
-        *t = match accepted(block.torque_certificate(&block.levers(k))) {
+        *t = match accepted(&first, k) {
             Some(certificate) => Span::DoesNotSpan { certificate },
-            None => prepared.torques(&block, k)?,
+            None => prepared.torques(&mut further, k)?,
         };
     }
     Ok(FilterReport { forces, torques })
+}
+
+/// The screen's further candidates of the five tests, formed when a test
+/// first asks for them: on a one-grasp block ([`Block::of_grasps`]) one
+/// test at a time, on a [`Block::of_origins`] block the four torque tests'
+/// at once.
+struct Further<'a, const L: usize> {
+    block: &'a Block<L>,
+    torques: Option<(V3s<L>, Mask<L>)>,
+}
+
+impl<'a> Further<'a, 1> {
+    /// Of a one-grasp [`Block::of_grasps`] block.
+    fn one(block: &'a Block<1>) -> Further<'a, 1> {
+        Further {
+            block,
+            torques: None,
+        }
+    }
+}
+
+impl<'a> Further<'a, 4> {
+    /// Of a [`Block::of_origins`] block (the only four-lane blocks made
+    /// into one).
+    fn origins(block: &'a Block<4>) -> Further<'a, 4> {
+        Further {
+            block,
+            torques: None,
+        }
+    }
+}
+
+impl<const L: usize> Further<'_, L> {
+    /// The force test's further candidate, if one is accepted.
+    fn forces(&self) -> Option<Vec3> {
+        accepted(&self.block.force_certificate_extra(), 0)
+    }
+
+    /// The torque test's about `p_k`, if one is accepted.
+    fn torques(&mut self, k: usize) -> Option<Vec3> {
+        let block = self.block;
+        if L == 1 {
+            return accepted(&block.torque_certificate_extra(&block.levers(k)), 0);
+        }
+        // Four lanes: the origins' block, lane `k` about `p_k`.
+        accepted(
+            self.torques
+                .get_or_insert_with(|| block.torque_certificate_extra(&block.levers(0))),
+            k,
+        )
+    }
 }
 
 /// A validated grasp with its cones built once.
@@ -160,11 +227,11 @@ impl<'a> Prepared<'a> {
 
     /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the
     /// further cheap candidates, then the exhaustive search.
-    fn forces(&self, block: &Block<1>) -> Span {
+    fn forces<const L: usize>(&self, further: &Further<'_, L>) -> Span {
         if force::spans_quickly(&self.cones) {
             return Span::Spans;
         }
-        match accepted(block.force_certificate_extra()) {
+        match further.forces() {
             Some(certificate) => Span::DoesNotSpan { certificate },
             None => force::search(&self.cones),
         }
@@ -172,8 +239,13 @@ impl<'a> Prepared<'a> {
 
     /// Section V about contact `k` after the first candidate (contact `k`'s
     /// own set is `{0}` and drops out): Lemma 3.1 on the fans, the further
-    /// cheap candidates, then the exhaustive search.
-    fn torques(&self, block: &Block<1>, k: usize) -> Result<Span, Error> {
+    /// cheap candidates (formed for all four origins at once, the first time
+    /// a test needs them, into `further`), then the exhaustive search.
+    fn torques<const L: usize>(
+        &self,
+        further: &mut Further<'_, L>,
+        k: usize,
+    ) -> Result<Span, Error> {
         let position = |j| pick(&self.grasp.contacts, j).position;
         let origin = position(k);
         let others = pick(&OTHERS, k).map(|j| (position(j) - origin, pick(&self.cones, j)));
@@ -194,12 +266,10 @@ impl<'a> Prepared<'a> {
         if !unscaled_in_range && torque::spans_quickly(levers) {
             return Ok(Span::Spans);
         }
-        Ok(
-            match accepted(block.torque_certificate_extra(&block.levers(k))) {
-                Some(certificate) => Span::DoesNotSpan { certificate },
-                None => torque::search(levers),
-            },
-        )
+        Ok(match further.torques(k) {
+            Some(certificate) => Span::DoesNotSpan { certificate },
+            None => torque::search(levers),
+        })
     }
 }
 
@@ -278,7 +348,7 @@ fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
         if r != 0 {
             continue;
         }
-        *pass = match staged_rejection(g, &Block::<1>::of_grasps(&[g])) {
+        *pass = match staged_rejection(g, &mut Further::one(&Block::<1>::of_grasps(&[g]))) {
             Ok(found) => found.is_none(),
             Err(e) => {
                 first_error = first_error.or(Some(e));

@@ -36,11 +36,15 @@
 //! in `[1e-12, 1e12]`, so every product of the checks lies in `[1e-30, 1e30]`, far from
 //! f32 underflow and overflow.
 //!
-//! The screen is written on [`V3s`] lanes: `L = 1` for one grasp, `L = 8` for
-//! the batch, with the same operations per lane, so both give identical
-//! answers.
+//! The screen is written on [`V3s`] lanes, with the same operations per lane,
+//! so every layout gives identical answers: `L = 8` grasps at a time for the
+//! batch; for one grasp, `L = 4` lanes holding its contacts in the four
+//! orders of the torque tests ([`Block::of_origins`]), so that one pass
+//! checks the first candidates of all four torque tests (the force test's
+//! in lane 0) and a single branch follows, where testing them one after
+//! another branched on each; `L = 1` for the batch's survivors.
 
-use crate::contact::Grasp;
+use crate::contact::{Contact, Grasp};
 use crate::math::lanes::{
     and, div, map2, map_mask, mask, or, rsqrt_estimate, within, Lanes, Mask, V3s,
 };
@@ -67,6 +71,30 @@ pub(crate) struct Block<const L: usize> {
     normals_squared: [Lanes<L>; 4],
 }
 
+/// Lane `k` of a [`Block::of_origins`] block: contact `k` first, then
+/// `OTHERS[k]` in order.
+const ORIGIN_ORDER: [[usize; 4]; 4] = [[0, 1, 2, 3], [1, 0, 2, 3], [2, 0, 1, 3], [3, 0, 1, 2]];
+
+impl Block<4> {
+    /// One validated grasp in four lanes, lane `k` holding its contacts in
+    /// the order `k, OTHERS[k]`: lane 0 is the grasp as given (the force
+    /// test's lane), and `levers(0)` holds in lane `k` the levers of the
+    /// torque test about `p_k`, the same f32 values in the same order as
+    /// `levers(k)` of a one-lane block. So the four torque tests' candidates
+    /// are formed and checked at once, each lane bit for bit as one by one.
+    #[inline]
+    pub fn of_origins(grasp: &Grasp) -> Block<4> {
+        Block::of_lanes(|k, i| pick(&grasp.contacts, *pick(pick(&ORIGIN_ORDER, k), i)))
+    }
+
+    /// The torque tests' first candidates, lane `k` about `p_k`, and the
+    /// lanes where they are accepted.
+    #[inline]
+    pub fn first_torque_certificates(&self) -> (V3s<4>, Mask<4>) {
+        self.torque_certificate(&self.levers(0))
+    }
+}
+
 /// The levers `p_j − p_k` of the torque test about `p_k` (contacts
 /// `OTHERS[k]`, in order), their squared norms, and the lanes where all
 /// three are within the guard.
@@ -78,22 +106,32 @@ pub(crate) struct Levers<const L: usize> {
 }
 
 impl<const L: usize> Block<L> {
-    /// The block of `grasps` (each already validated).
+    /// The block of `grasps` (each already validated), lane `l` holding
+    /// grasp `l`.
     #[inline]
     pub fn of_grasps(grasps: &[&Grasp; L]) -> Block<L> {
+        Block::of_lanes(|l, i| pick(&pick(grasps, l).contacts, i))
+    }
+
+    /// The block whose lane `l` holds, as its contact `i`, `contact(l, i)`
+    /// (of a validated grasp).
+    #[inline(always)]
+    fn of_lanes<'a>(contact: impl Fn(usize, usize) -> &'a Contact) -> Block<L> {
         let mut positions = [V3s::<L>::ZERO; 4];
         let mut normals = [V3s::<L>::ZERO; 4];
         let mut mu = [[0.0f32; L]; 4];
-        for (l, g) in grasps.iter().enumerate() {
-            for (i, c) in g.contacts.iter().enumerate() {
-                if let (Some(p), Some(n), Some(m)) =
-                    (positions.get_mut(i), normals.get_mut(i), mu.get_mut(i))
-                {
-                    p.set_lane(l, c.position);
-                    n.set_lane(l, c.normal);
-                    if let Some(m) = m.get_mut(l) {
-                        *m = c.mu;
-                    }
+        for l in 0..L {
+            for (i, ((p, n), m)) in positions
+                .iter_mut()
+                .zip(normals.iter_mut())
+                .zip(mu.iter_mut())
+                .enumerate()
+            {
+                let c = contact(l, i);
+                p.set_lane(l, c.position);
+                n.set_lane(l, c.normal);
+                if let Some(m) = m.get_mut(l) {
+                    *m = c.mu;
                 }
             }
         }
@@ -484,6 +522,46 @@ mod tests {
             assert_eq!(v1.lane(0), v8.lane(l));
             v1.lane(0).normalized().unwrap_or(Vec3::ZERO)
         })
+    }
+
+    /// Lane `k` of a [`Block::of_origins`] block answers the torque test
+    /// about `p_k` bit for bit as a one-lane block does, for the first and
+    /// the further candidates, and lane 0 answers the force test's.
+    #[test]
+    fn origin_lanes_answer_as_one_test_at_a_time() {
+        let mut rng = ChaCha8Rng::seed_from_u64(12);
+        let same = |(v1, ok1): (V3s<1>, Mask<1>), (v4, ok4): (V3s<4>, Mask<4>), l: usize| {
+            assert_eq!(ok1[0], ok4[l]);
+            let (a, b) = (v1.lane(0), v4.lane(l));
+            assert_eq!(
+                [a.x, a.y, a.z].map(f32::to_bits),
+                [b.x, b.y, b.z].map(f32::to_bits)
+            );
+            ok1[0] != 0
+        };
+        let mut accepted = 0usize;
+        for _ in 0..20_000 {
+            let g = random_grasp(&mut rng);
+            if g.validate().is_err() {
+                continue;
+            }
+            let (one, four) = (Block::<1>::of_grasps(&[&g]), Block::of_origins(&g));
+            let four_levers = four.levers(0);
+            let first = four.torque_certificate(&four_levers);
+            let further = four.torque_certificate_extra(&four_levers);
+            for k in 0..4 {
+                let levers = one.levers(k);
+                accepted += usize::from(same(one.torque_certificate(&levers), first, k));
+                accepted += usize::from(same(one.torque_certificate_extra(&levers), further, k));
+            }
+            accepted += usize::from(same(one.force_certificate(), four.force_certificate(), 0));
+            same(
+                one.force_certificate_extra(),
+                four.force_certificate_extra(),
+                0,
+            );
+        }
+        assert!(accepted > 10_000, "{accepted}");
     }
 
     /// Every certificate the screen accepts is accepted by the kernel's own

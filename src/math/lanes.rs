@@ -1,6 +1,7 @@
 //! Fixed-width lanes: `L` independent 3-vectors in structure-of-arrays form,
 //! for the cheap-certificate screen that the filter runs on one grasp
-//! (`L = 1`) and the batch runs on blocks of grasps (`L = 8`).
+//! (`L = 4`, one lane per torque test, or `L = 1`) and the batch runs on
+//! blocks of grasps (`L = 8`).
 //!
 //! Every operation is a plain loop over the `L` lanes with the same IEEE f32
 //! operations, in the same order, as [`super::Vec3`]'s scalar code, so a lane
