@@ -10,6 +10,7 @@ use crate::certificate::{levers_about, placeholder_lever, LeverCone, Span};
 use crate::cone::FrictionCone;
 use crate::contact::Grasp;
 use crate::error::Error;
+use crate::fans;
 use crate::force;
 use crate::math::lanes::{or, Mask, V3s};
 use crate::math::Vec3;
@@ -95,8 +96,9 @@ fn staged_rejection<const L: usize>(
     if let Some(v) = prepared.forces(further).certificate() {
         return Ok(Some(Rejection::Forces(v)));
     }
-    for about in 0..4 {
-        if let Some(certificate) = prepared.torques(further, about)?.certificate() {
+    let quick = prepared.quick_torques();
+    for (about, &quick) in quick.iter().enumerate() {
+        if let Some(certificate) = prepared.torques(further, quick, about)?.certificate() {
             return Ok(Some(Rejection::Torques { about, certificate }));
         }
     }
@@ -149,10 +151,11 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
     let first = block.first_torque_certificates();
     let mut torques = [Span::Spans; 4];
     let mut further = Further::origins(&block);
-    for (k, t) in torques.iter_mut().enumerate() {
+    let quick = prepared.quick_torques();
+    for ((k, t), &quick) in torques.iter_mut().enumerate().zip(&quick) {
         *t = match accepted(&first, k) {
             Some(certificate) => Span::DoesNotSpan { certificate },
-            None => prepared.torques(&mut further, k)?,
+            None => prepared.torques(&mut further, quick, k)?,
         };
     }
     Ok(FilterReport { forces, torques })
@@ -225,6 +228,11 @@ impl<'a> Prepared<'a> {
         Ok(Prepared { grasp, cones })
     }
 
+    /// The quick proofs of the four torque tests, in four lanes.
+    fn quick_torques(&self) -> [bool; 4] {
+        fans::quick_about_each(&self.grasp.contacts.map(|c| c.position), &self.cones)
+    }
+
     /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the
     /// further cheap candidates, then the exhaustive search.
     fn forces<const L: usize>(&self, further: &Further<'_, L>) -> Span {
@@ -244,12 +252,14 @@ impl<'a> Prepared<'a> {
     fn torques<const L: usize>(
         &self,
         further: &mut Further<'_, L>,
+        quick: bool,
         k: usize,
     ) -> Result<Span, Error> {
         let position = |j| pick(&self.grasp.contacts, j).position;
         let origin = position(k);
         let others = pick(&OTHERS, k).map(|j| (position(j) - origin, pick(&self.cones, j)));
-        if torque::three_span_quickly(others) {
+        // The four-lane quick proof decides as the one-test proof would.
+        if quick {
             return Ok(Span::Spans);
         }
         // The quick proofs are homogeneous in each lever: on levers well

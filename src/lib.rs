@@ -95,6 +95,8 @@ pub mod cone;
 pub mod contact;
 #[doc(hidden)]
 pub mod error;
+// Section V-A: the quick proofs of the four torque tests in four lanes.
+mod fans;
 #[doc(hidden)]
 pub mod filter;
 #[doc(hidden)]

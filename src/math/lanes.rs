@@ -95,6 +95,42 @@ pub fn rsqrt_estimate<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
     out
 }
 
+/// The square root of every lane, as [`super::scalar::sqrt`] computes it
+/// for positive lanes (correctly rounded with the `libm` backend, which on
+/// x86_64 is one IEEE vector instruction for four lanes; lane by lane with
+/// the scalar function otherwise). Lanes `<= 0` are unspecified (NaN or 0):
+/// callers use only the lanes of positive inputs.
+#[inline(always)]
+pub fn sqrt<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
+    let mut out = [0.0; L];
+    let mut done = 0;
+    #[cfg(all(feature = "libm", target_arch = "x86_64"))]
+    for (o, x) in out.chunks_exact_mut(4).zip(x.chunks_exact(4)) {
+        if let (Ok(o), Ok(&[a, b, c, d])) = (<&mut [f32; 4]>::try_from(o), <&[f32; 4]>::try_from(x))
+        {
+            *o = sqrt4([a, b, c, d]);
+            done += 4;
+        }
+    }
+    for (o, &x) in out.iter_mut().zip(x).skip(done) {
+        *o = super::scalar::sqrt(x);
+    }
+    out
+}
+
+/// Four IEEE square roots in one `sqrtps`.
+#[cfg(all(feature = "libm", target_arch = "x86_64"))]
+#[inline(always)]
+#[allow(unsafe_code)]
+fn sqrt4([a, b, c, d]: [f32; 4]) -> [f32; 4] {
+    use core::arch::x86_64::{_mm_set_ps, _mm_sqrt_ps, _mm_storeu_ps};
+    let mut out = [0.0f32; 4];
+    // SAFETY: SSE is part of every x86_64 target; the store writes the four
+    // floats of `out`, which is 16 bytes and needs no alignment (`storeu`).
+    unsafe { _mm_storeu_ps(out.as_mut_ptr(), _mm_sqrt_ps(_mm_set_ps(d, c, b, a))) };
+    out
+}
+
 /// `L` 3-vectors, one per lane.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct V3s<const L: usize> {

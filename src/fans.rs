@@ -1,0 +1,281 @@
+//! Section V-A, Lemma 3.1, for the four torque tests at once: the quick
+//! "spans" proof of three well-conditioned fans, one lane per test.
+//!
+//! The torque test about `p_k` sees the fans of the contacts `OTHERS[k]`
+//! with levers `p_j − p_k`. Lane `k` of the three slots below holds them,
+//! and every quantity is formed with the same IEEE f32 operations, in the
+//! same order, as the one-test-at-a-time code of the crate's `torque`
+//! module (`Shape::of_lever` and `fan_pair_spans`), so a lane decides bit
+//! for bit as that code does. The lanes need no branch: the classification
+//! of each set into a clear fan, a wide fan (its inner fan) or anything else
+//! is a mask, and the twelve Lemma 3.1 choices are all formed and combined
+//! with OR. A lane in which some set is not a fan (a whole plane, a
+//! half-plane, `{0}`, a set near a boundary between the shapes, a lever out
+//! of range) is left to the one-test code, which treats those cases.
+
+use crate::cone::FrictionCone;
+use crate::math::lanes::{and, map2, mask, or, sqrt, Lanes, Mask, V3s};
+use crate::math::Vec3;
+use crate::screen::pick;
+
+/// Threshold of the quick proofs on products of unit vectors (the one-test
+/// code's).
+const QUICK_MARGIN: f32 = 1e-4;
+
+/// The quick proofs of the four torque tests of a grasp: entry `k` is true
+/// when the test about `positions[k]` is proven to span, exactly when the
+/// one-test code (`three_span_quickly`) proves it.
+pub(crate) fn quick_about_each(positions: &[Vec3; 4], cones: &[FrictionCone; 4]) -> [bool; 4] {
+    let sets = [0, 1, 2].map(|slot| Sets::of_slot(positions, cones, slot));
+    let [a, b, c] = &sets;
+    // Three fans: Lemma 3.1 with each fan's two edges.
+    let all_fans = and(&and(&a.fan, &b.fan), &c.fan);
+    let lemma = or(
+        &or(&pair_spans(a, b, c), &pair_spans(b, a, c)),
+        &pair_spans(c, a, b),
+    );
+    let fans_span = and(&all_fans, &lemma);
+    // A whole plane among them (the first one decides, as in the one-test
+    // code): the other sets must reach both of its sides.
+    let mut planes_span = [0; 4];
+    let mut earlier_plane = [0; 4];
+    for p in 0..3 {
+        let first = and(&pick(&sets, p).plane, &earlier_plane.map(|e| !e));
+        planes_span = or(&planes_span, &and(&first, &plane_is_crossed(&sets, p)));
+        earlier_plane = or(&earlier_plane, &pick(&sets, p).plane);
+    }
+    or(&fans_span, &planes_span).map(|m| m != 0)
+}
+
+/// One slot of the four tests: lane `k` holds the set of contact
+/// `OTHERS[k][slot]` about `p_k` as the one-test code classifies it: a
+/// fan's two unit edges where `fan` is set, the plane's unit normal (the
+/// lever's direction) where `plane` is set, anything else where neither is.
+struct Sets {
+    plus: V3s<4>,
+    minus: V3s<4>,
+    normal: V3s<4>,
+    fan: Mask<4>,
+    plane: Mask<4>,
+}
+
+/// The contact of slot `slot` in lane `k`: `OTHERS[k][slot]`.
+const SLOT_CONTACTS: [[usize; 4]; 3] = [[1, 0, 0, 0], [2, 2, 1, 1], [3, 3, 3, 2]];
+
+impl Sets {
+    /// The fans of slot `slot` (`Shape::of_lever` of the one-test code,
+    /// lane by lane).
+    #[inline(always)]
+    fn of_slot(positions: &[Vec3; 4], cones: &[FrictionCone; 4], slot: usize) -> Sets {
+        let contacts = *pick(&SLOT_CONTACTS, slot);
+        let lanes = |f: fn(&[Vec3; 4], &[FrictionCone; 4], usize, usize) -> f32| -> Lanes<4> {
+            [0, 1, 2, 3].map(|k| f(positions, cones, *pick(&contacts, k), k))
+        };
+        let r = V3s {
+            x: lanes(|p, _, j, k| pick(p, j).x - pick(p, k).x),
+            y: lanes(|p, _, j, k| pick(p, j).y - pick(p, k).y),
+            z: lanes(|p, _, j, k| pick(p, j).z - pick(p, k).z),
+        };
+        let axis = V3s {
+            x: lanes(|_, c, j, _| pick(c, j).axis.x),
+            y: lanes(|_, c, j, _| pick(c, j).axis.y),
+            z: lanes(|_, c, j, _| pick(c, j).axis.z),
+        };
+        let s = lanes(|_, c, j, _| pick(c, j).sin_half_angle);
+        let m = r.cross(&axis);
+        let m2 = m.norm_squared();
+        let r2 = r.norm_squared();
+        let ss = map2(&s, &s, |a, b| a * b);
+        let h2 = map2(&m2, &map2(&ss, &r2, |a, b| a * b), |a, b| a - b);
+        // The one-test code's chain of cases, as masks.
+        let valid = and(&test(&r2, |r2| r2 > 1e-30), &test(&r2, |r2| r2 < 1e30));
+        let plane_bound = map2(&s.map(|s| -0.04 * s), &s, |a, s| a * s);
+        let plane = and(
+            &and(&valid, &test(&ss, |ss| ss >= 1e-6)),
+            &test2(&h2, &map2(&plane_bound, &r2, |a, r2| a * r2), |h2, b| {
+                h2 <= b
+            }),
+        );
+        let fanable = and(
+            &and(&valid, &plane.map(|p| !p)),
+            &test2(&m2, &r2.map(|r2| 0.01 * r2), |m2, b| m2 >= b),
+        );
+        let clear = and(
+            &fanable,
+            &test2(&h2, &m2.map(|m2| 0.25 * m2), |h2, b| h2 >= b),
+        );
+        let wide = and(
+            &and(&fanable, &clear.map(|c| !c)),
+            &test2(&h2, &m2.map(|m2| 0.24 * m2), |h2, b| h2 <= b),
+        );
+        let rm = r.cross(&m);
+        // Clear fans: unit edges t±/|m|².
+        let inv = m2.map(|m2| 1.0 / m2);
+        let clear_hm = m.scale(&map2(&sqrt(&h2), &inv, |h, inv| h * inv));
+        let clear_side = rm.scale(&map2(&s, &inv, |s, inv| s * inv));
+        // Wide fans, half-planes and planes near the boundary: the inner fan
+        // of half-angle atan 1.7 about m.
+        let inv_m = sqrt(&m2).map(|m| 1.0 / m);
+        let inv_r = sqrt(&r2).map(|r| 1.0 / r);
+        let wide_hm = m.scale(&inv_m.map(|i| 0.5 * i));
+        let wide_side = rm.scale(&map2(&inv_m.map(|i| 0.85 * i), &inv_r, |a, b| a * b));
+        let hm = clear_hm.select(&wide, &wide_hm);
+        let side = clear_side.select(&wide, &wide_side);
+        Sets {
+            plus: hm.add(&side),
+            minus: hm.sub(&side),
+            normal: r.scale(&inv_r),
+            fan: or(&clear, &wide),
+            plane,
+        }
+    }
+}
+
+/// Lemma 3.1 with both edges `p, q` of fan `a`, one edge `x` of `b` and one
+/// edge `y` of `c`, for the four choices of `x, y` (`fan_pair_spans` of
+/// the one-test code, every choice formed): a choice proves spanning when
+/// `x` and `y` lie clearly on opposite sides of the plane of `p, q` and
+/// `σ·q·(x × y)`, `−σ·p·(x × y)` exceed the margin, `σ = ±1` the side
+/// (multiplying by `σ` is exact, so comparing `±value` is the same test).
+#[inline(always)]
+fn pair_spans(a: &Sets, b: &Sets, c: &Sets) -> Mask<4> {
+    let (p, q) = (&a.plus, &a.minus);
+    let pq = p.cross(q);
+    let (dx1, dx2) = (neg(&pq.dot(&b.plus)), neg(&pq.dot(&b.minus)));
+    let (dy1, dy2) = (pq.dot(&c.plus), pq.dot(&c.minus));
+    let above = |d: &Lanes<4>| test(d, |d| d > QUICK_MARGIN);
+    let below = |d: &Lanes<4>| test(d, |d| d < -QUICK_MARGIN);
+    let choice = |x: &V3s<4>, dx: &Lanes<4>, y: &V3s<4>, dy: &Lanes<4>| -> Mask<4> {
+        let xy = x.cross(y);
+        let (qxy, pxy) = (q.dot(&xy), neg(&p.dot(&xy)));
+        let plus = and(
+            &and(&above(dx), &above(dy)),
+            &and(&above(&qxy), &above(&pxy)),
+        );
+        let (nq, np) = (neg(&qxy), neg(&pxy));
+        let minus = and(&and(&below(dx), &below(dy)), &and(&above(&nq), &above(&np)));
+        or(&plus, &minus)
+    };
+    let (x1, x2, y1, y2) = (&b.plus, &b.minus, &c.plus, &c.minus);
+    or(
+        &or(&choice(x1, &dx1, y1, &dy1), &choice(x1, &dx1, y2, &dy2)),
+        &or(&choice(x2, &dx2, y1, &dy1), &choice(x2, &dx2, y2, &dy2)),
+    )
+}
+
+/// Lanes where slot `p`'s set is a plane that the other two sets reach on
+/// both sides (`plane_is_crossed` of the one-test code): a fan by an edge
+/// beyond the margin, another plane unless it is the same plane; any other
+/// set fails the lane.
+#[inline(always)]
+fn plane_is_crossed(sets: &[Sets; 3], p: usize) -> Mask<4> {
+    let normal = &pick(sets, p).normal;
+    let (mut above, mut below, mut known) = ([0; 4], [0; 4], [u32::MAX; 4]);
+    for (i, set) in sets.iter().enumerate() {
+        if i == p {
+            continue;
+        }
+        let (d1, d2) = (normal.dot(&set.plus), normal.dot(&set.minus));
+        let fan_above = or(
+            &test(&d1, |d| d > QUICK_MARGIN),
+            &test(&d2, |d| d > QUICK_MARGIN),
+        );
+        let fan_below = or(
+            &test(&d1, |d| d < -QUICK_MARGIN),
+            &test(&d2, |d| d < -QUICK_MARGIN),
+        );
+        let both = test(&set.normal.cross(normal).norm_squared(), |q| {
+            q > QUICK_MARGIN
+        });
+        let plane_both = and(&set.plane, &both);
+        above = or(&above, &or(&and(&set.fan, &fan_above), &plane_both));
+        below = or(&below, &or(&and(&set.fan, &fan_below), &plane_both));
+        known = and(&known, &or(&set.fan, &set.plane));
+    }
+    and(&known, &and(&above, &below))
+}
+
+/// Lane-wise negation (exact).
+#[inline(always)]
+fn neg(a: &Lanes<4>) -> Lanes<4> {
+    a.map(|a| -a)
+}
+
+/// Lanes where `f(a)` holds.
+#[inline(always)]
+fn test(a: &Lanes<4>, f: impl Fn(f32) -> bool) -> Mask<4> {
+    a.map(|a| mask(f(a)))
+}
+
+/// Lanes where `f(a, b)` holds.
+#[inline(always)]
+fn test2(a: &Lanes<4>, b: &Lanes<4>, f: impl Fn(f32, f32) -> bool) -> Mask<4> {
+    let mut out = [0; 4];
+    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
+        *o = mask(f(a, b));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::screen::OTHERS;
+
+    /// Lane `k` decides exactly as the one-test quick proof on the sets
+    /// about `p_k`, over grasps with fans, planes (wide cones, levers along
+    /// axes), half-planes, `{0}` and levers at the range limits.
+    #[test]
+    fn lanes_decide_as_the_one_test_proof() {
+        use crate::torque::three_span_quickly;
+        use rand::{Rng, SeedableRng};
+        use rand_chacha::ChaCha8Rng;
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let v = |rng: &mut ChaCha8Rng| {
+            Vec3::new(
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+            )
+        };
+        let (mut spans, mut not) = (0, 0);
+        for _ in 0..200_000 {
+            let scale = 10f32.powi(rng.gen_range(-16..=16));
+            let positions: [Vec3; 4] = core::array::from_fn(|_| v(&mut rng) * scale);
+            let cones: [FrictionCone; 4] = core::array::from_fn(|i| {
+                let mu = [0.0, 0.18, 0.5, 1.0, 3.0][rng.gen_range(0..5)];
+                // Some normals along a lever (whole planes, half-planes).
+                let n = match rng.gen_range(0..4) {
+                    0 => positions[(i + 1) % 4] - positions[i],
+                    _ => v(&mut rng),
+                };
+                let c = crate::Contact::new(positions[i], n, mu);
+                FrictionCone::of_contact(&c, i).unwrap_or(FrictionCone::PLACEHOLDER)
+            });
+            let lanes = quick_about_each(&positions, &cones);
+            for (k, &quick) in lanes.iter().enumerate() {
+                let others = OTHERS[k].map(|j| (positions[j] - positions[k], &cones[j]));
+                assert_eq!(
+                    quick,
+                    three_span_quickly(others),
+                    "{positions:?} {cones:?} {k}"
+                );
+                if quick {
+                    spans += 1;
+                } else {
+                    not += 1;
+                }
+            }
+        }
+        assert!(spans > 50_000 && not > 50_000, "{spans} {not}");
+    }
+
+    #[test]
+    fn slots_hold_the_other_contacts_in_order() {
+        for (slot, contacts) in SLOT_CONTACTS.iter().enumerate() {
+            for (k, &j) in contacts.iter().enumerate() {
+                assert_eq!(j, OTHERS[k][slot]);
+            }
+        }
+    }
+}
