@@ -102,20 +102,17 @@ pub fn rsqrt_estimate<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
 /// callers use only the lanes of positive inputs.
 #[inline(always)]
 pub fn sqrt<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
-    let mut out = [0.0; L];
-    let mut done = 0;
     #[cfg(all(feature = "libm", target_arch = "x86_64"))]
-    for (o, x) in out.chunks_exact_mut(4).zip(x.chunks_exact(4)) {
-        if let (Ok(o), Ok(&[a, b, c, d])) = (<&mut [f32; 4]>::try_from(o), <&[f32; 4]>::try_from(x))
-        {
-            *o = sqrt4([a, b, c, d]);
-            done += 4;
+    if L % 4 == 0 {
+        let mut out = [0.0; L];
+        for (o, x) in out.chunks_exact_mut(4).zip(x.chunks_exact(4)) {
+            if let (Ok(o), Ok(x)) = (<&mut [f32; 4]>::try_from(o), <&[f32; 4]>::try_from(x)) {
+                *o = sqrt4(*x);
+            }
         }
+        return out;
     }
-    for (o, &x) in out.iter_mut().zip(x).skip(done) {
-        *o = super::scalar::sqrt(x);
-    }
-    out
+    x.map(super::scalar::sqrt)
 }
 
 /// Four IEEE square roots in one `sqrtps`.
