@@ -103,7 +103,7 @@ pub fn rsqrt_estimate<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
 #[inline(always)]
 pub fn sqrt<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
     #[cfg(all(feature = "libm", target_arch = "x86_64"))]
-    if L % 4 == 0 {
+    if L.is_multiple_of(4) {
         let mut out = [0.0; L];
         for (o, x) in out.chunks_exact_mut(4).zip(x.chunks_exact(4)) {
             if let (Ok(o), Ok(x)) = (<&mut [f32; 4]>::try_from(o), <&[f32; 4]>::try_from(x)) {
