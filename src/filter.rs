@@ -54,13 +54,15 @@ pub enum Rejection {
 /// The filter with early exit: `None` when all five tests span (the grasp
 /// may be force closure), else a rejection and its certificate.
 ///
-/// The first cheap certificate of the force test is tried first, then those
-/// of the four torque tests at once (the screen of the crate's `screen`
-/// module, one lane per test), then the tests in order (forces, then
-/// torques about `p_0..p_3`), each as: its quick "spans" proof, its further
-/// cheap certificates, its exhaustive search. The rejection returned is the
-/// first one found in that order, so a grasp that several tests reject may
-/// be reported by any of them.
+/// The order: the first cheap certificate of the force test, then those of
+/// the four torque tests at once (the screen of the crate's `screen`
+/// module, one lane per test); the force test's quick "spans" proof, its
+/// further cheap certificates and its exhaustive search; the four torque
+/// tests' further cheap certificates at once; then, for each torque test
+/// about `p_0..p_3` that its quick "spans" proof (all four at once) leaves
+/// open, its exhaustive search. The rejection returned is the first one
+/// found in that order (within one step, the lowest test), so a grasp that
+/// several tests reject may be reported by any of them.
 pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
     grasp.validate()?;
     let block = Block::of_origins(grasp);
@@ -73,7 +75,7 @@ pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
     }) {
         return Ok(Some(rejection));
     }
-    staged_rejection(grasp, &mut Further::origins(&block))
+    staged_rejection(grasp, &block)
 }
 
 /// The unit certificate in lane `l` of a screen answer, if accepted.
@@ -88,17 +90,26 @@ fn accepted<const L: usize>((v, ok): &(V3s<L>, Mask<L>), l: usize) -> Option<Vec
 
 /// The five tests in order on a validated grasp whose first candidates
 /// failed.
-fn staged_rejection<const L: usize>(
-    grasp: &Grasp,
-    further: &mut Further<'_, L>,
-) -> Result<Option<Rejection>, Error> {
+fn staged_rejection(grasp: &Grasp, block: &Block<4>) -> Result<Option<Rejection>, Error> {
     let prepared = Prepared::new(grasp)?;
-    if let Some(v) = prepared.forces(further).certificate() {
+    if let Some(v) = prepared.forces(block).certificate() {
         return Ok(Some(Rejection::Forces(v)));
+    }
+    // The torque tests' further candidates, all four at once, before their
+    // quick proofs: most grasps that reach this point and do not span are
+    // rejected by one, and a test that a candidate rejects cannot span.
+    let further = block.further_torque_certificates();
+    if let Some(rejection) = (0..4).find_map(|about| {
+        accepted(&further, about).map(|certificate| Rejection::Torques { about, certificate })
+    }) {
+        return Ok(Some(rejection));
     }
     let quick = prepared.quick_torques();
     for (about, &quick) in quick.iter().enumerate() {
-        if let Some(certificate) = prepared.torques(further, quick, about)?.certificate() {
+        if quick {
+            continue;
+        }
+        if let Some(certificate) = prepared.torques(about)?.certificate() {
             return Ok(Some(Rejection::Torques { about, certificate }));
         }
     }
@@ -120,10 +131,7 @@ fn staged_rejection<const L: usize>(
 pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
     grasp.validate()?;
     let block = Block::of_origins(grasp);
-    Ok(
-        survives_screen(&block)
-            && staged_rejection(grasp, &mut Further::origins(&block))?.is_none(),
-    )
+    Ok(survives_screen(&block) && staged_rejection(grasp, &block)?.is_none())
 }
 
 /// Whether no first candidate of the five tests is accepted on a
@@ -146,70 +154,22 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
     let prepared = Prepared::new(grasp)?;
     let forces = match accepted(&block.force_certificate(), 0) {
         Some(certificate) => Span::DoesNotSpan { certificate },
-        None => prepared.forces(&Further::origins(&block)),
+        None => prepared.forces(&block),
     };
-    let first = block.first_torque_certificates();
-    let mut torques = [Span::Spans; 4];
-    let mut further = Further::origins(&block);
+    let (first, further) = (
+        block.first_torque_certificates(),
+        block.further_torque_certificates(),
+    );
     let quick = prepared.quick_torques();
+    let mut torques = [Span::Spans; 4];
     for ((k, t), &quick) in torques.iter_mut().enumerate().zip(&quick) {
-        *t = match accepted(&first, k) {
+        *t = match accepted(&first, k).or_else(|| accepted(&further, k)) {
             Some(certificate) => Span::DoesNotSpan { certificate },
-            None => prepared.torques(&mut further, quick, k)?,
+            None if quick => Span::Spans,
+            None => prepared.torques(k)?,
         };
     }
     Ok(FilterReport { forces, torques })
-}
-
-/// The screen's further candidates of the five tests, formed when a test
-/// first asks for them: on a one-grasp block ([`Block::of_grasps`]) one
-/// test at a time, on a [`Block::of_origins`] block the four torque tests'
-/// at once.
-struct Further<'a, const L: usize> {
-    block: &'a Block<L>,
-    torques: Option<(V3s<L>, Mask<L>)>,
-}
-
-impl<'a> Further<'a, 1> {
-    /// Of a one-grasp [`Block::of_grasps`] block.
-    fn one(block: &'a Block<1>) -> Further<'a, 1> {
-        Further {
-            block,
-            torques: None,
-        }
-    }
-}
-
-impl<'a> Further<'a, 4> {
-    /// Of a [`Block::of_origins`] block (the only four-lane blocks made
-    /// into one).
-    fn origins(block: &'a Block<4>) -> Further<'a, 4> {
-        Further {
-            block,
-            torques: None,
-        }
-    }
-}
-
-impl<const L: usize> Further<'_, L> {
-    /// The force test's further candidate, if one is accepted.
-    fn forces(&self) -> Option<Vec3> {
-        accepted(&self.block.force_certificate_extra(), 0)
-    }
-
-    /// The torque test's about `p_k`, if one is accepted.
-    fn torques(&mut self, k: usize) -> Option<Vec3> {
-        let block = self.block;
-        if L == 1 {
-            return accepted(&block.torque_certificate_extra(&block.levers(k)), 0);
-        }
-        // Four lanes: the origins' block, lane `k` about `p_k`.
-        accepted(
-            self.torques
-                .get_or_insert_with(|| block.torque_certificate_extra(&block.levers(0))),
-            k,
-        )
-    }
 }
 
 /// A validated grasp with its cones built once.
@@ -235,37 +195,28 @@ impl<'a> Prepared<'a> {
 
     /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the
     /// further cheap candidates, then the exhaustive search.
-    fn forces<const L: usize>(&self, further: &Further<'_, L>) -> Span {
+    fn forces(&self, block: &Block<4>) -> Span {
         if force::spans_quickly(&self.cones) {
             return Span::Spans;
         }
-        match further.forces() {
+        match accepted(&block.force_certificate_extra(), 0) {
             Some(certificate) => Span::DoesNotSpan { certificate },
             None => force::search(&self.cones),
         }
     }
 
-    /// Section V about contact `k` after the first candidate (contact `k`'s
-    /// own set is `{0}` and drops out): Lemma 3.1 on the fans, the further
-    /// cheap candidates (formed for all four origins at once, the first time
-    /// a test needs them, into `further`), then the exhaustive search.
-    fn torques<const L: usize>(
-        &self,
-        further: &mut Further<'_, L>,
-        quick: bool,
-        k: usize,
-    ) -> Result<Span, Error> {
+    /// Section V about contact `k` once its cheap candidates have failed and
+    /// its four-lane quick proof has not proven it (contact `k`'s own set is
+    /// `{0}` and drops out): the quick proofs on rescaled levers, where the
+    /// levers are far from 1, then the exhaustive search.
+    fn torques(&self, k: usize) -> Result<Span, Error> {
         let position = |j| pick(&self.grasp.contacts, j).position;
         let origin = position(k);
-        let others = pick(&OTHERS, k).map(|j| (position(j) - origin, pick(&self.cones, j)));
-        // The four-lane quick proof decides as the one-test proof would.
-        if quick {
-            return Ok(Span::Spans);
-        }
+        let others = pick(&OTHERS, k).map(|j| position(j) - origin);
         // The quick proofs are homogeneous in each lever: on levers well
         // inside f32's range, rescaling them by powers of two (below)
         // changes no bit of their decision, so they are not repeated.
-        let unscaled_in_range = others.iter().all(|(r, _)| {
+        let unscaled_in_range = others.iter().all(|r| {
             let rr = r.norm_squared();
             (1e-12..=1e12).contains(&rr)
         });
@@ -276,10 +227,7 @@ impl<'a> Prepared<'a> {
         if !unscaled_in_range && torque::spans_quickly(levers) {
             return Ok(Span::Spans);
         }
-        Ok(match further.torques(k) {
-            Some(certificate) => Span::DoesNotSpan { certificate },
-            None => torque::search(levers),
-        })
+        Ok(torque::search(levers))
     }
 }
 
@@ -358,7 +306,7 @@ fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
         if r != 0 {
             continue;
         }
-        *pass = match staged_rejection(g, &mut Further::one(&Block::<1>::of_grasps(&[g]))) {
+        *pass = match staged_rejection(g, &Block::of_origins(g)) {
             Ok(found) => found.is_none(),
             Err(e) => {
                 first_error = first_error.or(Some(e));

@@ -93,6 +93,12 @@ impl Block<4> {
     pub fn first_torque_certificates(&self) -> (V3s<4>, Mask<4>) {
         self.torque_certificate(&self.levers(0))
     }
+
+    /// The torque tests' further candidates, lane `k` about `p_k`.
+    #[inline]
+    pub fn further_torque_certificates(&self) -> (V3s<4>, Mask<4>) {
+        self.torque_certificate_extra(&self.levers(0))
+    }
 }
 
 /// The levers `p_j − p_k` of the torque test about `p_k` (contacts
