@@ -254,6 +254,16 @@ pub fn filter_batch(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> 
             outputs: passes.len(),
         });
     }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2"), not(miri)))]
+    if wide::available() {
+        return wide::blocks(grasps, passes);
+    }
+    blocks(grasps, passes)
+}
+
+/// [`filter_batch`] on slices of equal length, block by block.
+#[inline(always)]
+fn blocks(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     let mut first_error = None;
     for (block, out) in grasps
         .chunks(BATCH_LANES)
@@ -266,9 +276,69 @@ pub fn filter_batch(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> 
     first_error.map_or(Ok(()), Err)
 }
 
+/// The batch's screen in 256-bit registers on x86_64 processors that have
+/// AVX2, chosen at run time in builds for the baseline instruction set:
+/// eight lanes are then one register instead of two. The same IEEE
+/// operations in the same order (no fused multiply-add is enabled), so the
+/// answers are those of the baseline code, bit for bit; the rest of the
+/// filter (the survivors' staged tests) is the baseline code.
+#[cfg(all(target_arch = "x86_64", not(target_feature = "avx2"), not(miri)))]
+#[allow(unsafe_code)]
+mod wide {
+    use core::sync::atomic::{AtomicU8, Ordering};
+
+    use crate::contact::Grasp;
+    use crate::error::Error;
+
+    /// 0: not yet asked; 1: no AVX2; 2: AVX2.
+    static AVX2: AtomicU8 = AtomicU8::new(0);
+
+    /// Does this processor have AVX2, enabled by the operating system?
+    /// (Asked once, then remembered.)
+    pub(super) fn available() -> bool {
+        match AVX2.load(Ordering::Relaxed) {
+            0 => {
+                let found = detect();
+                AVX2.store(if found { 2 } else { 1 }, Ordering::Relaxed);
+                found
+            }
+            state => state == 2,
+        }
+    }
+
+    /// CPUID leaf 7 reports AVX2, leaf 1 reports AVX and OSXSAVE, and
+    /// XCR0 has the XMM and YMM state enabled (bits 1 and 2).
+    #[allow(unused_unsafe)]
+    fn detect() -> bool {
+        use core::arch::x86_64::{__cpuid, __cpuid_count, _xgetbv};
+        const OSXSAVE_AND_AVX: u32 = (1 << 27) | (1 << 28);
+        // SAFETY: CPUID exists on every x86_64 processor; XGETBV is run only
+        // after CPUID reports OSXSAVE, i.e. that the OS has enabled it.
+        unsafe {
+            if __cpuid(0).eax < 7 || __cpuid(1).ecx & OSXSAVE_AND_AVX != OSXSAVE_AND_AVX {
+                return false;
+            }
+            _xgetbv(0) & 0b110 == 0b110 && __cpuid_count(7, 0).ebx & (1 << 5) != 0
+        }
+    }
+
+    /// [`super::blocks`] compiled for AVX2; call only where [`available`].
+    pub(super) fn blocks(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
+        // SAFETY: `filter_batch` calls this only after `available()`
+        // returned true, so the processor executes AVX2 instructions.
+        unsafe { blocks_avx2(grasps, passes) }
+    }
+
+    #[target_feature(enable = "avx2")]
+    unsafe fn blocks_avx2(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
+        super::blocks(grasps, passes)
+    }
+}
+
 /// [`filter_batch`] on at most [`BATCH_LANES`] grasps: validation, the
 /// screen's first candidates on all lanes at once, then the rest of the
 /// filter on the survivors.
+#[inline(always)]
 fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     let mut first_error = None;
     // Lanes past the end or holding an invalid grasp count as rejected and
@@ -315,4 +385,47 @@ fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
         };
     }
     first_error.map_or(Ok(()), Err)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Contact;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// The batch's AVX2 screen (where the processor has it) and its baseline
+    /// code answer alike, and as `filter`, grasp for grasp.
+    #[test]
+    fn wide_and_baseline_batches_answer_as_the_filter() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut v = |scale: f32| {
+            Vec3::new(
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+            ) * scale
+        };
+        let grasps: Vec<Grasp> = (0..20_000)
+            .map(|i| {
+                let mu = [0.0, 0.18, 0.5, 1.0][i % 4];
+                Grasp::new(core::array::from_fn(|_| {
+                    let p = v(1.0);
+                    Contact::new(p, v(1.0) - p, mu)
+                }))
+            })
+            .collect();
+        let single: Vec<bool> = grasps.iter().map(|g| filter(g) == Ok(true)).collect();
+        let mut baseline = vec![false; grasps.len()];
+        assert_eq!(blocks(&grasps, &mut baseline), Ok(()));
+        assert_eq!(baseline, single);
+        let passing = single.iter().filter(|&&p| p).count();
+        assert!(passing > 500 && passing < 19_500, "{passing}");
+        #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2"), not(miri)))]
+        if wide::available() {
+            let mut wide = vec![false; grasps.len()];
+            assert_eq!(wide::blocks(&grasps, &mut wide), Ok(()));
+            assert_eq!(wide, single);
+        }
+    }
 }

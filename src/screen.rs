@@ -114,7 +114,7 @@ pub(crate) struct Levers<const L: usize> {
 impl<const L: usize> Block<L> {
     /// The block of `grasps` (each already validated), lane `l` holding
     /// grasp `l`.
-    #[inline]
+    #[inline(always)]
     pub fn of_grasps(grasps: &[&Grasp; L]) -> Block<L> {
         Block::of_lanes(|l, i| pick(&pick(grasps, l).contacts, i))
     }
@@ -141,19 +141,34 @@ impl<const L: usize> Block<L> {
                 }
             }
         }
-        let normals_squared = normals.map(|n| n.norm_squared());
-        let normals_in_range = normals_squared
-            .iter()
-            .fold([u32::MAX; L], |ok, nn| and(&ok, &within(nn, 1e-6, 1e6)));
-        let sin2 = mu.map(|m| {
-            let m2 = map2(&m, &m, |a, b| a * b);
-            div(&m2, &m2.map(|x| 1.0 + x))
-        });
+        let [n0, n1, n2, n3] = &normals;
+        let normals_squared = [
+            n0.norm_squared(),
+            n1.norm_squared(),
+            n2.norm_squared(),
+            n3.norm_squared(),
+        ];
+        let [q0, q1, q2, q3] = &normals_squared;
+        let normals_in_range = and(
+            &and(&within(q0, 1e-6, 1e6), &within(q1, 1e-6, 1e6)),
+            &and(&within(q2, 1e-6, 1e6), &within(q3, 1e-6, 1e6)),
+        );
+        let sin2_of = |m: &Lanes<L>| {
+            let m2 = map2(m, m, |a, b| a * b);
+            let one_plus = map2(&m2, &m2, |x, _| 1.0 + x);
+            div(&m2, &one_plus)
+        };
+        let [m0, m1, m2, m3] = &mu;
         Block {
             positions,
             normals,
-            weights: normals_squared.map(|nn| rsqrt_estimate(&nn)),
-            sin2,
+            weights: [
+                rsqrt_estimate(q0),
+                rsqrt_estimate(q1),
+                rsqrt_estimate(q2),
+                rsqrt_estimate(q3),
+            ],
+            sin2: [sin2_of(m0), sin2_of(m1), sin2_of(m2), sin2_of(m3)],
             normals_in_range,
             normals_squared,
         }
@@ -161,14 +176,21 @@ impl<const L: usize> Block<L> {
 
     /// The levers of the torque test about `p_k`: `p_j − p_k`, the same f32
     /// values the general test forms.
-    #[inline]
+    #[inline(always)]
     pub fn levers(&self, k: usize) -> Levers<L> {
+        // Written out rather than mapped: the batch's AVX2 build inlines
+        // only what is marked to be inlined always.
         let origin = pick(&self.positions, k);
-        let levers = pick(&OTHERS, k).map(|j| pick(&self.positions, j).sub(origin));
-        let squared = levers.map(|r| r.norm_squared());
-        let in_range = squared.iter().fold(self.normals_in_range, |ok, rr| {
-            and(&ok, &within(rr, 1e-12, 1e12))
-        });
+        let [a, b, c] = *pick(&OTHERS, k);
+        let lever = |j| pick(&self.positions, j).sub(origin);
+        let levers = [lever(a), lever(b), lever(c)];
+        let [ra, rb, rc] = &levers;
+        let squared = [ra.norm_squared(), rb.norm_squared(), rc.norm_squared()];
+        let [qa, qb, qc] = &squared;
+        let in_range = and(
+            &and(&self.normals_in_range, &within(qa, 1e-12, 1e12)),
+            &and(&within(qb, 1e-12, 1e12), &within(qc, 1e-12, 1e12)),
+        );
         Levers {
             about: k,
             levers,
@@ -178,7 +200,7 @@ impl<const L: usize> Block<L> {
     }
 
     /// Lanes where `v` is accepted as a force certificate (module docs).
-    #[inline]
+    #[inline(always)]
     fn force_admits(&self, v: &V3s<L>) -> Mask<L> {
         let vv = v.norm_squared();
         let mut ok = and(&self.normals_in_range, &within(&vv, 1e-12, 1e12));
@@ -198,7 +220,7 @@ impl<const L: usize> Block<L> {
 
     /// Lanes where `v` is accepted as a torque certificate about `p_k`
     /// (module docs).
-    #[inline]
+    #[inline(always)]
     fn torque_admits(&self, levers: &Levers<L>, v: &V3s<L>) -> Mask<L> {
         let vv = v.norm_squared();
         let mut ok = and(&levers.in_range, &within(&vv, 1e-12, 1e12));
@@ -213,16 +235,20 @@ impl<const L: usize> Block<L> {
     }
 
     /// The unit-weighted normal `n̂_i ≈ n_i/|n_i|` (a candidate ingredient).
-    #[inline]
+    #[inline(always)]
     fn unit_normal(&self, i: usize) -> V3s<L> {
         pick(&self.normals, i).scale(pick(&self.weights, i))
     }
 
     /// The force test's first candidate `Σ n̂_i` and the lanes where it is
     /// accepted.
-    #[inline]
+    #[inline(always)]
     pub fn force_certificate(&self) -> (V3s<L>, Mask<L>) {
-        let v = (0..4).fold(V3s::<L>::ZERO, |acc, i| acc.add(&self.unit_normal(i)));
+        let v = V3s::<L>::ZERO
+            .add(&self.unit_normal(0))
+            .add(&self.unit_normal(1))
+            .add(&self.unit_normal(2))
+            .add(&self.unit_normal(3));
         let ok = self.force_admits(&v);
         (v, ok)
     }
@@ -264,7 +290,7 @@ impl<const L: usize> Block<L> {
     /// m̂_a)`, oriented toward them. Each fan's separating directions form a
     /// wedge about the half-space `v·m_j >= 0`, narrowed by the fan's width;
     /// this is the centre of the three half-spaces' intersection.
-    #[inline]
+    #[inline(always)]
     pub fn torque_certificate(&self, levers: &Levers<L>) -> (V3s<L>, Mask<L>) {
         let mut units = [V3s::<L>::ZERO; 3];
         let others = pick(&OTHERS, levers.about);
@@ -342,7 +368,7 @@ impl<const L: usize> Block<L> {
     /// Lanes where `e² >= sin²θ_j·|u|²·|n_j|² + M·|v|²·|r_j|²·|n_j|²` (the
     /// squared half of the torque acceptance, sign not included); the
     /// guards of the levers and of `|v|²` are the caller's.
-    #[inline]
+    #[inline(always)]
     fn squared_torque_bound(
         &self,
         e: &Lanes<L>,

@@ -102,7 +102,7 @@ pub fn rsqrt_estimate<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
 /// callers use only the lanes of positive inputs.
 #[inline(always)]
 pub fn sqrt<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
-    #[cfg(all(feature = "libm", target_arch = "x86_64"))]
+    #[cfg(all(feature = "libm", target_arch = "x86_64", not(miri)))]
     if L.is_multiple_of(4) {
         let mut out = [0.0; L];
         for (o, x) in out.chunks_exact_mut(4).zip(x.chunks_exact(4)) {
@@ -116,7 +116,7 @@ pub fn sqrt<const L: usize>(x: &Lanes<L>) -> Lanes<L> {
 }
 
 /// Four IEEE square roots in one `sqrtps`.
-#[cfg(all(feature = "libm", target_arch = "x86_64"))]
+#[cfg(all(feature = "libm", target_arch = "x86_64", not(miri)))]
 #[inline(always)]
 #[allow(unsafe_code)]
 fn sqrt4([a, b, c, d]: [f32; 4]) -> [f32; 4] {
