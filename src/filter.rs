@@ -54,17 +54,26 @@ pub enum Rejection {
 /// The filter with early exit: `None` when all five tests span (the grasp
 /// may be force closure), else a rejection and its certificate.
 ///
-/// The order: the first cheap certificate of the force test, then those of
-/// the four torque tests at once (the screen of the crate's `screen`
-/// module, one lane per test); the force test's quick "spans" proof, its
-/// further cheap certificates and its exhaustive search; the four torque
-/// tests' further cheap certificates at once; then, for each torque test
-/// about `p_0..p_3` that its quick "spans" proof (all four at once) leaves
-/// open, its exhaustive search. The rejection returned is the first one
-/// found in that order (within one step, the lowest test), so a grasp that
-/// several tests reject may be reported by any of them.
+/// The order: the first cheap certificates (the screen of the crate's
+/// `screen` module: the force test's, then the torque tests'); the force
+/// test's quick "spans" proof, its further cheap certificates and its
+/// exhaustive search; then the torque tests about `p_0..p_3`: their quick
+/// proofs, further cheap certificates and searches. Where the target has
+/// 128-bit float vectors ([`FOUR_LANES`]) each step of the torque tests is
+/// formed for all four at once, and their further certificates come before
+/// their quick proofs; elsewhere each test runs its steps in turn. The
+/// rejection returned is the first one found in that order (within one
+/// step, the lowest test), so a grasp that several tests reject may be
+/// reported by any of them; the verdicts do not depend on the order.
 pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
     grasp.validate()?;
+    if !FOUR_LANES {
+        let block = Block::<1>::of_grasps(&[grasp]);
+        if let Some(rejection) = one_by_one::first_candidates(&block) {
+            return Ok(Some(rejection));
+        }
+        return one_by_one::staged_rejection(grasp, &block);
+    }
     let block = Block::of_origins(grasp);
     if let Some(v) = accepted(&block.force_certificate(), 0) {
         return Ok(Some(Rejection::Forces(v)));
@@ -77,6 +86,19 @@ pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
     }
     staged_rejection(grasp, &block)
 }
+
+/// Whether the five tests' cheap candidates and quick proofs are formed four
+/// at a time ([`Block::of_origins`], the crate's `fans`): where the target
+/// has 128-bit float vectors (x86 with SSE2, aarch64, arm with NEON), so
+/// that four lanes cost about one, and one branch follows four tests instead
+/// of four. Elsewhere (microcontrollers' scalar FPUs) four lanes would cost
+/// four times one in time and code, so the tests run one at a time.
+pub(crate) const FOUR_LANES: bool = cfg!(any(
+    target_arch = "x86_64",
+    all(target_arch = "x86", target_feature = "sse2"),
+    target_arch = "aarch64",
+    all(target_arch = "arm", target_feature = "neon")
+));
 
 /// The unit certificate in lane `l` of a screen answer, if accepted.
 #[inline]
@@ -130,6 +152,11 @@ fn staged_rejection(grasp: &Grasp, block: &Block<4>) -> Result<Option<Rejection>
 /// ```
 pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
     grasp.validate()?;
+    if !FOUR_LANES {
+        let block = Block::<1>::of_grasps(&[grasp]);
+        return Ok(one_by_one::first_candidates(&block).is_none()
+            && one_by_one::staged_rejection(grasp, &block)?.is_none());
+    }
     let block = Block::of_origins(grasp);
     Ok(survives_screen(&block) && staged_rejection(grasp, &block)?.is_none())
 }
@@ -150,6 +177,9 @@ fn survives_screen(block: &Block<4>) -> bool {
 /// All five tests, with their certificates.
 pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
     grasp.validate()?;
+    if !FOUR_LANES {
+        return one_by_one::report(grasp);
+    }
     let block = Block::of_origins(grasp);
     let prepared = Prepared::new(grasp)?;
     let forces = match accepted(&block.force_certificate(), 0) {
@@ -195,7 +225,7 @@ impl<'a> Prepared<'a> {
 
     /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the
     /// further cheap candidates, then the exhaustive search.
-    fn forces(&self, block: &Block<4>) -> Span {
+    fn forces<const L: usize>(&self, block: &Block<L>) -> Span {
         if force::spans_quickly(&self.cones) {
             return Span::Spans;
         }
@@ -337,8 +367,9 @@ mod wide {
 
 /// [`filter_batch`] on at most [`BATCH_LANES`] grasps: validation, the
 /// screen's first candidates on all lanes at once, then the rest of the
-/// filter on the survivors.
-#[inline(always)]
+/// filter on the survivors. (Inlined always on x86_64, so that the AVX2
+/// build of [`blocks`] holds the screen.)
+#[cfg_attr(target_arch = "x86_64", inline(always))]
 fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     let mut first_error = None;
     // Lanes past the end or holding an invalid grasp count as rejected and
@@ -376,7 +407,12 @@ fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
         if r != 0 {
             continue;
         }
-        *pass = match staged_rejection(g, &Block::of_origins(g)) {
+        let staged = if FOUR_LANES {
+            staged_rejection(g, &Block::of_origins(g))
+        } else {
+            one_by_one::staged_rejection(g, &Block::<1>::of_grasps(&[g]))
+        };
+        *pass = match staged {
             Ok(found) => found.is_none(),
             Err(e) => {
                 first_error = first_error.or(Some(e));
@@ -387,12 +423,142 @@ fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     first_error.map_or(Ok(()), Err)
 }
 
+/// The five tests one at a time, on one-lane blocks: the layout for targets
+/// without float vectors ([`FOUR_LANES`] false).
+mod one_by_one {
+    use super::{accepted, FilterReport, Prepared, Rejection};
+    use crate::certificate::Span;
+    use crate::contact::Grasp;
+    use crate::error::Error;
+    use crate::screen::{pick, Block, OTHERS};
+    use crate::torque;
+
+    /// The screen's first candidates, forces then torques about
+    /// `p_0..p_3`: the first accepted one.
+    #[inline]
+    pub(super) fn first_candidates(block: &Block<1>) -> Option<Rejection> {
+        accepted(&block.force_certificate(), 0)
+            .map(Rejection::Forces)
+            .or_else(|| {
+                (0..4).find_map(|about| {
+                    accepted(&block.torque_certificate(&block.levers(about)), 0)
+                        .map(|certificate| Rejection::Torques { about, certificate })
+                })
+            })
+    }
+
+    /// The five tests in order on a validated grasp whose first candidates
+    /// failed, each test as: its quick proof, its further candidates, its
+    /// search.
+    pub(super) fn staged_rejection(
+        grasp: &Grasp,
+        block: &Block<1>,
+    ) -> Result<Option<Rejection>, Error> {
+        let prepared = Prepared::new(grasp)?;
+        if let Some(v) = prepared.forces(block).certificate() {
+            return Ok(Some(Rejection::Forces(v)));
+        }
+        for about in 0..4 {
+            if let Some(certificate) = torques(&prepared, block, about)?.certificate() {
+                return Ok(Some(Rejection::Torques { about, certificate }));
+            }
+        }
+        Ok(None)
+    }
+
+    /// All five tests, with their certificates.
+    pub(super) fn report(grasp: &Grasp) -> Result<FilterReport, Error> {
+        let block = Block::<1>::of_grasps(&[grasp]);
+        let prepared = Prepared::new(grasp)?;
+        let forces = match accepted(&block.force_certificate(), 0) {
+            Some(certificate) => Span::DoesNotSpan { certificate },
+            None => prepared.forces(&block),
+        };
+        let mut torques = [Span::Spans; 4];
+        for (k, t) in torques.iter_mut().enumerate() {
+            *t = match accepted(&block.torque_certificate(&block.levers(k)), 0) {
+                Some(certificate) => Span::DoesNotSpan { certificate },
+                None => self::torques(&prepared, &block, k)?,
+            };
+        }
+        Ok(FilterReport { forces, torques })
+    }
+
+    /// The torque test about `p_k` after its first candidate.
+    fn torques(prepared: &Prepared<'_>, block: &Block<1>, k: usize) -> Result<Span, Error> {
+        let position = |j| pick(&prepared.grasp.contacts, j).position;
+        let origin = position(k);
+        let others = pick(&OTHERS, k).map(|j| (position(j) - origin, pick(&prepared.cones, j)));
+        if torque::three_span_quickly(others) {
+            return Ok(Span::Spans);
+        }
+        match accepted(&block.torque_certificate_extra(&block.levers(k)), 0) {
+            Some(certificate) => Ok(Span::DoesNotSpan { certificate }),
+            None => prepared.torques(k),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::Contact;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+
+    /// The one-test-at-a-time layout (the microcontrollers') gives every
+    /// verdict the four-lane layout gives, test by test, with certificates
+    /// the kernel's verifiers accept.
+    #[test]
+    fn both_layouts_give_the_same_verdicts() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let (mut passing, mut total) = (0, 0);
+        for i in 0..40_000 {
+            let mut v = |scale: f32| {
+                Vec3::new(
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                ) * scale
+            };
+            let mu = [0.0, 0.18, 0.5, 1.0, 3.0][i % 5];
+            let spread = if i % 3 == 0 { 1e-3 } else { 1.0 };
+            let g = Grasp::new(core::array::from_fn(|_| {
+                let p = v(spread);
+                Contact::new(p, v(1.0) - p, mu)
+            }));
+            let block = Block::<1>::of_grasps(&[&g]);
+            let one = match one_by_one::first_candidates(&block) {
+                Some(r) => Some(r),
+                None => one_by_one::staged_rejection(&g, &block).unwrap(),
+            };
+            let four = first_rejection(&g).unwrap();
+            assert_eq!(one.is_none(), four.is_none(), "{g:?}");
+            let (r1, r4) = (one_by_one::report(&g).unwrap(), filter_report(&g).unwrap());
+            assert_eq!(r1.forces.spans(), r4.forces.spans(), "{g:?}");
+            for k in 0..4 {
+                assert_eq!(r1.torques[k].spans(), r4.torques[k].spans(), "{g:?} {k}");
+                if let Some(c) = r1.torques[k].certificate() {
+                    let others: Vec<Contact> =
+                        (0..4).filter(|&j| j != k).map(|j| g.contacts[j]).collect();
+                    let origin = g.contacts[k].position;
+                    assert_eq!(
+                        crate::verify_torque_certificate(&others, origin, c),
+                        Ok(true)
+                    );
+                }
+            }
+            if let Some(c) = r1.forces.certificate() {
+                assert_eq!(crate::verify_force_certificate(&g.contacts, c), Ok(true));
+            }
+            passing += usize::from(one.is_none());
+            total += 1;
+        }
+        assert!(
+            passing > 1_000 && passing < total - 1_000,
+            "{passing} of {total}"
+        );
+    }
 
     /// The batch's AVX2 screen (where the processor has it) and its baseline
     /// code answer alike, and as `filter`, grasp for grasp.

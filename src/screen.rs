@@ -114,14 +114,16 @@ pub(crate) struct Levers<const L: usize> {
 impl<const L: usize> Block<L> {
     /// The block of `grasps` (each already validated), lane `l` holding
     /// grasp `l`.
-    #[inline(always)]
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     pub fn of_grasps(grasps: &[&Grasp; L]) -> Block<L> {
         Block::of_lanes(|l, i| pick(&pick(grasps, l).contacts, i))
     }
 
     /// The block whose lane `l` holds, as its contact `i`, `contact(l, i)`
     /// (of a validated grasp).
-    #[inline(always)]
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     fn of_lanes<'a>(contact: impl Fn(usize, usize) -> &'a Contact) -> Block<L> {
         let mut positions = [V3s::<L>::ZERO; 4];
         let mut normals = [V3s::<L>::ZERO; 4];
@@ -176,7 +178,8 @@ impl<const L: usize> Block<L> {
 
     /// The levers of the torque test about `p_k`: `p_j − p_k`, the same f32
     /// values the general test forms.
-    #[inline(always)]
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     pub fn levers(&self, k: usize) -> Levers<L> {
         // Written out rather than mapped: the batch's AVX2 build inlines
         // only what is marked to be inlined always.
@@ -200,7 +203,8 @@ impl<const L: usize> Block<L> {
     }
 
     /// Lanes where `v` is accepted as a force certificate (module docs).
-    #[inline(always)]
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     fn force_admits(&self, v: &V3s<L>) -> Mask<L> {
         let vv = v.norm_squared();
         let mut ok = and(&self.normals_in_range, &within(&vv, 1e-12, 1e12));
@@ -220,7 +224,8 @@ impl<const L: usize> Block<L> {
 
     /// Lanes where `v` is accepted as a torque certificate about `p_k`
     /// (module docs).
-    #[inline(always)]
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     fn torque_admits(&self, levers: &Levers<L>, v: &V3s<L>) -> Mask<L> {
         let vv = v.norm_squared();
         let mut ok = and(&levers.in_range, &within(&vv, 1e-12, 1e12));
@@ -235,14 +240,16 @@ impl<const L: usize> Block<L> {
     }
 
     /// The unit-weighted normal `n̂_i ≈ n_i/|n_i|` (a candidate ingredient).
-    #[inline(always)]
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     fn unit_normal(&self, i: usize) -> V3s<L> {
         pick(&self.normals, i).scale(pick(&self.weights, i))
     }
 
     /// The force test's first candidate `Σ n̂_i` and the lanes where it is
     /// accepted.
-    #[inline(always)]
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     pub fn force_certificate(&self) -> (V3s<L>, Mask<L>) {
         let v = V3s::<L>::ZERO
             .add(&self.unit_normal(0))
@@ -290,7 +297,8 @@ impl<const L: usize> Block<L> {
     /// m̂_a)`, oriented toward them. Each fan's separating directions form a
     /// wedge about the half-space `v·m_j >= 0`, narrowed by the fan's width;
     /// this is the centre of the three half-spaces' intersection.
-    #[inline(always)]
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     pub fn torque_certificate(&self, levers: &Levers<L>) -> (V3s<L>, Mask<L>) {
         let mut units = [V3s::<L>::ZERO; 3];
         let others = pick(&OTHERS, levers.about);
@@ -368,7 +376,8 @@ impl<const L: usize> Block<L> {
     /// Lanes where `e² >= sin²θ_j·|u|²·|n_j|² + M·|v|²·|r_j|²·|n_j|²` (the
     /// squared half of the torque acceptance, sign not included); the
     /// guards of the levers and of `|v|²` are the caller's.
-    #[inline(always)]
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     fn squared_torque_bound(
         &self,
         e: &Lanes<L>,

@@ -190,8 +190,9 @@ pub(crate) fn spans_quickly(levers: &[LeverCone]) -> bool {
 
 /// [`spans_quickly`] for three sets given by their levers (any scale, as
 /// long as finite) and cones: the one-test form of the filter's four-lane
-/// quick proof, which the tests hold it to.
-#[cfg(test)]
+/// quick proof, which the tests hold it to, and the quick proof of the
+/// filter's one-test-at-a-time layout.
+#[inline]
 pub(crate) fn three_span_quickly(sets: [(Vec3, &FrictionCone); 3]) -> bool {
     shapes_span(&sets.map(|(r, cone)| Shape::of_lever(r, cone)))
 }
