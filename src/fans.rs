@@ -38,11 +38,16 @@ pub(crate) fn quick_about_each(positions: &[Vec3; 4], cones: &[FrictionCone; 4])
     // A whole plane among them (the first one decides, as in the one-test
     // code): the other sets must reach both of its sides.
     let mut planes_span = [0; 4];
-    let mut earlier_plane = [0; 4];
-    for p in 0..3 {
-        let first = and(&pick(&sets, p).plane, &earlier_plane.map(|e| !e));
-        planes_span = or(&planes_span, &and(&first, &plane_is_crossed(&sets, p)));
-        earlier_plane = or(&earlier_plane, &pick(&sets, p).plane);
+    // Most grasps have no whole-plane set at all: then the planes' checks
+    // are skipped (the one branch of the proof).
+    let some_plane = or(&or(&a.plane, &b.plane), &c.plane);
+    if some_plane.iter().any(|&p| p != 0) {
+        let mut earlier_plane = [0; 4];
+        for p in 0..3 {
+            let first = and(&pick(&sets, p).plane, &earlier_plane.map(|e| !e));
+            planes_span = or(&planes_span, &and(&first, &plane_is_crossed(&sets, p)));
+            earlier_plane = or(&earlier_plane, &pick(&sets, p).plane);
+        }
     }
     or(&fans_span, &planes_span).map(|m| m != 0)
 }
