@@ -18,7 +18,9 @@
 //! `mix` (all grasps in sampling order); `batch` runs `filter_batch` on the
 //! mix, `closure` the exact `force_closure` on the passing grasps. The
 //! printed time is wall-clock per grasp: use it to compare builds side by
-//! side, and `table1` for the figures.
+//! side, and `table1` for the figures. `verdicts N MODEL` prints, for N
+//! grasps of the mesh, `first_rejection` and `filter` one grasp a line, to
+//! compare two versions' answers with `diff`.
 use graspspan::{filter, filter_batch, first_rejection, force_closure, Grasp, Rejection};
 use graspspan_testkit::mesh;
 use std::hint::black_box;
@@ -62,6 +64,14 @@ fn main() {
     let passes: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(1);
     let m = mesh::Mesh::load_model(model).unwrap_or_else(|e| panic!("{e}"));
     let mu = mesh::mu_of_half_angle_deg(10.0);
+    if what == "verdicts" {
+        let mut rng = mesh::seeded_rng(7);
+        for _ in 0..n {
+            let g = mesh::random_grasp(&m, mu, &mut rng);
+            println!("{:?} {:?}", first_rejection(&g), filter(&g));
+        }
+        return;
+    }
     let mut rng = mesh::seeded_rng(2026);
     let mut classes: Vec<Vec<Grasp>> = vec![Vec::new(); 7];
     let mut mix = Vec::new();
