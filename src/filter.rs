@@ -66,14 +66,15 @@ pub enum Rejection {
 /// step, the lowest test), so a grasp that several tests reject may be
 /// reported by any of them; the verdicts do not depend on the order.
 pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
-    grasp.validate()?;
     if !FOUR_LANES {
+        grasp.validate()?;
         let block = Block::<1>::of_grasps(&[grasp]);
         if let Some(rejection) = one_by_one::first_candidates(&block) {
             return Ok(Some(rejection));
         }
         return one_by_one::staged_rejection(grasp, &block);
     }
+    grasp.validate()?;
     let block = Block::of_origins(grasp);
     if let Some(v) = accepted(&block.force_certificate(), 0) {
         return Ok(Some(Rejection::Forces(v)));
@@ -151,12 +152,13 @@ fn staged_rejection(grasp: &Grasp, block: &Block<4>) -> Result<Option<Rejection>
 /// assert_eq!(filter(&grasp), Ok(true));
 /// ```
 pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
-    grasp.validate()?;
     if !FOUR_LANES {
+        grasp.validate()?;
         let block = Block::<1>::of_grasps(&[grasp]);
         return Ok(one_by_one::first_candidates(&block).is_none()
             && one_by_one::staged_rejection(grasp, &block)?.is_none());
     }
+    grasp.validate()?;
     let block = Block::of_origins(grasp);
     Ok(survives_screen(&block) && staged_rejection(grasp, &block)?.is_none())
 }
@@ -176,10 +178,11 @@ fn survives_screen(block: &Block<4>) -> bool {
 
 /// All five tests, with their certificates.
 pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
-    grasp.validate()?;
     if !FOUR_LANES {
+        grasp.validate()?;
         return one_by_one::report(grasp);
     }
+    grasp.validate()?;
     let block = Block::of_origins(grasp);
     let prepared = Prepared::new(grasp)?;
     let forces = match accepted(&block.force_certificate(), 0) {
@@ -372,30 +375,30 @@ mod wide {
 #[cfg_attr(target_arch = "x86_64", inline(always))]
 fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     let mut first_error = None;
-    // Lanes past the end or holding an invalid grasp count as rejected and
-    // compute on a valid grasp of the block; their results are never read.
-    let mut rejected: Mask<BATCH_LANES> = [u32::MAX; BATCH_LANES];
-    for (r, g) in rejected.iter_mut().zip(grasps) {
-        match g.validate() {
-            Ok(()) => *r = 0,
-            Err(e) => first_error = first_error.or(Some(e)),
-        }
-    }
     passes.iter_mut().for_each(|p| *p = false);
-    let Some(filler) = grasps
-        .iter()
-        .zip(&rejected)
-        .find_map(|(g, &r)| (r == 0).then_some(g))
-    else {
-        return first_error.map_or(Ok(()), Err);
+    let Some(filler) = grasps.first() else {
+        return Ok(());
     };
+    // Lanes past the end repeat the first grasp; they, and lanes holding an
+    // invalid grasp, count as rejected: their results are never read (an
+    // invalid grasp's lanes compute on its values, harmlessly).
     let mut lanes = [filler; BATCH_LANES];
-    for ((slot, g), &r) in lanes.iter_mut().zip(grasps).zip(&rejected) {
-        if r == 0 {
-            *slot = g;
+    for (slot, g) in lanes.iter_mut().zip(grasps) {
+        *slot = g;
+    }
+    let block = Block::<BATCH_LANES>::of_any_grasps(&lanes);
+    // Validity in lanes, with `Grasp::validate`'s operations; the error of
+    // a lane that fails comes from `validate` itself.
+    let mut rejected: Mask<BATCH_LANES> = [u32::MAX; BATCH_LANES];
+    for ((r, g), &valid) in rejected.iter_mut().zip(grasps).zip(&block.valid) {
+        if valid != 0 {
+            *r = 0;
+        } else if let Err(e) = g.validate() {
+            first_error = first_error.or(Some(e));
+        } else {
+            *r = 0;
         }
     }
-    let block = Block::<BATCH_LANES>::of_grasps(&lanes);
     rejected = or(&rejected, &block.force_certificate().1);
     for about in 0..4 {
         if rejected.iter().all(|&r| r != 0) {

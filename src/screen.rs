@@ -69,6 +69,10 @@ pub(crate) struct Block<const L: usize> {
     sin2: [Lanes<L>; 4],
     normals_in_range: Mask<L>,
     normals_squared: [Lanes<L>; 4],
+    /// Lanes whose four contacts pass [`Grasp::validate`]'s rules (the
+    /// same operations as its quick pass), in a block made by
+    /// [`Block::of_any_grasps`]; no lane in any other block.
+    pub valid: Mask<L>,
 }
 
 /// Lane `k` of a [`Block::of_origins`] block: contact `k` first, then
@@ -84,7 +88,7 @@ impl Block<4> {
     /// are formed and checked at once, each lane bit for bit as one by one.
     #[inline]
     pub fn of_origins(grasp: &Grasp) -> Block<4> {
-        Block::of_lanes(|k, i| pick(&grasp.contacts, *pick(pick(&ORIGIN_ORDER, k), i)))
+        Block::of_lanes::<false>(|k, i| pick(&grasp.contacts, *pick(pick(&ORIGIN_ORDER, k), i)))
     }
 
     /// The torque tests' first candidates, lane `k` about `p_k`, and the
@@ -117,14 +121,23 @@ impl<const L: usize> Block<L> {
     #[cfg_attr(target_arch = "x86_64", inline(always))]
     #[cfg_attr(not(target_arch = "x86_64"), inline)]
     pub fn of_grasps(grasps: &[&Grasp; L]) -> Block<L> {
-        Block::of_lanes(|l, i| pick(&pick(grasps, l).contacts, i))
+        Block::of_lanes::<false>(|l, i| pick(&pick(grasps, l).contacts, i))
+    }
+
+    /// The block of `grasps`, valid or not, with the lanes of the valid
+    /// ones in [`Block::valid`] (the other lanes compute on their values,
+    /// harmlessly: no result of theirs is to be read).
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
+    pub fn of_any_grasps(grasps: &[&Grasp; L]) -> Block<L> {
+        Block::of_lanes::<true>(|l, i| pick(&pick(grasps, l).contacts, i))
     }
 
     /// The block whose lane `l` holds, as its contact `i`, `contact(l, i)`
     /// (of a validated grasp).
     #[cfg_attr(target_arch = "x86_64", inline(always))]
     #[cfg_attr(not(target_arch = "x86_64"), inline)]
-    fn of_lanes<'a>(contact: impl Fn(usize, usize) -> &'a Contact) -> Block<L> {
+    fn of_lanes<'a, const CHECK: bool>(contact: impl Fn(usize, usize) -> &'a Contact) -> Block<L> {
         let mut positions = [V3s::<L>::ZERO; 4];
         let mut normals = [V3s::<L>::ZERO; 4];
         let mut mu = [[0.0f32; L]; 4];
@@ -143,6 +156,15 @@ impl<const L: usize> Block<L> {
                 }
             }
         }
+        let valid_at = |i: usize| looks_valid(pick(&positions, i), pick(&normals, i), pick(&mu, i));
+        let valid = if CHECK {
+            and(
+                &and(&valid_at(0), &valid_at(1)),
+                &and(&valid_at(2), &valid_at(3)),
+            )
+        } else {
+            [0; L]
+        };
         let [n0, n1, n2, n3] = &normals;
         let normals_squared = [
             n0.norm_squared(),
@@ -173,6 +195,7 @@ impl<const L: usize> Block<L> {
             sin2: [sin2_of(m0), sin2_of(m1), sin2_of(m2), sin2_of(m3)],
             normals_in_range,
             normals_squared,
+            valid,
         }
     }
 
@@ -404,6 +427,27 @@ impl<const L: usize> Block<L> {
         }
         ok
     }
+}
+
+/// Lanes where a contact passes `Contact::looks_valid`'s rules, with its
+/// operations: every component finite (`x·0` is 0 for finite `x`, NaN
+/// otherwise, so one sum tests them all), a normal with `|x|+|y|+|z| > 0`,
+/// `mu >= 0`.
+#[cfg_attr(target_arch = "x86_64", inline(always))]
+#[cfg_attr(not(target_arch = "x86_64"), inline)]
+fn looks_valid<const L: usize>(p: &V3s<L>, n: &V3s<L>, mu: &Lanes<L>) -> Mask<L> {
+    let add = |a: &Lanes<L>, b: &Lanes<L>| map2(a, b, |a, b| a + b);
+    let zero = |a: &Lanes<L>| a.map(|x| x * 0.0);
+    let finite_p = add(&add(&zero(&p.x), &zero(&p.y)), &zero(&p.z));
+    let finite_n = add(&add(&add(&zero(&n.x), &zero(&n.y)), &zero(&n.z)), &zero(mu));
+    let zero_if_finite = add(&finite_p, &finite_n);
+    let abs = |a: &Lanes<L>| a.map(f32::abs);
+    let l1 = add(&add(&abs(&n.x), &abs(&n.y)), &abs(&n.z));
+    let mut out = [0; L];
+    for (((o, &z), &l1), &m) in out.iter_mut().zip(&zero_if_finite).zip(&l1).zip(mu) {
+        *o = mask((z == 0.0) & (l1 > 0.0) & (m >= 0.0));
+    }
+    out
 }
 
 /// Every lane is set.
