@@ -509,6 +509,15 @@ mod tests {
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
+    /// A vector with components uniform in [-1, 1).
+    fn random_vector(rng: &mut ChaCha8Rng) -> Vec3 {
+        Vec3::new(
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+        )
+    }
+
     /// The one-test-at-a-time layout (the microcontrollers') gives every
     /// verdict the four-lane layout gives, test by test, with certificates
     /// the kernel's verifiers accept.
@@ -517,13 +526,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         let (mut passing, mut total) = (0, 0);
         for i in 0..40_000 {
-            let mut v = |scale: f32| {
-                Vec3::new(
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..1.0),
-                ) * scale
-            };
+            let mut v = |scale: f32| random_vector(&mut rng) * scale;
             let mu = [0.0, 0.18, 0.5, 1.0, 3.0][i % 5];
             let spread = if i % 3 == 0 { 1e-3 } else { 1.0 };
             let g = Grasp::new(core::array::from_fn(|_| {
@@ -568,13 +571,7 @@ mod tests {
     #[test]
     fn wide_and_baseline_batches_answer_as_the_filter() {
         let mut rng = ChaCha8Rng::seed_from_u64(3);
-        let mut v = |scale: f32| {
-            Vec3::new(
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-            ) * scale
-        };
+        let mut v = |scale: f32| random_vector(&mut rng) * scale;
         let grasps: Vec<Grasp> = (0..20_000)
             .map(|i| {
                 let mu = [0.0, 0.18, 0.5, 1.0][i % 4];
