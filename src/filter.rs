@@ -59,7 +59,7 @@ pub enum Rejection {
 /// test's quick "spans" proof, its further cheap certificates and its
 /// exhaustive search; then the torque tests about `p_0..p_3`: their quick
 /// proofs, further cheap certificates and searches. Where the target has
-/// 128-bit float vectors ([`FOUR_LANES`]) each step of the torque tests is
+/// 128-bit float vectors (x86_64, aarch64) each step of the torque tests is
 /// formed for all four at once, and their further certificates come before
 /// their quick proofs; elsewhere each test runs its steps in turn. The
 /// rejection returned is the first one found in that order (within one
