@@ -522,7 +522,7 @@ mod tests {
     /// verdict the four-lane layout gives, test by test, with certificates
     /// the kernel's verifiers accept.
     #[test]
-    fn both_layouts_give_the_same_verdicts() {
+    fn both_layouts_give_the_same_verdicts() -> Result<(), Error> {
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         let (mut passing, mut total) = (0, 0);
         for i in 0..40_000 {
@@ -536,11 +536,11 @@ mod tests {
             let block = Block::<1>::of_grasps(&[&g]);
             let one = match one_by_one::first_candidates(&block) {
                 Some(r) => Some(r),
-                None => one_by_one::staged_rejection(&g, &block).unwrap(),
+                None => one_by_one::staged_rejection(&g, &block)?,
             };
-            let four = first_rejection(&g).unwrap();
+            let four = first_rejection(&g)?;
             assert_eq!(one.is_none(), four.is_none(), "{g:?}");
-            let (r1, r4) = (one_by_one::report(&g).unwrap(), filter_report(&g).unwrap());
+            let (r1, r4) = (one_by_one::report(&g)?, filter_report(&g)?);
             assert_eq!(r1.forces.spans(), r4.forces.spans(), "{g:?}");
             for k in 0..4 {
                 assert_eq!(r1.torques[k].spans(), r4.torques[k].spans(), "{g:?} {k}");
@@ -564,6 +564,7 @@ mod tests {
             passing > 1_000 && passing < total - 1_000,
             "{passing} of {total}"
         );
+        Ok(())
     }
 
     /// The batch's AVX2 screen (where the processor has it) and its baseline
