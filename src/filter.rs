@@ -66,15 +66,14 @@ pub enum Rejection {
 /// step, the lowest test), so a grasp that several tests reject may be
 /// reported by any of them; the verdicts do not depend on the order.
 pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
+    grasp.validate()?;
     if !FOUR_LANES {
-        grasp.validate()?;
         let block = Block::<1>::of_grasps(&[grasp]);
         if let Some(rejection) = one_by_one::first_candidates(&block) {
             return Ok(Some(rejection));
         }
         return one_by_one::staged_rejection(grasp, &block);
     }
-    grasp.validate()?;
     let block = Block::of_origins(grasp);
     if let Some(v) = accepted(&block.force_certificate(), 0) {
         return Ok(Some(Rejection::Forces(v)));
@@ -152,20 +151,20 @@ fn staged_rejection(grasp: &Grasp, block: &Block<4>) -> Result<Option<Rejection>
 /// assert_eq!(filter(&grasp), Ok(true));
 /// ```
 pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
+    grasp.validate()?;
     if !FOUR_LANES {
-        grasp.validate()?;
         let block = Block::<1>::of_grasps(&[grasp]);
         return Ok(one_by_one::first_candidates(&block).is_none()
             && one_by_one::staged_rejection(grasp, &block)?.is_none());
     }
-    grasp.validate()?;
     let block = Block::of_origins(grasp);
     Ok(survives_screen(&block) && staged_rejection(grasp, &block)?.is_none())
 }
 
 /// Whether no first candidate of the five tests is accepted on a
 /// [`Block::of_origins`] block: the force test's (lane 0), then the four
-/// torque tests' together, so that one branch follows each.
+/// torque tests' together, so that one branch follows each (one branch for
+/// all five measured slower: the force test alone rejects about half).
 #[inline]
 fn survives_screen(block: &Block<4>) -> bool {
     block.force_certificate().1[0] == 0
@@ -178,11 +177,10 @@ fn survives_screen(block: &Block<4>) -> bool {
 
 /// All five tests, with their certificates.
 pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
+    grasp.validate()?;
     if !FOUR_LANES {
-        grasp.validate()?;
         return one_by_one::report(grasp);
     }
-    grasp.validate()?;
     let block = Block::of_origins(grasp);
     let prepared = Prepared::new(grasp)?;
     let forces = match accepted(&block.force_certificate(), 0) {
@@ -276,10 +274,11 @@ pub const BATCH_LANES: usize = 8;
 ///
 /// Grasps go through the first cheap certificate of each of the five tests
 /// [`BATCH_LANES`] at a time, in structure-of-arrays lanes that the compiler
-/// vectorises, stopping as soon as every lane is rejected; only the
-/// survivors (typically about a tenth) take the rest of the filter one by
-/// one. The lanes compute bit for bit what the single call computes, so the
-/// answers are identical.
+/// vectorises (on x86_64 processors with AVX2, detected at run time, in
+/// 256-bit registers), validated in the same lanes, stopping as soon as
+/// every lane is rejected; only the survivors (typically about a tenth) take
+/// the rest of the filter one by one. The lanes compute bit for bit what the
+/// single call computes, so the answers are identical.
 pub fn filter_batch(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
     if grasps.len() != passes.len() {
         return Err(Error::LengthMismatch {
