@@ -191,12 +191,14 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
         block.first_torque_certificates(),
         block.further_torque_certificates(),
     );
-    let quick = prepared.quick_torques();
+    // The quick proofs only for a test no candidate rejects, formed once
+    // (all four lanes) when the first such test asks.
+    let mut quick = None;
     let mut torques = [Span::Spans; 4];
-    for ((k, t), &quick) in torques.iter_mut().enumerate().zip(&quick) {
+    for (k, t) in torques.iter_mut().enumerate() {
         *t = match accepted(&first, k).or_else(|| accepted(&further, k)) {
             Some(certificate) => Span::DoesNotSpan { certificate },
-            None if quick => Span::Spans,
+            None if *pick(quick.get_or_insert_with(|| prepared.quick_torques()), k) => Span::Spans,
             None => prepared.torques(k)?,
         };
     }
