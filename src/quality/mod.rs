@@ -429,7 +429,7 @@ fn refine(
             return interval.finish(QualityExit::IterationCap, iterations);
         }
         let p = disks.farthest(&plane.normal);
-        match polytope.grow(seed, p) {
+        match polytope.grow(seed, p, interval.upper) {
             Step::Grown => iterations += 1,
             Step::Capacity => return interval.finish(QualityExit::Capacity, iterations),
             Step::Degenerate => return interval.finish(QualityExit::Degenerate, iterations),

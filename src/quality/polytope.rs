@@ -13,11 +13,23 @@
 //! sees, connected to the nearest one, are replaced by the cone from `p`
 //! over their horizon.
 //!
+//! Most of a step's new facets lie over ridges of facets already farther
+//! from the origin than the upper bound of ε (a new disk point sees every
+//! facet through the chord it splits, most of them far away). Their
+//! bound cannot limit the measure, so they inherit it instead of having
+//! it formed at their vertices, and their plane, which only the
+//! visibility search reads, is the combination of the two old normals at
+//! the ridge ([`Complex::far_plane`]); the bound of such a facet is formed
+//! at its vertices only when a later point is beyond its plane but not on
+//! the positive side of the inherited bound ([`Complex::sees_certified`]).
+//!
 //! Why the smallest facet bound is a lower bound of ε, without trusting
 //! any rounding of the construction (convexity is never assumed): every
 //! facet `F` keeps a vector `ν_F` and a certified `d_F > 0` with
 //! `y·ν_F/|ν_F| >= d_F` for every `y ∈ F` (checked at its vertices, with
-//! rounding, [`FacetPlane`]). The complex is a mod-2 cycle whose winding
+//! rounding, [`FacetPlane`]; or, for a facet far from the origin, inherited
+//! from the removed facet it was coned from, checked only at the new
+//! vertex, [`inherited`]). The complex is a mod-2 cycle whose winding
 //! number about the origin is 1: true for the starting simplex, and kept by
 //! each step, which adds the boundary of the cones `conv(p, F)` over the
 //! removed facets, none of which contains the origin (each lies in the
@@ -66,12 +78,16 @@ struct Facet {
 /// A facet's plane: an approximately unit normal `ν` pointing away from
 /// the origin, the largest computed `ν·v` over its vertices (for the
 /// visibility test) and the certified bound `lower` with
-/// `y·ν/|ν| >= lower` for every point `y` of the facet.
+/// `y·β/|β| >= lower` for every point `y` of the facet, for the vector
+/// `β = bound` (`ν` itself, or one inherited, [`inherited`]).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FacetPlane {
     pub(crate) normal: Point,
     offset: f64,
     pub(crate) lower: f64,
+    /// The normal `lower` is certified for: `normal` itself, or for a far
+    /// facet the inherited one ([`inherited`]).
+    bound: Point,
 }
 
 /// How a step ended.
@@ -171,7 +187,12 @@ impl Polytope {
 
     /// Adds `p` (a disk point beyond the facet `seed`): the facets `p`
     /// sees, connected to `seed`, are replaced by the cone from `p` over
-    /// their horizon. On any exit but [`Step::Grown`] nothing changes.
+    /// their horizon. On any exit but [`Step::Grown`] nothing changes
+    /// (but for far facets whose bound got formed at their vertices, which
+    /// stays valid). New facets over ridges of facets whose bound is at
+    /// least `keep` (the caller's upper bound of ε, which no such bound can
+    /// limit) inherit it ([`Complex::far_plane`]); `f64::INFINITY` forms
+    /// every bound at its facet's vertices.
     ///
     /// Rounding can make the visible region pinched or leave a barely
     /// visible facet whose cone facet cannot be certified; the step is
@@ -181,12 +202,12 @@ impl Polytope {
     /// a 4-face still gets a closed cone: the walk of
     /// [`Complex::link_cone`] pairs the ends of each visible arc around
     /// it.)
-    pub(crate) fn grow(&mut self, seed: u16, p: Point) -> Step {
+    pub(crate) fn grow(&mut self, seed: u16, p: Point, keep: f64) -> Step {
         let mut step = Step::Degenerate;
         for strictness in STRICTNESS {
             step = self
                 .complex
-                .grow_with(&mut self.scratch, seed, p, strictness);
+                .grow_with(&mut self.scratch, seed, p, strictness, keep);
             if step != Step::Degenerate {
                 break;
             }
@@ -339,22 +360,53 @@ impl Complex {
         certify(null_vector(&c.p)?, &c).map(|(plane, _)| plane)
     }
 
-    /// The certified plane of the new facet over horizon ridge `ridge`
-    /// (vertices `vertices`, new point `p`): its normal is the combination
-    /// of the two old normals at the ridge that is orthogonal to `p − v`
-    /// (both are orthogonal to the ridge), recomputed by elimination when
-    /// rounding leaves its vertices off one plane.
-    fn cone_plane(&self, ridge: &Ridge, vertices: &[u16; 6], p: &Point) -> Option<FacetPlane> {
+    /// Does `p` see facet `n` ([`sees`])? A far facet whose inherited
+    /// bound does not put `p` on its positive side, while `p` is beyond
+    /// its plane, gets the certified bound of its own plane first
+    /// (`certify_with` at its vertices), which then decides.
+    fn sees_certified(&mut self, n: u16, p: &Point, slack: f64) -> bool {
+        let Some(f) = self.facets.get(usize::from(n)) else {
+            return false;
+        };
+        if !beyond(f, p, slack) {
+            return false;
+        }
+        if sees(f, p, slack) {
+            return true;
+        }
+        let (normal, vertices) = (f.plane.normal, f.vertices);
+        let Some((plane, _)) = self
+            .corners(&vertices)
+            .and_then(|c| certify_with(normal, 1.0, &c))
+        else {
+            return false;
+        };
+        if let (Some(f), Some(l)) = (
+            self.facets.get_mut(usize::from(n)),
+            self.lowers.get_mut(usize::from(n)),
+        ) {
+            f.plane = plane;
+            *l = plane.lower;
+            return sees(f, p, slack);
+        }
+        false
+    }
+
+    /// The approximately unit normal of the new facet over horizon ridge
+    /// `ridge` (vertices `vertices`, new point `p`): the combination of the
+    /// two old normals at the ridge that is orthogonal to `p − v` for a
+    /// ridge vertex `v` (both are orthogonal to the ridge); `None` when it
+    /// vanishes.
+    fn cone_normal(&self, ridge: &Ridge, vertices: &[u16; 6], p: &Point) -> Option<Point> {
         let inside = self.facets.get(usize::from(ridge.facet))?;
         let outside = self.facets.get(usize::from(ridge.outside))?;
-        let corners = self.corners(vertices)?;
         // A ridge vertex: the one after the new point's slot.
         let after = if ridge.slot >= 5 {
             0
         } else {
             usize::from(ridge.slot) + 1
         };
-        let v = *corners.p.get(after)?;
+        let v = &self.points.get(usize::from(*vertices.get(after)?))?.p;
         let mut along = *p;
         for (x, y) in along.iter_mut().zip(v.iter()) {
             *x -= y;
@@ -366,20 +418,56 @@ impl Complex {
             *x = a * *x - b * y;
         }
         let length = sqrt(dot(&combined, &combined));
-        if length > 0.0 && length.is_finite() {
+        (length > 0.0 && length.is_finite()).then(|| {
             let inverse = 1.0 / length;
-            if let Some((plane, flat)) = certify_with(combined.map(|x| x * inverse), 1.0, &corners)
-            {
-                if flat {
-                    return Some(plane);
-                }
+            combined.map(|x| x * inverse)
+        })
+    }
+
+    /// The certified plane of the new facet over horizon ridge `ridge`
+    /// (vertices `vertices`, new point `p`), for [`Complex::cone_normal`],
+    /// recomputed by elimination when rounding leaves its vertices off one
+    /// plane.
+    fn cone_plane(&self, ridge: &Ridge, vertices: &[u16; 6], p: &Point) -> Option<FacetPlane> {
+        let corners = self.corners(vertices)?;
+        if let Some(normal) = self.cone_normal(ridge, vertices, p) {
+            if let Some((plane, true)) = certify_with(normal, 1.0, &corners) {
+                return Some(plane);
             }
         }
         certify(null_vector(&corners.p)?, &corners).map(|(plane, _)| plane)
     }
 
+    /// The plane of the new facet over horizon ridge `ridge` of a far
+    /// visible facet (bound at least the step's `keep`), without touching
+    /// its old vertices: the bound and its normal are the visible facet's
+    /// when they hold at `p` ([`inherited`]); the plane, which serves only
+    /// the visibility search, is [`Complex::cone_normal`], oriented and
+    /// offset by the computed `ν·p` (`None` if either fails).
+    fn far_plane(&self, ridge: &Ridge, vertices: &[u16; 6], p: &Point) -> Option<FacetPlane> {
+        let base = self.facets.get(usize::from(ridge.facet))?;
+        let p_norm = self.points.last()?.norm;
+        let (lower, bound) = inherited(&base.plane, p, p_norm)?;
+        let normal = self.cone_normal(ridge, vertices, p)?;
+        let value = dot(&normal, p);
+        let sign = if value < 0.0 { -1.0 } else { 1.0 };
+        (value != 0.0).then(|| FacetPlane {
+            normal: normal.map(|x| sign * x),
+            offset: sign * value,
+            lower,
+            bound,
+        })
+    }
+
     /// One attempt of [`Polytope::grow`] at a given visibility strictness.
-    fn grow_with(&mut self, scratch: &mut Scratch, seed: u16, p: Point, strictness: f64) -> Step {
+    fn grow_with(
+        &mut self,
+        scratch: &mut Scratch,
+        seed: u16,
+        p: Point,
+        strictness: f64,
+        keep: f64,
+    ) -> Step {
         let Scratch {
             visible,
             horizon,
@@ -419,7 +507,7 @@ impl Complex {
                 if neighbour.mark == visible_mark {
                     continue;
                 }
-                let seen = neighbour.mark != hidden_mark && sees(neighbour, &p, reach);
+                let seen = neighbour.mark != hidden_mark && self.sees_certified(n, &p, reach);
                 if let Some(f) = self.facets.get_mut(usize::from(n)) {
                     f.mark = if seen { visible_mark } else { hidden_mark };
                 }
@@ -447,7 +535,7 @@ impl Complex {
                 }
             }
         }
-        self.cone_over(visible, horizon, slots, p)
+        self.cone_over(visible, horizon, slots, p, keep)
     }
 
     /// Replaces the `visible` facets by the cone from `p` over the
@@ -459,6 +547,7 @@ impl Complex {
         horizon: &[Ridge],
         slots: &mut Vec<u16, MAX_HORIZON>,
         p: Point,
+        keep: f64,
     ) -> Step {
         let new_index = self.points.len() as u16;
         // New facets reuse the visible slots, then recycled ones, then
@@ -486,7 +575,7 @@ impl Complex {
                 return Step::Capacity;
             }
         }
-        if let Err(step) = self.build_cone(visible.len(), horizon, slots, new_index, &p) {
+        if let Err(step) = self.build_cone(visible.len(), horizon, slots, new_index, &p, keep) {
             self.pop_point();
             return step;
         }
@@ -503,6 +592,7 @@ impl Complex {
         slots: &[u16],
         new_index: u16,
         p: &Point,
+        keep: f64,
     ) -> Result<(), Step> {
         self.stage.clear();
         for ridge in horizon {
@@ -522,9 +612,14 @@ impl Complex {
                 *n = ridge.outside;
                 *b = ridge.back;
             }
-            let plane = self
-                .cone_plane(ridge, &vertices, p)
-                .ok_or(Step::Degenerate)?;
+            let far = base.plane.lower >= keep;
+            let plane =
+                if let Some(plane) = far.then(|| self.far_plane(ridge, &vertices, p)).flatten() {
+                    plane
+                } else {
+                    self.cone_plane(ridge, &vertices, p)
+                        .ok_or(Step::Degenerate)?
+                };
             if !(plane.lower > 0.0) {
                 return Err(Step::Degenerate);
             }
@@ -679,12 +774,38 @@ impl Complex {
 }
 
 /// Does `p` see facet `f` (strictly beyond its computed plane by more than
-/// `slack`, at least the rounding margin of `ν·p`, and with `p·ν > 0` and
-/// `f`'s bound certified positive, so that `conv(p, F)` misses the origin)?
+/// `slack`, at least the rounding margin of `ν·p`, and with `p·ν > 0`,
+/// `p·β > 0` for the bound's vector `β` and `f`'s bound certified
+/// positive, so that `conv(p, F)` misses the origin)?
 #[inline]
 fn sees(f: &Facet, p: &Point, slack: f64) -> bool {
     let value = dot(&f.plane.normal, p) - slack;
-    f.plane.lower > 0.0 && value > 0.0 && value > f.plane.offset
+    f.plane.lower > 0.0
+        && value > 0.0
+        && value > f.plane.offset
+        && dot(&f.plane.bound, p) - slack > 0.0
+}
+
+/// Is `p` beyond `f`'s plane (strictly, by more than `slack`, and on the
+/// positive side of its normal)?
+#[inline]
+fn beyond(f: &Facet, p: &Point, slack: f64) -> bool {
+    let value = dot(&f.plane.normal, p) - slack;
+    value > 0.0 && value > f.plane.offset
+}
+
+/// The bound of a visible facet `F` (`lower` for its normal `bound`),
+/// kept for the new facet `conv(p, R)` over one of its ridges `R` when it
+/// also holds at `p` (`p_norm` its computed norm): it holds at the vertices
+/// of `R`, which are `F`'s, so then for the whole new facet. At `p` it is
+/// checked with the rounding of the computed `bound·p` (at most
+/// [`MARGIN`]`·|p|` for the unit `bound`) taken off and the ulps of
+/// `|bound|` covered by the factor `1 + MARGIN`; `None` if it fails.
+#[inline]
+fn inherited(plane: &FacetPlane, p: &Point, p_norm: f64) -> Option<(f64, Point)> {
+    let value = dot(&plane.bound, p) - MARGIN * p_norm;
+    (plane.lower > 0.0 && value >= plane.lower * (1.0 + MARGIN))
+        .then_some((plane.lower, plane.bound))
 }
 
 /// A facet's six vertices (borrowed) and their computed norms.
@@ -752,6 +873,7 @@ fn certify_with(normal: Point, length: f64, c: &Corners<'_>) -> Option<(FacetPla
             normal: normal.map(|x| sign * x),
             offset,
             lower,
+            bound: normal.map(|x| sign * x),
         },
         flat,
     ))
@@ -897,7 +1019,7 @@ mod tests {
                 .map(|i| i as u16)
                 .next();
             if let Some(seed) = seed {
-                assert_eq!(poly.grow(seed, p), Step::Grown);
+                assert_eq!(poly.grow(seed, p, f64::INFINITY), Step::Grown);
                 assert!(is_closed(&poly));
             }
         }
