@@ -12,7 +12,10 @@
 #                                        the stored reference brackets
 #   scripts/quality-oracle.sh --campaign 250 force-closure grasps per mesh
 #                                        (1,000) and all four degenerate-like
-#                                        reference families (about 40 min)
+#                                        reference families (about 40 min;
+#                                        QUALITY_BRACKETS=DIR keeps the qhull
+#                                        brackets for reruns, QUALITY_JOBS=N
+#                                        sets the worker processes)
 #   scripts/quality-oracle.sh --time     median time per force-closure Table I
 #                                        grasp of quality (tolerance 1e-2 and
 #                                        1e-3) and of qhull on 8- and 32-sided
@@ -52,11 +55,25 @@ case "$mode" in
     "$py" "$oracle" "$work/ref.txt" --jobs 2 --select '^degenerate-' --sparse-every 16 "${stored[@]}"
     ;;
   --campaign)
+    # With QUALITY_BRACKETS=DIR the qhull brackets are saved there on the
+    # first run and reused after (the grasps are the same; the intervals
+    # are checked anew), so a new version of the measure is rechecked in
+    # minutes.
+    keep=()
+    if [ -n "${QUALITY_BRACKETS:-}" ]; then mkdir -p "$QUALITY_BRACKETS"; fi
+    brackets() {
+      if [ -z "${QUALITY_BRACKETS:-}" ]; then return; fi
+      local f="$QUALITY_BRACKETS/$1.brackets"
+      if [ -s "$f" ]; then keep=(--brackets "$f"); else keep=(--save-brackets "$f"); fi
+    }
     "$dump" --mesh 250 --seed 7 --out "$work/mesh.txt"
-    "$py" "$oracle" "$work/mesh.txt" --jobs 2 --sparse-every 8
+    brackets mesh
+    "$py" "$oracle" "$work/mesh.txt" --jobs "${QUALITY_JOBS:-2}" --sparse-every 8 "${keep[@]}"
     "$dump" --reference tests/data/grasps.txt --labels tests/data/labels.txt --out "$work/ref.txt"
-    "$py" "$oracle" "$work/ref.txt" --jobs 2 --select 'degenerate|collinear|fan-plane|mixed' \
-      --sparse-every 8 "${stored[@]}"
+    keep=()
+    brackets reference
+    "$py" "$oracle" "$work/ref.txt" --jobs "${QUALITY_JOBS:-2}" --select 'degenerate|collinear|fan-plane|mixed' \
+      --sparse-every 8 "${stored[@]}" "${keep[@]}"
     ;;
   --time)
     "$dump" --mesh 50 --seed 9 --time 20 --out "$work/mesh.txt"

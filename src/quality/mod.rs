@@ -290,6 +290,11 @@ pub fn quality_in(
 /// few support evaluations: little next to a step's facets).
 const POLISH_STEPS: usize = 4;
 
+/// [`Interval::polish`] runs once the interval is within this many
+/// tolerances (fewest instructions on the Table I grasps among 10, 50 and
+/// 200 at tolerance 1e-3, for the same steps).
+const POLISH_WITHIN: f64 = 50.0;
+
 /// The best certified bounds so far and the upper bound's witness.
 struct Interval {
     lower: f64,
@@ -421,7 +426,12 @@ fn refine(
         };
         interval.lower = interval.lower.max(plane.lower - disks.vertex_error);
         interval.offer_direction(disks, &plane.normal);
-        interval.polish(disks);
+        // The witness search pays only once the polytope's bound is near:
+        // until then the lower bound, not the upper, keeps the interval
+        // wide.
+        if interval_converged(interval.lower, interval.upper, POLISH_WITHIN * tolerance) {
+            interval.polish(disks);
+        }
         if interval.converged(tolerance) {
             return interval.finish(QualityExit::Converged, iterations);
         }

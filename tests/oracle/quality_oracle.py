@@ -27,6 +27,7 @@ Rounding allowance of the comparisons: 1e-9 relative plus 1e-12 absolute
 (qhull's own facet distances are accurate to about 1e-13 here).
 
 Usage: quality_oracle.py DUMP [--limit N] [--sides 16,32] [--sparse-sides 64]
+       [--save-brackets FILE] [--brackets FILE]
        [--sparse-every 8] [--jobs 2] [--time-qhull 8,32] [--reference-quality FILE]
 The sparse sides (qhull on 4 x 64 = 256 points in 6D takes about 3 s per hull
 here, 32 sides 0.3 s, 16 sides 0.03 s) are computed for every Nth
@@ -67,6 +68,9 @@ def parse_dump(path):
                 "center": np.array([float(x) for x in t[7:10]]),
                 "scale": float(t[10]),
                 "contacts": np.array([float(x) for x in t[11:]]).reshape(4, 7),
+                # The grasp and its convention as written: the brackets
+                # depend on nothing else (see --save-brackets).
+                "key": " ".join(t[7:]),
             })
     return rows
 
@@ -126,8 +130,10 @@ def size_of(row):
     return s
 
 
-def check(row, sides):
-    """List of violation strings for one grasp, and its brackets."""
+def check(row, sides, cached=None):
+    """List of violation strings for one grasp, and its brackets (those of
+    `cached`, brackets saved by an earlier run on the same grasp data, where
+    it has every side needed)."""
     bad = []
     lower, upper = row["lower"], row["upper"]
     name = f'{row["source"]} {row["index"]}'
@@ -135,13 +141,16 @@ def check(row, sides):
         # Only the inscribed hull matters: it must not hold the origin
         # deeper than the certificate slack.
         m = max(sides)
-        lo = hull_epsilon(pyramid_wrenches(row, m, 1.0))
+        if cached and m in cached:
+            lo = cached[m][0]
+        else:
+            lo = hull_epsilon(pyramid_wrenches(row, m, 1.0))
         if lower != 0.0 or upper != 0.0:
             bad.append(f"{name}: not force closure but interval [{lower}, {upper}]")
         if lo > SLACK * size_of(row):
             bad.append(f"{name}: not force closure but inscribed {m}-gon epsilon {lo}")
         return bad, {m: (lo, float("nan"))}
-    brackets = {m: bracket(row, m) for m in sides}
+    brackets = {m: cached[m] if cached and m in cached else bracket(row, m) for m in sides}
     if not (lower <= upper):
         bad.append(f"{name}: empty interval [{lower}, {upper}]")
     for m, (lo, hi) in brackets.items():
@@ -159,8 +168,20 @@ def check(row, sides):
 
 
 def check_task(task):
-    row, sides = task
-    return check(row, sides)
+    row, sides, cached = task
+    return check(row, sides, cached)
+
+
+def load_brackets(path):
+    """Brackets saved by --save-brackets: one line `side lo hi | key`."""
+    saved = {}
+    with open(path) as f:
+        for line in f:
+            head, _, key = line.rstrip("\n").partition(" | ")
+            t = head.split()
+            if len(t) == 3 and key:
+                saved.setdefault(key, {})[int(t[0])] = (float(t[1]), float(t[2]))
+    return saved
 
 
 def time_qhull(rows, sides, repeats=1):
@@ -185,12 +206,18 @@ def main():
     ap.add_argument("--select", default="", help="qhull-check only rows whose source matches this regex")
     ap.add_argument("--time-qhull", default="", help="pyramid sides to time qhull at, e.g. 8,32")
     ap.add_argument("--time-limit", type=int, default=200, help="grasps timed per side count")
+    ap.add_argument("--save-brackets", default="",
+                    help="write every bracket computed to FILE, to reuse with --brackets")
+    ap.add_argument("--brackets", default="",
+                    help="brackets saved by --save-brackets on the same grasp data: qhull runs only "
+                         "for the sides they lack (the intervals are checked anew)")
     ap.add_argument("--reference-quality", default="",
                     help="the reference set's quality.txt (index lo32 hi32 lo64 hi64) to check too")
     a = ap.parse_args()
     sides = [int(s) for s in a.sides.split(",") if s]
     sparse = [int(s) for s in a.sparse_sides.split(",") if s]
     rows = parse_dump(a.dump)
+    saved = load_brackets(a.brackets) if a.brackets else {}
     if a.limit:
         rows = rows[: a.limit]
     tasks = []
@@ -203,7 +230,7 @@ def main():
             if sparse and a.sparse_every > 0 and k % a.sparse_every == 0:
                 use += sparse
             k += 1
-        tasks.append((row, sorted(set(use))))
+        tasks.append((row, sorted(set(use)), saved.get(row["key"])))
     violations = []
     inside = 0
     narrower = 0
@@ -217,7 +244,12 @@ def main():
             results = pool.map(check_task, tasks, chunksize=4)
     else:
         results = [check_task(t) for t in tasks]
-    for (row, use), (bad, brackets) in zip(tasks, results):
+    if a.save_brackets:
+        with open(a.save_brackets, "w") as f:
+            for (row, _, _), (_, brackets) in zip(tasks, results):
+                for m, (lo, hi) in sorted(brackets.items()):
+                    f.write(f"{m} {lo!r} {hi!r} | {row['key']}\n")
+    for (row, use, _), (bad, brackets) in zip(tasks, results):
         violations += bad
         if row["fc"]:
             fc += 1
