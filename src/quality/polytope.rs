@@ -397,6 +397,7 @@ impl Complex {
     /// two old normals at the ridge that is orthogonal to `p − v` for a
     /// ridge vertex `v` (both are orthogonal to the ridge); `None` when it
     /// vanishes.
+    #[inline(always)]
     fn cone_normal(&self, ridge: &Ridge, vertices: &[u16; 6], p: &Point) -> Option<Point> {
         let inside = self.facets.get(usize::from(ridge.facet))?;
         let outside = self.facets.get(usize::from(ridge.outside))?;
@@ -444,6 +445,7 @@ impl Complex {
     /// when they hold at `p` ([`inherited`]); the plane, which serves only
     /// the visibility search, is [`Complex::cone_normal`], oriented and
     /// offset by the computed `ν·p` (`None` if either fails).
+    #[inline(always)]
     fn far_plane(&self, ridge: &Ridge, vertices: &[u16; 6], p: &Point) -> Option<FacetPlane> {
         let base = self.facets.get(usize::from(ridge.facet))?;
         let p_norm = self.points.last()?.norm;
