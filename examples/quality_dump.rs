@@ -14,7 +14,8 @@
 //! - `--reference FILE [--labels FILE]`: every grasp of a reference file (28
 //!   numbers a line), named by the family in the labels file's first column;
 //! - `--time REPS`: times `quality` at tolerance 1e-2 and 1e-3 on the
-//!   force-closure mesh grasps (each grasp REPS times, mean per grasp) and
+//!   force-closure mesh grasps (each grasp REPS times, mean CPU time per
+//!   grasp) and
 //!   prints the medians on stderr.
 //!
 //! Output, one grasp a line:
@@ -25,7 +26,7 @@ use graspspan_testkit::mesh;
 
 use std::fmt::Write as _;
 use std::io::Write as _;
-use std::time::Instant;
+use std::time::Duration;
 
 use graspspan::{quality, quality_in, Grasp, Quality, QualityConfig, QualityWorkspace};
 
@@ -119,13 +120,28 @@ fn median(v: &mut [f64]) -> f64 {
     v[v.len() / 2]
 }
 
-/// Mean seconds per call of `quality_in` (a reused workspace) on `g`.
+/// CPU time of the calling thread (wall time would count the time the
+/// thread waits for a core on a shared machine).
+fn thread_cpu_time() -> Duration {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec for the call's duration.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    if rc != 0 {
+        return Duration::ZERO;
+    }
+    Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
+}
+
+/// Mean CPU seconds per call of `quality_in` (a reused workspace) on `g`.
 fn time_one(ws: &mut QualityWorkspace, g: &Grasp, config: &QualityConfig, reps: u32) -> f64 {
-    let start = Instant::now();
+    let start = thread_cpu_time();
     for _ in 0..reps {
         std::hint::black_box(quality_in(ws, std::hint::black_box(g), config).ok());
     }
-    start.elapsed().as_secs_f64() / f64::from(reps)
+    thread_cpu_time().saturating_sub(start).as_secs_f64() / f64::from(reps)
 }
 
 fn main() {
