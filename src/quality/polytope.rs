@@ -58,9 +58,9 @@ pub(crate) const MAX_FACETS: usize = 4096;
 /// Most facets one step may create (the horizon's ridges).
 pub(crate) const MAX_HORIZON: usize = 1024;
 
-/// A facet: vertex indices, the neighbour across the ridge opposite each
-/// vertex and the neighbour's slot for the same ridge, and its certified
-/// plane.
+/// A facet: vertex indices (increasing), the neighbour across the ridge
+/// opposite each vertex and the neighbour's slot for the same ridge, and
+/// its certified plane.
 #[derive(Clone, Copy, Debug)]
 struct Facet {
     vertices: [u16; 6],
@@ -141,6 +141,11 @@ const STRICTNESS: [f64; 4] = [0.0, 1e-7, 1e-5, 1e-3];
 
 /// Placeholder for absent neighbours.
 const NONE: u16 = u16::MAX;
+
+/// Slot of a new facet's newest vertex, the point the step adds: vertex
+/// indices grow with every point, so the increasing order of a facet's
+/// vertices puts it last.
+const APEX: usize = 5;
 
 /// The polytope: the complex and the scratch buffers of a step (kept here,
 /// not on the stack of each step, so that a step initialises nothing).
@@ -401,13 +406,8 @@ impl Complex {
     fn cone_normal(&self, ridge: &Ridge, vertices: &[u16; 6], p: &Point) -> Option<Point> {
         let inside = self.facets.get(usize::from(ridge.facet))?;
         let outside = self.facets.get(usize::from(ridge.outside))?;
-        // A ridge vertex: the one after the new point's slot.
-        let after = if ridge.slot >= 5 {
-            0
-        } else {
-            usize::from(ridge.slot) + 1
-        };
-        let v = &self.points.get(usize::from(*vertices.get(after)?))?.p;
+        // A ridge vertex (the new point is at `APEX`).
+        let v = &self.points.get(usize::from(vertices[0]))?.p;
         let mut along = *p;
         for (x, y) in along.iter_mut().zip(v.iter()) {
             *x -= y;
@@ -602,18 +602,22 @@ impl Complex {
                 .facets
                 .get(usize::from(ridge.facet))
                 .ok_or(Step::Degenerate)?;
-            let mut vertices = base.vertices;
+            // The ridge's vertices keep their order; the new point, the
+            // largest index, goes last (slot `APEX`).
+            let mut vertices = [new_index; 6];
+            let gone = usize::from(ridge.slot);
+            for (k, &v) in base.vertices.iter().enumerate() {
+                if let Some(slot) = (k != gone)
+                    .then(|| vertices.get_mut(k - usize::from(k > gone)))
+                    .flatten()
+                {
+                    *slot = v;
+                }
+            }
             let mut neighbours = [NONE; 6];
             let mut backs = [0u8; 6];
-            if let (Some(v), Some(n), Some(b)) = (
-                vertices.get_mut(usize::from(ridge.slot)),
-                neighbours.get_mut(usize::from(ridge.slot)),
-                backs.get_mut(usize::from(ridge.slot)),
-            ) {
-                *v = new_index;
-                *n = ridge.outside;
-                *b = ridge.back;
-            }
+            neighbours[APEX] = ridge.outside;
+            backs[APEX] = ridge.back;
             let far = base.plane.lower >= keep;
             let plane =
                 if let Some(plane) = far.then(|| self.far_plane(ridge, &vertices, p)).flatten() {
@@ -664,14 +668,15 @@ impl Complex {
             let Some(links) = stage.get(a).map(|f| f.neighbours) else {
                 return false;
             };
+            let gone = usize::from(ridge.slot);
             for (j, &link) in links.iter().enumerate() {
                 if link != NONE {
                     continue;
                 }
                 // The walk's facet, the slot it leaves by (its vertex not in
-                // Q ∪ {other}) and the slot of `other`, its last vertex not
-                // in Q.
-                let (mut at, mut out, mut other) = (ridge.facet, j, usize::from(ridge.slot));
+                // Q ∪ {other}: the one at slot `j` of the new facet) and the
+                // slot of `other`, its last vertex not in Q.
+                let (mut at, mut out, mut other) = (ridge.facet, j + usize::from(j >= gone), gone);
                 let mut partner = None;
                 for _ in 0..limit {
                     let Some(facet) = facets.get(usize::from(at)) else {
@@ -686,19 +691,30 @@ impl Complex {
                         return false;
                     };
                     if beyond.mark != visible_mark {
-                        partner = facet.cones.get(out).map(|&c| (usize::from(c), other));
+                        // The new facet over that ridge (`out` is its
+                        // horizon slot), and the slot there of `other`: the
+                        // ridge's slots close up over the vertex the new
+                        // point replaces.
+                        partner = facet
+                            .cones
+                            .get(out)
+                            .map(|&c| (usize::from(c), other - usize::from(other > out)));
                         break;
                     }
                     // Across the ridge: `other` is the vertex to leave by
                     // next, the neighbour's vertex not in `facet` the next
-                    // `other`.
-                    let Some(&keep) = facet.vertices.get(other) else {
+                    // `other`. Both vertex lists are increasing and differ
+                    // only in `facet[out]` and `beyond[back]`, so the slot of
+                    // `keep = facet[other]` in `beyond` is its slot here,
+                    // less one if `facet[out]` precedes it, plus one if
+                    // `beyond[back]` does.
+                    let (Some(&keep), Some(&arrived)) = (
+                        facet.vertices.get(other),
+                        beyond.vertices.get(usize::from(back)),
+                    ) else {
                         return false;
                     };
-                    let mut found = 6usize;
-                    for (k, &v) in beyond.vertices.iter().enumerate() {
-                        found = if v == keep { k } else { found };
-                    }
+                    let found = other - usize::from(out < other) + usize::from(arrived < keep);
                     (at, out, other) = (next, found, usize::from(back));
                 }
                 let Some((b, jb)) = partner else {
@@ -752,7 +768,7 @@ impl Complex {
                     o.backs.get_mut(usize::from(ridge.back)),
                 ) {
                     *n = slot;
-                    *b = ridge.slot;
+                    *b = APEX as u8;
                 }
             }
         }
