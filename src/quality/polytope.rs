@@ -418,9 +418,10 @@ impl Complex {
         for (x, y) in combined.iter_mut().zip(inside.plane.normal.iter()) {
             *x = a * *x - b * y;
         }
-        let length = sqrt(dot(&combined, &combined));
-        (length > 0.0 && length.is_finite()).then(|| {
-            let inverse = 1.0 / length;
+        // A positive finite square has a positive finite root.
+        let squared = dot(&combined, &combined);
+        (squared > 0.0 && squared < f64::INFINITY).then(|| {
+            let inverse = 1.0 / sqrt(squared);
             combined.map(|x| x * inverse)
         })
     }
