@@ -500,10 +500,14 @@ impl Complex {
         let mut next = 0usize;
         while let Some(&current) = visible.get(next) {
             next += 1;
-            let Some(&facet) = self.facets.get(usize::from(current)) else {
+            let Some((neighbours, backs)) = self
+                .facets
+                .get(usize::from(current))
+                .map(|f| (f.neighbours, f.backs))
+            else {
                 return Step::Degenerate;
             };
-            for (slot, &n) in facet.neighbours.iter().enumerate() {
+            for (slot, (&n, &back)) in neighbours.iter().zip(backs.iter()).enumerate() {
                 let Some(neighbour) = self.facets.get(usize::from(n)) else {
                     return Step::Degenerate;
                 };
@@ -524,7 +528,7 @@ impl Complex {
                     facet: current,
                     slot: slot as u8,
                     outside: n,
-                    back: facet.backs.get(slot).copied().unwrap_or(0),
+                    back,
                 };
                 if let Some(c) = self
                     .facets
