@@ -119,8 +119,6 @@ struct Complex {
     /// nearest facet is found by one scan of this array.
     lowers: Vec<f64, MAX_FACETS>,
     free: Vec<u16, MAX_FACETS>,
-    /// The new facets of the step under way (in slot order).
-    stage: Vec<Facet, MAX_HORIZON>,
     steps: u32,
 }
 
@@ -229,7 +227,6 @@ impl Complex {
             facets: Vec::new(),
             lowers: Vec::new(),
             free: Vec::new(),
-            stage: Vec::new(),
             steps: 0,
         }
     }
@@ -557,32 +554,32 @@ impl Complex {
         keep: f64,
     ) -> Step {
         let new_index = self.points.len() as u16;
-        // New facets reuse the visible slots, then recycled ones, then
-        // fresh ones; checked up front so that the commit cannot fail.
-        let fresh_needed = horizon
-            .len()
-            .saturating_sub(visible.len() + self.free.len());
+        // New facets go straight into recycled slots, then fresh ones (the
+        // visible facets, which the walks read, are recycled after the
+        // commit); checked up front so that the commit cannot fail.
+        let fresh_needed = horizon.len().saturating_sub(self.free.len());
         if self.facets.len() + fresh_needed > MAX_FACETS || !self.push_point(&p) {
             return Step::Capacity;
         }
         slots.clear();
-        let mut fresh = self.facets.len() as u16;
+        let live = self.facets.len();
+        let mut fresh = live as u16;
         let mut recycled = self.free.iter().rev();
-        for k in 0..horizon.len() {
-            let slot = match (visible.get(k), recycled.next()) {
-                (Some(&v), _) => v,
-                (None, Some(&r)) => r,
-                (None, None) => {
-                    fresh += 1;
-                    fresh - 1
-                }
-            };
+        for _ in 0..horizon.len() {
+            let slot = recycled.next().copied().unwrap_or_else(|| {
+                fresh += 1;
+                fresh - 1
+            });
             if slots.push(slot).is_err() {
                 self.pop_point();
                 return Step::Capacity;
             }
         }
         if let Err(step) = self.build_cone(visible.len(), horizon, slots, new_index, &p, keep) {
+            // Recycled slots written to stay recycled (their bound is +∞);
+            // fresh ones go.
+            self.facets.truncate(live);
+            self.lowers.truncate(live);
             self.pop_point();
             return step;
         }
@@ -590,8 +587,8 @@ impl Complex {
         Step::Grown
     }
 
-    /// The new facets, certified and linked (in slot order, into
-    /// `stage`), or why not.
+    /// The new facets, certified and linked, written into `slots` (recycled
+    /// or fresh, with bound `+∞` until the commit), or why not.
     fn build_cone(
         &mut self,
         visible: usize,
@@ -601,8 +598,7 @@ impl Complex {
         p: &Point,
         keep: f64,
     ) -> Result<(), Step> {
-        self.stage.clear();
-        for ridge in horizon {
+        for (ridge, &slot) in horizon.iter().zip(slots.iter()) {
             let base = self
                 .facets
                 .get(usize::from(ridge.facet))
@@ -642,7 +638,15 @@ impl Complex {
                 plane,
                 mark: 0,
             };
-            self.stage.push(facet).map_err(|_| Step::Capacity)?;
+            match self.facets.get_mut(usize::from(slot)) {
+                Some(f) => *f = facet,
+                None => {
+                    self.facets.push(facet).map_err(|_| Step::Capacity)?;
+                    self.lowers
+                        .push(f64::INFINITY)
+                        .map_err(|_| Step::Capacity)?;
+                }
+            }
         }
         if !self.link_cone(visible, horizon, slots) {
             return Err(Step::Degenerate);
@@ -650,7 +654,7 @@ impl Complex {
         Ok(())
     }
 
-    /// Links the new facets (in `stage`, over `horizon`, going into `slots`)
+    /// Links the new facets (over `horizon`, in `slots`)
     /// among themselves. The ridge of new facet `C = R ∪ {p}` (over horizon
     /// ridge `R` of visible facet `F = R ∪ {x}`) opposite `w ∈ R` is
     /// `Q ∪ {p}` with `Q = F ∖ {x, w}`; its other facet is the cone over the
@@ -665,12 +669,16 @@ impl Complex {
     fn link_cone(&mut self, visible: usize, horizon: &[Ridge], slots: &[u16]) -> bool {
         let visible_mark = 2 * self.steps + 1;
         let limit = visible + 1;
-        let Complex { facets, stage, .. } = self;
+        let facets = &mut self.facets;
         for (a, ridge) in horizon.iter().enumerate() {
             // The slots open when facet `a`'s turn comes (its own walks
             // close only the slot they start from; every other write goes
             // to a later facet).
-            let Some(links) = stage.get(a).map(|f| f.neighbours) else {
+            let Some(links) = slots
+                .get(a)
+                .and_then(|&s| facets.get(usize::from(s)))
+                .map(|f| f.neighbours)
+            else {
                 return false;
             };
             let gone = usize::from(ridge.slot);
@@ -731,7 +739,7 @@ impl Complex {
                 // The partner's slot must still be open (a mutual pairing);
                 // then both are closed, so every slot of the cone ends
                 // paired.
-                match stage.get_mut(b) {
+                match facets.get_mut(usize::from(sb)) {
                     Some(f) if f.neighbours.get(jb) == Some(&NONE) && (b, jb) != (a, j) => {
                         if let (Some(n), Some(k)) = (f.neighbours.get_mut(jb), f.backs.get_mut(jb))
                         {
@@ -740,7 +748,7 @@ impl Complex {
                     }
                     _ => return false,
                 }
-                if let Some(f) = stage.get_mut(a) {
+                if let Some(f) = facets.get_mut(usize::from(sa)) {
                     if let (Some(n), Some(k)) = (f.neighbours.get_mut(j), f.backs.get_mut(j)) {
                         (*n, *k) = (sb, jb as u8);
                     }
@@ -750,15 +758,11 @@ impl Complex {
         true
     }
 
-    /// Writes the new facets into their slots, points the outside
-    /// neighbours at them and recycles the visible slots not reused
-    /// (capacities were checked by [`Complex::cone_over`]).
+    /// Gives the new facets (in `slots`) their bounds, points the outside
+    /// neighbours at them and recycles the visible slots (capacities were
+    /// checked by [`Complex::cone_over`]).
     fn commit(&mut self, visible: &[u16], horizon: &[Ridge], slots: &[u16]) {
-        let from_free = slots
-            .len()
-            .saturating_sub(visible.len())
-            .min(self.free.len());
-        for _ in 0..from_free {
+        for _ in 0..slots.len().min(self.free.len()) {
             self.free.pop();
         }
         for &v in visible {
@@ -777,20 +781,13 @@ impl Complex {
                 }
             }
         }
-        for (facet, &slot) in self.stage.iter().zip(slots.iter()) {
+        for &slot in slots {
             let index = usize::from(slot);
-            match (self.facets.get_mut(index), self.lowers.get_mut(index)) {
-                (Some(f), Some(l)) => {
-                    *f = *facet;
-                    *l = facet.plane.lower;
-                }
-                _ => {
-                    let _ = self.facets.push(*facet);
-                    let _ = self.lowers.push(facet.plane.lower);
-                }
+            if let (Some(f), Some(l)) = (self.facets.get(index), self.lowers.get_mut(index)) {
+                *l = f.plane.lower;
             }
         }
-        for &v in visible.iter().skip(slots.len()) {
+        for &v in visible {
             let _ = self.free.push(v);
         }
     }
