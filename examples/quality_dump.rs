@@ -22,11 +22,13 @@
 //! `source index fc exit iterations lower upper cx cy cz L` then the 28
 //! numbers of the grasp (`px py pz nx ny nz mu` per contact). `fc` is the
 //! complete test's answer (1/0), `exit` the `QualityExit` code.
+#[path = "shared/clock.rs"]
+mod clock;
+use clock::thread_cpu_time;
 use graspspan_testkit::mesh;
 
 use std::fmt::Write as _;
 use std::io::Write as _;
-use std::time::Duration;
 
 use graspspan::{quality, quality_in, Grasp, Quality, QualityConfig, QualityWorkspace};
 
@@ -118,21 +120,6 @@ fn median(v: &mut [f64]) -> f64 {
     }
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
-}
-
-/// CPU time of the calling thread (wall time would count the time the
-/// thread waits for a core on a shared machine).
-fn thread_cpu_time() -> Duration {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: `ts` is a valid, writable timespec for the call's duration.
-    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    if rc != 0 {
-        return Duration::ZERO;
-    }
-    Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
 }
 
 /// Mean CPU seconds per call of `quality_in` (a reused workspace) on `g`.

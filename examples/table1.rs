@@ -17,6 +17,9 @@
 //! cargo run --release --example table1 -- [--grasps N] [--half-angle DEG]
 //!     [--facets M] [--threads T] [--seed S] [--models a,b] [--svg PATH|none]
 //! ```
+#[path = "shared/clock.rs"]
+mod clock;
+use clock::thread_cpu_time;
 use graspspan_testkit::mesh;
 
 use std::hint::black_box;
@@ -205,21 +208,6 @@ fn secs(t: Timing) -> f64 {
     } else {
         t.cpu.as_secs_f64()
     }
-}
-
-/// CPU time of the calling thread: on a machine shared with other work,
-/// wall time counts the time the thread waits for a core.
-fn thread_cpu_time() -> Duration {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: `ts` is a valid, writable timespec for the call's duration.
-    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    if rc != 0 {
-        return Duration::ZERO;
-    }
-    Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
 }
 
 /// Wall and CPU time of one timed phase.
