@@ -1008,11 +1008,11 @@ mod tests {
             })
     }
 
-    /// The cross-polytope `±e_k`: grown from a simplex of 7 of its
-    /// vertices plus the remaining ones, it must end with the 64 facets of
-    /// the cross-polytope at distance 1/√6.
-    #[test]
-    fn cross_polytope_is_rebuilt() {
+    /// The cross-polytope `±e_k`, grown from a simplex of 7 of its
+    /// vertices plus the remaining ones, facets over ridges of facets with
+    /// bounds at least `keep` inheriting them; every step must grow it and
+    /// leave a closed complex.
+    fn grown_cross_polytope(keep: f64) -> Polytope {
         let e = |k: usize, s: f64| {
             let mut v = [0.0f64; 6];
             v[k] = s;
@@ -1039,24 +1039,58 @@ mod tests {
                 .map(|i| i as u16)
                 .next();
             if let Some(seed) = seed {
-                assert_eq!(poly.grow(seed, p, f64::INFINITY), Step::Grown);
+                assert_eq!(poly.grow(seed, p, keep), Step::Grown);
                 assert!(is_closed(&poly));
             }
         }
-        assert_eq!(
-            poly.complex
-                .lowers
-                .iter()
-                .filter(|l| **l < f64::INFINITY)
-                .count(),
-            64
-        );
+        poly
+    }
+
+    /// The live facets of a polytope.
+    fn live(poly: &Polytope) -> impl Iterator<Item = &Facet> {
+        poly.complex
+            .facets
+            .iter()
+            .zip(poly.complex.lowers.iter())
+            .filter(|(_, l)| **l < f64::INFINITY)
+            .map(|(f, _)| f)
+    }
+
+    /// Grown with every bound formed at its facet's vertices, it must end
+    /// with the 64 facets of the cross-polytope at distance 1/√6.
+    #[test]
+    fn cross_polytope_is_rebuilt() {
+        let poly = grown_cross_polytope(f64::INFINITY);
+        assert_eq!(live(&poly).count(), 64);
         let exact = 1.0 / 6f64.sqrt();
         let nearest = poly.nearest().map(|(_, p)| p.lower);
         assert!(
             nearest.is_some_and(|l| l > exact - 1e-11 && l <= exact),
             "{nearest:?}"
         );
+    }
+
+    /// Grown with bounds inherited above 0.2 (below the inradius 1/√6, so
+    /// that facets of the final hull inherit): the same 64 facets, and
+    /// every bound, inherited or not, holds at its facet's vertices (checked
+    /// here directly) and so never exceeds the inradius.
+    #[test]
+    fn inherited_bounds_hold_at_the_vertices() {
+        let poly = grown_cross_polytope(0.2);
+        assert_eq!(live(&poly).count(), 64);
+        let exact = 1.0 / 6f64.sqrt();
+        let mut inherited = 0;
+        for f in live(&poly) {
+            let beta = f.plane.bound;
+            let length = dot(&beta, &beta).sqrt();
+            inherited += usize::from(beta != f.plane.normal);
+            assert!(f.plane.lower > 0.0 && f.plane.lower <= exact + 1e-12);
+            for &v in &f.vertices {
+                let y = poly.complex.points[usize::from(v)].p;
+                assert!(dot(&beta, &y) / length >= f.plane.lower - 1e-12);
+            }
+        }
+        assert!(inherited > 0, "no facet inherited its bound");
     }
 
     #[test]
