@@ -373,7 +373,7 @@ impl Complex {
         if !beyond(f, p, slack) {
             return false;
         }
-        if sees(f, p, slack) {
+        if clears_origin(f, p, slack) {
             return true;
         }
         let (normal, vertices) = (f.plane.normal, f.vertices);
@@ -389,6 +389,7 @@ impl Complex {
         ) {
             f.plane = plane;
             *l = plane.lower;
+            // The certified plane may point the other way: both tests again.
             return sees(f, p, slack);
         }
         false
@@ -799,11 +800,15 @@ impl Complex {
 /// positive, so that `conv(p, F)` misses the origin)?
 #[inline]
 fn sees(f: &Facet, p: &Point, slack: f64) -> bool {
-    let value = dot(&f.plane.normal, p) - slack;
-    f.plane.lower > 0.0
-        && value > 0.0
-        && value > f.plane.offset
-        && dot(&f.plane.bound, p) - slack > 0.0
+    beyond(f, p, slack) && clears_origin(f, p, slack)
+}
+
+/// Is `f`'s bound certified positive and `p` on the positive side of the
+/// bound's vector `β` (by more than `slack`), so that `conv(p, F)` lies in
+/// `y·β > 0`?
+#[inline]
+fn clears_origin(f: &Facet, p: &Point, slack: f64) -> bool {
+    f.plane.lower > 0.0 && dot(&f.plane.bound, p) - slack > 0.0
 }
 
 /// Is `p` beyond `f`'s plane (strictly, by more than `slack`, and on the
