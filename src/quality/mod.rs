@@ -46,6 +46,7 @@
 
 mod disks;
 mod polytope;
+mod ridges;
 mod round;
 mod start;
 

@@ -49,14 +49,19 @@
 
 use heapless::Vec;
 
+use super::ridges::{ridge_keys, RidgeTable};
 use super::round::{dot, sqrt, swap_rows, Point, MARGIN};
 
 /// Most vertices of the polytope (seven for the simplex, one per step).
 pub(crate) const MAX_VERTICES: usize = 256;
+// The ridge table packs vertex indices into one byte each.
+const _: () = assert!(MAX_VERTICES <= 256);
 /// Most facets of the polytope (live and recycled slots together).
 pub(crate) const MAX_FACETS: usize = 4096;
 /// Most facets one step may create (the horizon's ridges).
 pub(crate) const MAX_HORIZON: usize = 1024;
+// Every ridge instance of a step's cone fits in the ridge table.
+const _: () = assert!(super::ridges::CAPACITY >= 5 * MAX_HORIZON);
 
 /// A facet: vertex indices (increasing), the neighbour across the ridge
 /// opposite each vertex and the neighbour's slot for the same ridge, and
@@ -66,9 +71,6 @@ struct Facet {
     vertices: [u16; 6],
     neighbours: [u16; 6],
     backs: [u8; 6],
-    /// Scratch of a step, valid only for a visible facet's horizon slots:
-    /// the index of the new facet over that ridge.
-    cones: [u16; 6],
     plane: FacetPlane,
     /// Step at which a visibility search last classified this facet
     /// (`2·step` not visible, `2·step + 1` visible).
@@ -157,6 +159,7 @@ struct Scratch {
     visible: Vec<u16, MAX_FACETS>,
     horizon: Vec<Ridge, MAX_HORIZON>,
     slots: Vec<u16, MAX_HORIZON>,
+    ridges: RidgeTable,
 }
 
 impl Polytope {
@@ -168,6 +171,7 @@ impl Polytope {
                 visible: Vec::new(),
                 horizon: Vec::new(),
                 slots: Vec::new(),
+                ridges: RidgeTable::new(),
             },
         }
     }
@@ -202,9 +206,8 @@ impl Polytope {
     /// then retried with facets counted visible only when `p` is beyond
     /// them by a growing fraction of its magnitude ([`STRICTNESS`]), which
     /// drops the barely visible facets that cause it. (A region pinched at
-    /// a 4-face still gets a closed cone: the walk of
-    /// [`Complex::link_cone`] pairs the ends of each visible arc around
-    /// it.)
+    /// a 4-face still gets a closed cone: the ridge table pairs the four
+    /// instances of such a ridge two by two, [`Complex::link_cone`].)
     pub(crate) fn grow(&mut self, seed: u16, p: Point, keep: f64) -> Step {
         let mut step = Step::Degenerate;
         for strictness in STRICTNESS {
@@ -259,7 +262,6 @@ impl Complex {
                 vertices,
                 neighbours: vertices,
                 backs,
-                cones: [0; 6],
                 plane,
                 mark: 0,
             };
@@ -473,6 +475,7 @@ impl Complex {
             visible,
             horizon,
             slots,
+            ridges,
         } = scratch;
         visible.clear();
         horizon.clear();
@@ -528,19 +531,12 @@ impl Complex {
                     outside: n,
                     back,
                 };
-                if let Some(c) = self
-                    .facets
-                    .get_mut(usize::from(current))
-                    .and_then(|f| f.cones.get_mut(slot))
-                {
-                    *c = horizon.len() as u16;
-                }
                 if horizon.push(ridge).is_err() {
                     return Step::Capacity;
                 }
             }
         }
-        self.cone_over(visible, horizon, slots, p, keep)
+        self.cone_over(visible, horizon, slots, ridges, p, keep)
     }
 
     /// Replaces the `visible` facets by the cone from `p` over the
@@ -551,6 +547,7 @@ impl Complex {
         visible: &[u16],
         horizon: &[Ridge],
         slots: &mut Vec<u16, MAX_HORIZON>,
+        ridges: &mut RidgeTable,
         p: Point,
         keep: f64,
     ) -> Step {
@@ -576,7 +573,7 @@ impl Complex {
                 return Step::Capacity;
             }
         }
-        if let Err(step) = self.build_cone(visible.len(), horizon, slots, new_index, &p, keep) {
+        if let Err(step) = self.build_cone(horizon, slots, ridges, new_index, &p, keep) {
             // Recycled slots written to stay recycled (their bound is +∞);
             // fresh ones go.
             self.facets.truncate(live);
@@ -592,9 +589,9 @@ impl Complex {
     /// or fresh, with bound `+∞` until the commit), or why not.
     fn build_cone(
         &mut self,
-        visible: usize,
         horizon: &[Ridge],
         slots: &[u16],
+        ridges: &mut RidgeTable,
         new_index: u16,
         p: &Point,
         keep: f64,
@@ -635,7 +632,6 @@ impl Complex {
                 vertices,
                 neighbours,
                 backs,
-                cones: [0; 6],
                 plane,
                 mark: 0,
             };
@@ -649,114 +645,44 @@ impl Complex {
                 }
             }
         }
-        if !self.link_cone(visible, horizon, slots) {
+        if !self.link_cone(slots, ridges) {
             return Err(Step::Degenerate);
         }
         Ok(())
     }
 
-    /// Links the new facets (over `horizon`, in `slots`)
-    /// among themselves. The ridge of new facet `C = R ∪ {p}` (over horizon
-    /// ridge `R` of visible facet `F = R ∪ {x}`) opposite `w ∈ R` is
-    /// `Q ∪ {p}` with `Q = F ∖ {x, w}`; its other facet is the cone over the
-    /// next horizon ridge around `Q`, found by walking from `F` across its
-    /// ridge opposite `w` through the visible facets around `Q` (each
-    /// crossing keeps `Q` and turns about it) up to the first invisible
-    /// neighbour. The walk pairs the ridge instances of the cone by their
-    /// vertex sets, each with exactly one other, symmetrically (the walk
-    /// back retraces the same facets); a walk longer than the `visible`
-    /// facets, or a pairing that is not mutual, is a complex not closed
-    /// (false).
-    fn link_cone(&mut self, visible: usize, horizon: &[Ridge], slots: &[u16]) -> bool {
-        let visible_mark = 2 * self.steps + 1;
-        let limit = visible + 1;
-        let facets = &mut self.facets;
-        for (a, ridge) in horizon.iter().enumerate() {
-            // The slots open when facet `a`'s turn comes (its own walks
-            // close only the slot they start from; every other write goes
-            // to a later facet).
-            let Some(links) = slots
-                .get(a)
-                .and_then(|&s| facets.get(usize::from(s)))
-                .map(|f| f.neighbours)
-            else {
+    /// Links the new facets (in `slots`) among themselves: the ridge of
+    /// new facet `R ∪ {p}` opposite `w ∈ R` is `(R ∖ {w}) ∪ {p}`, shared
+    /// with the new facet whose horizon ridge also holds `R ∖ {w}`, which
+    /// the ridge table finds ([`RidgeTable`]); an instance left without a
+    /// partner is a horizon that does not close (false).
+    fn link_cone(&mut self, slots: &[u16], ridges: &mut RidgeTable) -> bool {
+        ridges.begin(APEX * slots.len());
+        for &sa in slots {
+            let Some(vertices) = self.facets.get(usize::from(sa)).map(|f| f.vertices) else {
                 return false;
             };
-            let gone = usize::from(ridge.slot);
-            for (j, &link) in links.iter().enumerate() {
-                if link != NONE {
+            for (j, key) in ridge_keys(&vertices).into_iter().enumerate() {
+                let Ok(found) = ridges.pair(key, sa, j as u8) else {
+                    return false;
+                };
+                let Some((sb, jb)) = found else {
                     continue;
-                }
-                // The walk's facet, the slot it leaves by (its vertex not in
-                // Q ∪ {other}: the one at slot `j` of the new facet) and the
-                // slot of `other`, its last vertex not in Q.
-                let (mut at, mut out, mut other) = (ridge.facet, j + usize::from(j >= gone), gone);
-                let mut partner = None;
-                for _ in 0..limit {
-                    let Some(facet) = facets.get(usize::from(at)) else {
-                        return false;
-                    };
-                    let (Some(&next), Some(&back)) =
-                        (facet.neighbours.get(out), facet.backs.get(out))
-                    else {
-                        return false;
-                    };
-                    let Some(beyond) = facets.get(usize::from(next)) else {
-                        return false;
-                    };
-                    if beyond.mark != visible_mark {
-                        // The new facet over that ridge (`out` is its
-                        // horizon slot), and the slot there of `other`: the
-                        // ridge's slots close up over the vertex the new
-                        // point replaces.
-                        partner = facet
-                            .cones
-                            .get(out)
-                            .map(|&c| (usize::from(c), other - usize::from(other > out)));
-                        break;
-                    }
-                    // Across the ridge: `other` is the vertex to leave by
-                    // next, the neighbour's vertex not in `facet` the next
-                    // `other`. Both vertex lists are increasing and differ
-                    // only in `facet[out]` and `beyond[back]`, so the slot of
-                    // `keep = facet[other]` in `beyond` is its slot here,
-                    // less one if `facet[out]` precedes it, plus one if
-                    // `beyond[back]` does.
-                    let (Some(&keep), Some(&arrived)) = (
-                        facet.vertices.get(other),
-                        beyond.vertices.get(usize::from(back)),
-                    ) else {
-                        return false;
-                    };
-                    let found = other - usize::from(out < other) + usize::from(arrived < keep);
-                    (at, out, other) = (next, found, usize::from(back));
-                }
-                let Some((b, jb)) = partner else {
-                    return false;
                 };
-                let (Some(&sa), Some(&sb)) = (slots.get(a), slots.get(b)) else {
-                    return false;
-                };
-                // The partner's slot must still be open (a mutual pairing);
-                // then both are closed, so every slot of the cone ends
-                // paired.
-                match facets.get_mut(usize::from(sb)) {
-                    Some(f) if f.neighbours.get(jb) == Some(&NONE) && (b, jb) != (a, j) => {
-                        if let (Some(n), Some(k)) = (f.neighbours.get_mut(jb), f.backs.get_mut(jb))
+                for (facet, slot, other, back) in
+                    [(sa, j, sb, jb), (sb, usize::from(jb), sa, j as u8)]
+                {
+                    if let Some(f) = self.facets.get_mut(usize::from(facet)) {
+                        if let (Some(n), Some(k)) =
+                            (f.neighbours.get_mut(slot), f.backs.get_mut(slot))
                         {
-                            (*n, *k) = (sa, j as u8);
+                            (*n, *k) = (other, back);
                         }
-                    }
-                    _ => return false,
-                }
-                if let Some(f) = facets.get_mut(usize::from(sa)) {
-                    if let (Some(n), Some(k)) = (f.neighbours.get_mut(j), f.backs.get_mut(j)) {
-                        (*n, *k) = (sb, jb as u8);
                     }
                 }
             }
         }
-        true
+        ridges.all_paired()
     }
 
     /// Gives the new facets (in `slots`) their bounds, points the outside
