@@ -118,7 +118,9 @@ struct Complex {
     points: Vec<Vertex, MAX_VERTICES>,
     facets: Vec<Facet, MAX_FACETS>,
     /// Certified bound of each facet slot (`+∞` for a recycled slot): the
-    /// nearest facet is found by one scan of this array.
+    /// nearest facet is found by one scan of this array. Never NaN: a
+    /// bound formed at the vertices is checked finite ([`certify_with`]),
+    /// and a new facet's bound, formed or inherited, positive.
     lowers: Vec<f64, MAX_FACETS>,
     free: Vec<u16, MAX_FACETS>,
     steps: u32,
@@ -187,7 +189,7 @@ impl Polytope {
     }
 
     /// The live facet with the smallest certified bound: its index and
-    /// plane (a NaN bound counts as smallest).
+    /// plane.
     pub(crate) fn nearest(&self) -> Option<(u16, FacetPlane)> {
         self.complex.nearest()
     }
@@ -287,38 +289,28 @@ impl Complex {
 
     /// See [`Polytope::nearest`].
     fn nearest(&self) -> Option<(u16, FacetPlane)> {
-        // The smallest bound (NaN as −∞) by four running minima over the
+        // The smallest bound by four running minima over the
         // slots, then its first slot: two passes without a data-dependent
         // branch in the first, which the compiler vectorises.
-        #[inline]
-        fn key(l: f64) -> f64 {
-            if l.is_nan() {
-                f64::NEG_INFINITY
-            } else {
-                l
-            }
-        }
         let mut least = [f64::INFINITY; 4];
         let quads = self.lowers.chunks_exact(4);
         let rest = quads.remainder();
         for quad in quads {
             if let Ok(quad) = <&[f64; 4]>::try_from(quad) {
                 for (m, &l) in least.iter_mut().zip(quad.iter()) {
-                    let x = key(l);
-                    *m = if x < *m { x } else { *m };
+                    *m = if l < *m { l } else { *m };
                 }
             }
         }
         for (m, &l) in least.iter_mut().zip(rest.iter()) {
-            let x = key(l);
-            *m = if x < *m { x } else { *m };
+            *m = if l < *m { l } else { *m };
         }
         let [a, b, c, d] = least;
         let smallest = a.min(b).min(c.min(d));
         if smallest == f64::INFINITY {
             return None;
         }
-        let i = self.lowers.iter().position(|&l| key(l) == smallest)?;
+        let i = self.lowers.iter().position(|&l| l == smallest)?;
         let facet = self.facets.get(i)?;
         Some((i as u16, facet.plane))
     }
