@@ -9,11 +9,11 @@
 //! table sized to the step (twice its ridge instances, up to the whole
 //! table; each instance opens at most one entry, and the table holds every
 //! instance a step can have, so the window never fills); entries of
-//! earlier steps are told apart by a stamp, so a step clears nothing. A set met a third time (a visible region
-//! pinched at a 4-face) opens anew and pairs with its fourth: every pairing
-//! is of instances with the same vertices, which is all the polytope's
-//! lower bound relies on (see `polytope`). Probing is bounded by the
-//! window; running out is reported.
+//! earlier steps are told apart by a stamp, so a step clears nothing. A
+//! set met a third time (a visible region pinched at a 4-face) opens anew
+//! and pairs with its fourth: every pairing is of instances with the same
+//! vertices, which is all the polytope's lower bound relies on (see
+//! `polytope`). Probing is bounded by the window; running out is reported.
 
 use heapless::Vec;
 
