@@ -21,10 +21,17 @@ pub(crate) const MARGIN: f64 = 1e-12;
 /// A point or direction of wrench space in f64 (force, then torque / L).
 pub(crate) type Point = [f64; 6];
 
-/// Dot product in R^6.
+/// Dot product in R^6, as two partial sums over the even and the odd
+/// coordinates (the two lanes of a 2-wide vector multiply-add, which the
+/// compiler forms from this; a shorter dependency chain than one running
+/// sum). Any order of the six products and five sums has the same bound
+/// on its rounding, a few units of 2^-53 of `Σ|a_k b_k|`, which
+/// [`MARGIN`] covers with its thousandfold headroom.
 #[inline]
 pub(crate) fn dot(a: &Point, b: &Point) -> f64 {
-    a.iter().zip(b.iter()).map(|(x, y)| x * y).sum()
+    let [a0, a1, a2, a3, a4, a5] = *a;
+    let [b0, b1, b2, b3, b4, b5] = *b;
+    (a0 * b0 + a2 * b2 + a4 * b4) + (a1 * b1 + a3 * b3 + a5 * b5)
 }
 
 /// Square root of `x >= 0` (0 for `x <= 0`, NaN for NaN), within an ulp
