@@ -649,13 +649,13 @@ impl Complex {
     /// the ridge table finds ([`RidgeTable`]); an instance left without a
     /// partner is a horizon that does not close (false).
     fn link_cone(&mut self, slots: &[u16], ridges: &mut RidgeTable) -> bool {
-        ridges.begin(APEX * slots.len());
+        let mut pairing = ridges.begin(APEX * slots.len());
         for &sa in slots {
             let Some(vertices) = self.facets.get(usize::from(sa)).map(|f| f.vertices) else {
                 return false;
             };
             for (j, key) in ridge_keys(&vertices).into_iter().enumerate() {
-                let Ok(found) = ridges.pair(key, sa, j as u8) else {
+                let Ok(found) = pairing.pair(key, sa, j as u8) else {
                     return false;
                 };
                 let Some((sb, jb)) = found else {
@@ -674,7 +674,7 @@ impl Complex {
                 }
             }
         }
-        ridges.all_paired()
+        pairing.all_paired()
     }
 
     /// Gives the new facets (in `slots`) their bounds, points the outside

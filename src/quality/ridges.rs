@@ -44,6 +44,14 @@ struct Entry {
 pub(crate) struct RidgeTable {
     entries: Vec<Entry, CAPACITY>,
     stamp: u32,
+}
+
+/// The pairing of one step: the table's window and the step's stamp and
+/// count of open instances, held apart from the table itself so that they
+/// stay in registers while entries are written.
+pub(crate) struct Pairing<'a> {
+    entries: &'a mut [Entry],
+    stamp: u32,
     mask: usize,
     open: usize,
 }
@@ -54,15 +62,13 @@ impl RidgeTable {
         RidgeTable {
             entries: Vec::new(),
             stamp: 0,
-            mask: 0,
-            open: 0,
         }
     }
 
     /// Starts the pairing of a step with `instances` ridge instances: a
     /// fresh stamp and a window of at least twice as many entries (or the
     /// whole table).
-    pub(crate) fn begin(&mut self, instances: usize) {
+    pub(crate) fn begin(&mut self, instances: usize) -> Pairing<'_> {
         if self.stamp == u32::MAX {
             for e in self.entries.iter_mut() {
                 e.stamp = 0;
@@ -70,7 +76,6 @@ impl RidgeTable {
             self.stamp = 0;
         }
         self.stamp += 1;
-        self.open = 0;
         let window = (2 * instances).next_power_of_two().clamp(16, CAPACITY);
         while self.entries.len() < window {
             let stale = Entry {
@@ -83,9 +88,19 @@ impl RidgeTable {
                 break;
             }
         }
-        self.mask = window - 1;
+        // The window is a power of two: the table holds CAPACITY entries,
+        // a power of two itself.
+        let entries = self.entries.get_mut(..window).unwrap_or_default();
+        Pairing {
+            mask: entries.len().saturating_sub(1),
+            entries,
+            stamp: self.stamp,
+            open: 0,
+        }
     }
+}
 
+impl Pairing<'_> {
     /// Offers the instance of ridge `key` at slot `slot` of facet `facet`:
     /// the open instance with the same vertices, now paired with it, or
     /// `None` after opening this one; `Err` when the window is full.
@@ -154,8 +169,8 @@ mod tests {
     /// pairs with its fourth, and the table reports what stays open.
     #[test]
     fn pairs_by_vertex_set() {
-        let mut t = RidgeTable::new();
-        t.begin(6);
+        let mut table = RidgeTable::new();
+        let mut t = table.begin(6);
         assert_eq!(t.pair(7, 1, 0), Ok(None));
         assert_eq!(t.pair(9, 2, 1), Ok(None));
         assert_eq!(t.pair(7, 3, 4), Ok(Some((1, 0))));
@@ -165,7 +180,7 @@ mod tests {
         assert_eq!(t.pair(7, 6, 1), Ok(Some((4, 2))));
         assert!(t.all_paired());
         // A new step sees none of the old entries.
-        t.begin(2);
+        let mut t = table.begin(2);
         assert_eq!(t.pair(7, 8, 0), Ok(None));
         assert!(!t.all_paired());
     }
@@ -174,8 +189,8 @@ mod tests {
     /// apart, whatever their hashes, and refuses one more.
     #[test]
     fn a_full_window_is_probed_and_bounded() {
-        let mut t = RidgeTable::new();
-        t.begin(8);
+        let mut table = RidgeTable::new();
+        let mut t = table.begin(8);
         for k in 0..16u32 {
             assert_eq!(t.pair(k << 24 | k, k as u16, 0), Ok(None));
         }
