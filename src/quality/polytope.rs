@@ -681,9 +681,8 @@ impl Complex {
     /// neighbours at them and recycles the visible slots (capacities were
     /// checked by [`Complex::cone_over`]).
     fn commit(&mut self, visible: &[u16], horizon: &[Ridge], slots: &[u16]) {
-        for _ in 0..slots.len().min(self.free.len()) {
-            self.free.pop();
-        }
+        let used = slots.len().min(self.free.len());
+        self.free.truncate(self.free.len() - used);
         for &v in visible {
             if let Some(l) = self.lowers.get_mut(usize::from(v)) {
                 *l = f64::INFINITY;
@@ -706,9 +705,9 @@ impl Complex {
                 *l = f.plane.lower;
             }
         }
-        for &v in visible {
-            let _ = self.free.push(v);
-        }
+        // Every visible slot fits: the slots were facets, the free list
+        // holds facet slots only once.
+        let _ = self.free.extend_from_slice(visible);
     }
 }
 
