@@ -88,8 +88,9 @@ impl RidgeTable {
                 break;
             }
         }
-        // The window is a power of two: the table holds CAPACITY entries,
-        // a power of two itself.
+        // The table has grown to the window (it holds CAPACITY >= window
+        // entries), a power of two, so `mask` wraps the probe inside it; a
+        // shorter slice would only make the probe report a full window.
         let entries = self.entries.get_mut(..window).unwrap_or_default();
         Pairing {
             mask: entries.len().saturating_sub(1),

@@ -22,9 +22,9 @@ pub(crate) const MARGIN: f64 = 1e-12;
 pub(crate) type Point = [f64; 6];
 
 /// Dot product in R^6, as two partial sums over the even and the odd
-/// coordinates (the two lanes of a 2-wide vector multiply-add, which the
-/// compiler forms from this; a shorter dependency chain than one running
-/// sum). Any order of the six products and five sums has the same bound
+/// coordinates: the two lanes of 2-wide vector multiplies and adds, which
+/// the compiler forms from this (one running sum keeps its five adds in
+/// sequence, one lane each). Any order of the six products and five sums has the same bound
 /// on its rounding, a few units of 2^-53 of `Σ|a_k b_k|`, which
 /// [`MARGIN`] covers with its thousandfold headroom.
 #[inline]
