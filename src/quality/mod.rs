@@ -49,6 +49,7 @@ mod polytope;
 mod ridges;
 mod round;
 mod start;
+mod storage;
 
 use core::fmt;
 

@@ -51,6 +51,7 @@ use heapless::Vec;
 
 use super::ridges::{ridge_keys, RidgeTable};
 use super::round::{dot, sqrt, swap_rows, Point, MARGIN};
+use super::storage::Storage;
 
 /// Most vertices of the polytope (seven for the simplex, one per step).
 pub(crate) const MAX_VERTICES: usize = 256;
@@ -115,14 +116,14 @@ struct Vertex {
 
 /// The complex itself: vertices and facets.
 struct Complex {
-    points: Vec<Vertex, MAX_VERTICES>,
-    facets: Vec<Facet, MAX_FACETS>,
+    points: Storage<Vertex, MAX_VERTICES>,
+    facets: Storage<Facet, MAX_FACETS>,
     /// Certified bound of each facet slot (`+∞` for a recycled slot): the
     /// nearest facet is found by one scan of this array. Never NaN: a
     /// bound formed at the vertices is checked finite ([`certify_with`]),
     /// and a new facet's bound, formed or inherited, positive.
-    lowers: Vec<f64, MAX_FACETS>,
-    free: Vec<u16, MAX_FACETS>,
+    lowers: Storage<f64, MAX_FACETS>,
+    free: Storage<u16, MAX_FACETS>,
     steps: u32,
 }
 
@@ -158,9 +159,9 @@ pub(crate) struct Polytope {
 
 /// Scratch buffers of one step.
 struct Scratch {
-    visible: Vec<u16, MAX_FACETS>,
-    horizon: Vec<Ridge, MAX_HORIZON>,
-    slots: Vec<u16, MAX_HORIZON>,
+    visible: Storage<u16, MAX_FACETS>,
+    horizon: Storage<Ridge, MAX_HORIZON>,
+    slots: Storage<u16, MAX_HORIZON>,
     ridges: RidgeTable,
 }
 
@@ -170,9 +171,9 @@ impl Polytope {
         Polytope {
             complex: Complex::new(),
             scratch: Scratch {
-                visible: Vec::new(),
-                horizon: Vec::new(),
-                slots: Vec::new(),
+                visible: Storage::new(),
+                horizon: Storage::new(),
+                slots: Storage::new(),
                 ridges: RidgeTable::new(),
             },
         }
@@ -228,10 +229,10 @@ impl Complex {
     /// An empty complex.
     fn new() -> Complex {
         Complex {
-            points: Vec::new(),
-            facets: Vec::new(),
-            lowers: Vec::new(),
-            free: Vec::new(),
+            points: Storage::new(),
+            facets: Storage::new(),
+            lowers: Storage::new(),
+            free: Storage::new(),
             steps: 0,
         }
     }
@@ -681,8 +682,8 @@ impl Complex {
     /// neighbours at them and recycles the visible slots (capacities were
     /// checked by [`Complex::cone_over`]).
     fn commit(&mut self, visible: &[u16], horizon: &[Ridge], slots: &[u16]) {
-        let used = slots.len().min(self.free.len());
-        self.free.truncate(self.free.len() - used);
+        let kept = self.free.len().saturating_sub(slots.len());
+        self.free.truncate(kept);
         for &v in visible {
             if let Some(l) = self.lowers.get_mut(usize::from(v)) {
                 *l = f64::INFINITY;

@@ -15,7 +15,7 @@
 //! vertices, which is all the polytope's lower bound relies on (see
 //! `polytope`). Probing is bounded by the window; running out is reported.
 
-use heapless::Vec;
+use super::storage::Storage;
 
 /// Most entries of the table: at least the most ridge instances a step can
 /// offer (`5 · MAX_HORIZON`, each opening at most one entry), rounded up
@@ -42,7 +42,7 @@ struct Entry {
 
 /// The ridge table (see the module docs).
 pub(crate) struct RidgeTable {
-    entries: Vec<Entry, CAPACITY>,
+    entries: Storage<Entry, CAPACITY>,
     stamp: u32,
 }
 
@@ -60,7 +60,7 @@ impl RidgeTable {
     /// An empty table (its entries are made as steps first need them).
     pub(crate) fn new() -> RidgeTable {
         RidgeTable {
-            entries: Vec::new(),
+            entries: Storage::new(),
             stamp: 0,
         }
     }
