@@ -238,10 +238,10 @@ pub fn quality(grasp: &Grasp, config: &QualityConfig) -> Result<Quality, Quality
     quality_in(&mut QualityWorkspace::new(), grasp, config)
 }
 
-/// The polytope storage of [`quality`] (about 0.7 MB: up to
-/// 4,096 facets), for callers that keep one (in a
-/// `static`, a long-lived frame or a box) and so spare each call its
-/// initialisation; [`quality`] makes a fresh one on the stack.
+/// The polytope storage of [`quality`] (about 0.8 MB: up to 4,096
+/// facets), for callers that keep one (in a `static`, a long-lived frame
+/// or a box), such as threads with smaller stacks; [`quality`] makes a
+/// fresh one on the stack (without writing its buffers, `storage`).
 pub struct QualityWorkspace {
     polytope: Polytope,
 }
