@@ -4,10 +4,11 @@
 //!
 //! `heapless::Vec::new()` is a constant whose initialised bytes (its
 //! length) are all zero, and rustc writes a constant like that with one
-//! `memset` over its whole size, the uninitialised buffer included
-//! (heapless issue 305): for the polytope's workspace, 0.8 MB per fresh
-//! [`super::quality`] call. A constant that also holds a non-zero byte is
-//! written as its initialised bytes alone, here the length and one word.
+//! `memset` over its whole size, the uninitialised buffer included: for
+//! the polytope's workspace, 0.8 MB per fresh [`super::quality`] call
+//! (seen in the disassembly of `quality`). A constant that also holds a
+//! non-zero byte is written as its initialised bytes alone, here the
+//! length and one word.
 
 use core::ops::{Deref, DerefMut};
 
