@@ -100,8 +100,24 @@ else
   echo " cargo install cbindgen --version 0.29.4 --locked, as scripts/ci.sh provision does)"
 fi
 
+# The listing runs on a copy of the files git shows (tracked and untracked,
+# not ignored), so it sees the tree as it was when the copy was made: cargo's
+# own listing reads git's index and the working tree separately, and a file
+# that another build rewrites or scans at that moment can drop out of it.
+# Without git (an unpacked tarball) cargo walks the tree in place.
+package_list() {
+  if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+    local tree="$work/package-tree"
+    mkdir -p "$tree" &&
+      git -C "$root" ls-files -z --cached --others --exclude-standard |
+      tar -C "$root" --null -T - -cf - | tar -C "$tree" -xf - &&
+      (cd "$tree" && cargo package --list --allow-dirty --offline)
+  else
+    cargo package --list --allow-dirty
+  fi
+}
 echo "=== crate package contents (cargo package --list)"
-if list="$(cargo package --list --allow-dirty 2>"$work/package.log")"; then
+if list="$(package_list 2>"$work/package.log")"; then
   leaked="$(printf '%s\n' "$list" | grep -E '^(models|tests|ffi-tests|fuzz|python|benches|docs|\.ci|examples/(firmware|c-firmware|support)|target)/|\.(obj|stl|ply)$' || true)"
   missing=""
   for f in Cargo.toml README.md LICENSE-MIT LICENSE-APACHE src/lib.rs src/capi.rs include/graspspan.h \
