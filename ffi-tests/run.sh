@@ -111,7 +111,7 @@ package_list() {
     mkdir -p "$tree" &&
       git -C "$root" ls-files -z --cached --others --exclude-standard |
       tar -C "$root" --null -T - -cf - | tar -C "$tree" -xf - &&
-      (cd "$tree" && cargo package --list --allow-dirty --offline)
+      (cd "$tree" && cargo package --list --allow-dirty)
   else
     cargo package --list --allow-dirty
   fi
