@@ -101,16 +101,19 @@ else
 fi
 
 # The listing runs on a copy of the files git shows (tracked and untracked,
-# not ignored), so it sees the tree as it was when the copy was made: cargo's
-# own listing reads git's index and the working tree separately, and a file
-# that another build rewrites or scans at that moment can drop out of it.
-# Without git (an unpacked tarball) cargo walks the tree in place.
+# not ignored; a tracked file deleted from the tree is left out, as cargo
+# leaves it out), where cargo walks the directory without git. Listed in
+# place, through git's index and status, it once left out the committed
+# header while the header was on disk (the header check just before and the
+# install just after read it). Without git (an unpacked tarball) cargo
+# walks the tree in place.
 package_list() {
   if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
     local tree="$work/package-tree"
     mkdir -p "$tree" &&
       git -C "$root" ls-files -z --cached --others --exclude-standard |
-      tar -C "$root" --null -T - -cf - | tar -C "$tree" -xf - &&
+      tar -C "$root" --null --ignore-failed-read -T - -cf - 2>/dev/null |
+      tar -C "$tree" -xf - &&
       (cd "$tree" && cargo package --list --allow-dirty)
   else
     cargo package --list --allow-dirty
