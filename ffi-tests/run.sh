@@ -105,14 +105,15 @@ fi
 # leaves it out), where cargo walks the directory without git. Listed in
 # place, through git's index and status, it once left out the committed
 # header while the header was on disk (the header check just before and the
-# install just after read it). Without git (an unpacked tarball) cargo
-# walks the tree in place.
+# install just after read it). tar's warnings go to the step's log with
+# cargo's, which is printed when the listing fails. Without git (an
+# unpacked tarball) cargo walks the tree in place.
 package_list() {
   if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
     local tree="$work/package-tree"
     mkdir -p "$tree" &&
       git -C "$root" ls-files -z --cached --others --exclude-standard |
-      tar -C "$root" --null --ignore-failed-read -T - -cf - 2>/dev/null |
+      tar -C "$root" --null --ignore-failed-read -T - -cf - |
       tar -C "$tree" -xf - &&
       (cd "$tree" && cargo package --list --allow-dirty)
   else

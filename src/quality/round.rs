@@ -24,9 +24,9 @@ pub(crate) type Point = [f64; 6];
 /// Dot product in R^6, as two partial sums over the even and the odd
 /// coordinates: the two lanes of 2-wide vector multiplies and adds, which
 /// the compiler forms from this (one running sum keeps its five adds in
-/// sequence, one lane each). Any order of the six products and five sums has the same bound
-/// on its rounding, a few units of 2^-53 of `Σ|a_k b_k|`, which
-/// [`MARGIN`] covers with its thousandfold headroom.
+/// sequence, one lane each). Any order of the six products and five sums
+/// has the same bound on its rounding, a few units of 2^-53 of
+/// `Σ|a_k b_k|`, which [`MARGIN`] covers with its thousandfold headroom.
 #[inline]
 pub(crate) fn dot(a: &Point, b: &Point) -> f64 {
     let [a0, a1, a2, a3, a4, a5] = *a;
