@@ -15,6 +15,7 @@
 #     package   cargo package (what cargo publish would upload, built on its own)
 #     ffi       C and C++ consumers, Bullet and FCL harnesses (ffi-tests/run.sh)
 #     qemu      the firmware under QEMU (examples/firmware/qemu-test)
+#     counts    instruction-count guards under callgrind (scripts/instruction-counts.sh)
 #     fuzz      every fuzz target, GRASPSPAN_FUZZ_RUNS executions each (scripts/ci-verify.sh)
 #     miri      Miri on the C layer's tests, no_std (scripts/ci-verify.sh)
 #   and, outside `all`, the bounded campaigns with their figures printed:
@@ -41,10 +42,10 @@ NIGHTLY=${GRASPSPAN_NIGHTLY:-nightly-2026-05-20}
 CBINDGEN_VERSION=0.29.4
 CARGO_FUZZ_VERSION=0.13.2
 APT_PACKAGES="cmake gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm qemu-system-misc
-  libbullet-dev libfcl-dev libqhull-dev libeigen3-dev pkg-config python3-venv"
+  libbullet-dev libfcl-dev libqhull-dev libeigen3-dev pkg-config python3-venv valgrind"
 PIP_PACKAGES="numpy scipy maturin pytest hypothesis trimesh matplotlib tqdm"
 MCU_TARGETS="thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imac-unknown-none-elf"
-LANE1="lint msrv no-std test docs package ffi qemu"
+LANE1="lint msrv no-std test docs package ffi qemu counts"
 LANE2="quality python fuzz miri"
 ALL="$LANE1 $LANE2"
 
@@ -110,6 +111,7 @@ step_package() { cargo package --locked; }
 # Its Rust tests of the C entry points run in the test step.
 step_ffi() { GRASPSPAN_FFI_SKIP_RUST_TESTS=1 bash ffi-tests/run.sh; }
 step_qemu() { bash examples/firmware/qemu-test; }
+step_counts() { bash scripts/instruction-counts.sh; }
 step_fuzz() { GRASPSPAN_SKIP_MIRI=1 bash scripts/ci-verify.sh; }
 step_miri() { GRASPSPAN_SKIP_FUZZ=1 bash scripts/ci-verify.sh; }
 step_differential() { cargo test --release --features capi,std --test differential -- --nocapture; }
@@ -133,7 +135,7 @@ run() {
 }
 
 if [ $# -eq 0 ]; then
-  sed -n '2,31p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,32p' "$0" | sed 's/^# \{0,1\}//'
   exit 2
 fi
 if [ "$1" = provision ]; then
