@@ -15,18 +15,21 @@
 
 use crate::cone::FrictionCone;
 use crate::math::lanes::{and, map2, mask, or, sqrt, Lanes, Mask, V3s};
-use crate::math::Vec3;
-use crate::screen::pick;
+use crate::screen::{pick, Levers};
 
 /// Threshold of the quick proofs on products of unit vectors (the one-test
 /// code's).
 const QUICK_MARGIN: f32 = 1e-4;
 
 /// The quick proofs of the four torque tests of a grasp: entry `k` is true
-/// when the test about `positions[k]` is proven to span, exactly when the
-/// one-test code (`three_span_quickly`) proves it.
-pub(crate) fn quick_about_each(positions: &[Vec3; 4], cones: &[FrictionCone; 4]) -> [bool; 4] {
-    let sets = [0, 1, 2].map(|slot| Sets::of_slot(positions, cones, slot));
+/// when the test about `p_k` is proven to span, exactly when the one-test
+/// code (`three_span_quickly`) proves it. `levers` are the grasp's
+/// [`crate::screen::Block::of_origins`] levers about lane `k`'s contact (`levers(0)`),
+/// the same f32 differences `p_j − p_k` and squared norms the one-test code
+/// forms.
+pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &[FrictionCone; 4]) -> [bool; 4] {
+    let (r, r2) = levers.lanes();
+    let sets = [0, 1, 2].map(|slot| Sets::of_slot(pick(r, slot), pick(r2, slot), cones, slot));
     let [a, b, c] = &sets;
     // Three fans: Lemma 3.1 with each fan's two edges.
     let all_fans = and(&and(&a.fan, &b.fan), &c.fan);
@@ -69,27 +72,23 @@ const SLOT_CONTACTS: [[usize; 4]; 3] = [[1, 0, 0, 0], [2, 2, 1, 1], [3, 3, 3, 2]
 
 impl Sets {
     /// The fans of slot `slot` (`Shape::of_lever` of the one-test code,
-    /// lane by lane).
+    /// lane by lane), for its levers `r` and their squared norms `r2`.
     #[inline(always)]
-    fn of_slot(positions: &[Vec3; 4], cones: &[FrictionCone; 4], slot: usize) -> Sets {
+    fn of_slot(r: &V3s<4>, r2: &Lanes<4>, cones: &[FrictionCone; 4], slot: usize) -> Sets {
+        let r = *r;
         let contacts = *pick(&SLOT_CONTACTS, slot);
-        let lanes = |f: fn(&[Vec3; 4], &[FrictionCone; 4], usize, usize) -> f32| -> Lanes<4> {
-            [0, 1, 2, 3].map(|k| f(positions, cones, *pick(&contacts, k), k))
-        };
-        let r = V3s {
-            x: lanes(|p, _, j, k| pick(p, j).x - pick(p, k).x),
-            y: lanes(|p, _, j, k| pick(p, j).y - pick(p, k).y),
-            z: lanes(|p, _, j, k| pick(p, j).z - pick(p, k).z),
+        let lanes = |f: fn(&FrictionCone) -> f32| -> Lanes<4> {
+            [0, 1, 2, 3].map(|k| f(pick(cones, *pick(&contacts, k))))
         };
         let axis = V3s {
-            x: lanes(|_, c, j, _| pick(c, j).axis.x),
-            y: lanes(|_, c, j, _| pick(c, j).axis.y),
-            z: lanes(|_, c, j, _| pick(c, j).axis.z),
+            x: lanes(|c| c.axis.x),
+            y: lanes(|c| c.axis.y),
+            z: lanes(|c| c.axis.z),
         };
-        let s = lanes(|_, c, j, _| pick(c, j).sin_half_angle);
+        let s = lanes(|c| c.sin_half_angle);
         let m = r.cross(&axis);
         let m2 = m.norm_squared();
-        let r2 = r.norm_squared();
+        let r2 = *r2;
         let ss = map2(&s, &s, |a, b| a * b);
         let h2 = map2(&m2, &map2(&ss, &r2, |a, b| a * b), |a, b| a - b);
         // The one-test code's chain of cases, as masks.
@@ -225,7 +224,8 @@ fn test2(a: &Lanes<4>, b: &Lanes<4>, f: impl Fn(f32, f32) -> bool) -> Mask<4> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::screen::OTHERS;
+    use crate::math::Vec3;
+    use crate::screen::{Block, OTHERS};
 
     /// Lane `k` decides exactly as the one-test quick proof on the sets
     /// about `p_k`, over grasps with fans, planes (wide cones, levers along
@@ -257,7 +257,10 @@ mod tests {
                 let c = crate::Contact::new(positions[i], n, mu);
                 FrictionCone::of_contact(&c, i).unwrap_or(FrictionCone::PLACEHOLDER)
             });
-            let lanes = quick_about_each(&positions, &cones);
+            let grasp = crate::Grasp::new(core::array::from_fn(|i| {
+                crate::Contact::new(positions[i], Vec3::new(0.0, 0.0, 1.0), 0.5)
+            }));
+            let lanes = quick_about_each(&Block::of_origins(&grasp).levers(0), &cones);
             for (k, &quick) in lanes.iter().enumerate() {
                 let others = OTHERS[k].map(|j| (positions[j] - positions[k], &cones[j]));
                 assert_eq!(

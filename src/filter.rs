@@ -126,7 +126,7 @@ fn staged_rejection(grasp: &Grasp, block: &Block<4>) -> Result<Option<Rejection>
     }) {
         return Ok(Some(rejection));
     }
-    let quick = prepared.quick_torques();
+    let quick = prepared.quick_torques(block);
     for (about, &quick) in quick.iter().enumerate() {
         if quick {
             continue;
@@ -198,7 +198,13 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
     for (k, t) in torques.iter_mut().enumerate() {
         *t = match accepted(&first, k).or_else(|| accepted(&further, k)) {
             Some(certificate) => Span::DoesNotSpan { certificate },
-            None if *pick(quick.get_or_insert_with(|| prepared.quick_torques()), k) => Span::Spans,
+            None if *pick(
+                quick.get_or_insert_with(|| prepared.quick_torques(&block)),
+                k,
+            ) =>
+            {
+                Span::Spans
+            }
             None => prepared.torques(k)?,
         };
     }
@@ -221,9 +227,10 @@ impl<'a> Prepared<'a> {
         Ok(Prepared { grasp, cones })
     }
 
-    /// The quick proofs of the four torque tests, in four lanes.
-    fn quick_torques(&self) -> [bool; 4] {
-        fans::quick_about_each(&self.grasp.contacts.map(|c| c.position), &self.cones)
+    /// The quick proofs of the four torque tests, in four lanes, with the
+    /// levers of the grasp's [`Block::of_origins`] block.
+    fn quick_torques(&self, block: &Block<4>) -> [bool; 4] {
+        fans::quick_about_each(&block.levers(0), &self.cones)
     }
 
     /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the

@@ -115,6 +115,16 @@ pub(crate) struct Levers<const L: usize> {
     in_range: Mask<L>,
 }
 
+impl<const L: usize> Levers<L> {
+    /// The three levers (slot `s`: the contact `OTHERS[k][s]` in lane `k`
+    /// of a [`Block::of_origins`] block's `levers(0)`) and their squared
+    /// norms.
+    #[inline(always)]
+    pub fn lanes(&self) -> (&[V3s<L>; 3], &[Lanes<L>; 3]) {
+        (&self.levers, &self.squared)
+    }
+}
+
 impl<const L: usize> Block<L> {
     /// The block of `grasps` (each already validated), lane `l` holding
     /// grasp `l`.
