@@ -156,6 +156,21 @@ impl<'py> Batch<'py> {
         })
     }
 
+    /// `answer` of every grasp, on `threads` threads ([`batch::thread_count`])
+    /// with the GIL released; the first grasp that fails raises its error.
+    fn map<R, F>(&self, py: Python<'_>, threads: usize, fill: R, answer: F) -> PyResult<Vec<R>>
+    where
+        R: Clone + Send,
+        F: Fn(&graspspan::Grasp) -> Result<R, Error> + Sync,
+    {
+        let grasps = self.grasps()?;
+        let mut out = vec![fill; grasps.len];
+        let threads = batch::thread_count(threads, grasps.len);
+        py.detach(|| batch::map_all(&grasps, &mut out, threads, &answer))
+            .map_err(|e| self.error(py, e))?;
+        Ok(out)
+    }
+
     /// `values` (`per_grasp` of them per grasp) as an array of shape
     /// `batch + trailing`.
     fn array<'a, T: numpy::Element>(
@@ -260,15 +275,11 @@ fn filter_report<'py>(
     threads: usize,
 ) -> PyResult<Bound<'py, PyTuple>> {
     let batch = Batch::new(positions, normals, mu)?;
-    let grasps = batch.grasps()?;
     let spans = FilterReport {
         forces: Span::Spans,
         torques: [Span::Spans; 4],
     };
-    let mut reports = vec![spans; grasps.len];
-    let threads = batch::thread_count(threads, grasps.len);
-    py.detach(|| batch::map_all(&grasps, &mut reports, threads, graspspan::filter_report))
-        .map_err(|e| batch.error(py, e))?;
+    let reports = batch.map(py, threads, spans, graspspan::filter_report)?;
     let n = reports.len();
     let (mut forces, mut torques) = (Vec::with_capacity(n), Vec::with_capacity(4 * n));
     let (mut force_cert, mut torque_certs) =
@@ -307,11 +318,7 @@ fn force_closure<'py>(
     threads: usize,
 ) -> PyResult<Bound<'py, PyTuple>> {
     let batch = Batch::new(positions, normals, mu)?;
-    let grasps = batch.grasps()?;
-    let mut answers = vec![Closure::Undecided; grasps.len];
-    let threads = batch::thread_count(threads, grasps.len);
-    py.detach(|| batch::map_all(&grasps, &mut answers, threads, graspspan::force_closure))
-        .map_err(|e| batch.error(py, e))?;
+    let answers = batch.map(py, threads, Closure::Undecided, graspspan::force_closure)?;
     let n = answers.len();
     let mut closure = Vec::with_capacity(n);
     let mut verdict = Vec::with_capacity(n);
@@ -389,14 +396,10 @@ fn force_closure_gjk<'py>(
             ))
         })?;
     let batch = Batch::new(positions, normals, mu)?;
-    let grasps = batch.grasps()?;
-    let mut closure = vec![false; grasps.len];
-    let threads = batch::thread_count(threads, grasps.len);
     let baseline = |g: &graspspan::Grasp| {
         graspspan::force_closure_gjk(g, facets).map(|c| c.is_force_closure())
     };
-    py.detach(|| batch::map_all(&grasps, &mut closure, threads, baseline))
-        .map_err(|e| batch.error(py, e))?;
+    let closure = batch.map(py, threads, false, baseline)?;
     batch.array(py, closure, &[])
 }
 
