@@ -52,6 +52,25 @@ macro_rules! unlinkable_panic_handler {
     };
 }
 
+/// A size probe's whole image: [`unlinkable_panic_handler!`] and an entry
+/// that forever reads the opaque grasp into `g` and keeps `$probe(g)`'s
+/// value opaque, so the image holds the runtime and what `$probe` calls.
+#[macro_export]
+macro_rules! size_probe {
+    (|$g:ident| $probe:expr) => {
+        $crate::unlinkable_panic_handler!();
+
+        #[cfg_attr(target_arch = "arm", cortex_m_rt::entry)]
+        #[cfg_attr(target_arch = "riscv32", riscv_rt::entry)]
+        fn main() -> ! {
+            loop {
+                let $g = $crate::opaque_grasp();
+                let _ = core::hint::black_box($probe);
+            }
+        }
+    };
+}
+
 /// A grasp the optimizer cannot see through: images that only link (the
 /// no-panic proof, the size probes) read their input from here with a
 /// volatile load.

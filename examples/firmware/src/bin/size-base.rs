@@ -3,12 +3,4 @@
 #![no_std]
 #![no_main]
 
-graspspan_firmware::unlinkable_panic_handler!();
-
-#[cfg_attr(target_arch = "arm", cortex_m_rt::entry)]
-#[cfg_attr(target_arch = "riscv32", riscv_rt::entry)]
-fn main() -> ! {
-    loop {
-        core::hint::black_box(graspspan_firmware::opaque_grasp());
-    }
-}
+graspspan_firmware::size_probe!(|g| g);
