@@ -7,7 +7,7 @@
 #![no_main]
 
 use graspspan::capi::graspspan_filter_batch;
-use graspspan::{filter, filter_batch, Error, Grasp};
+use graspspan::{filter, filter_batch, Error};
 use graspspan_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 
@@ -17,13 +17,9 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let count = usize::from(head % 5);
-    let mut grasps: Vec<Grasp> = Vec::new();
-    for _ in 0..count {
-        let Some(g) = r.grasp() else {
-            return;
-        };
-        grasps.push(g);
-    }
+    let Some(grasps) = r.grasps(count) else {
+        return;
+    };
     let singles: Vec<Result<bool, Error>> = grasps.iter().map(filter).collect();
     for (g, s) in grasps.iter().zip(&singles) {
         assert_contract("filter", s, contacts_error(&g.contacts));

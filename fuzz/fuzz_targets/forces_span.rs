@@ -5,7 +5,7 @@
 #![no_main]
 
 use graspspan::capi::graspspan_forces_span;
-use graspspan::{forces_span, verify_force_certificate, Contact};
+use graspspan::{forces_span, verify_force_certificate};
 use graspspan_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 
@@ -15,13 +15,9 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let count = usize::from(head % 6);
-    let mut contacts: Vec<Contact> = Vec::new();
-    for _ in 0..count {
-        let Some(c) = r.contact() else {
-            return;
-        };
-        contacts.push(c);
-    }
+    let Some(contacts) = r.contacts(count) else {
+        return;
+    };
     let span = forces_span(&contacts);
     assert_contract("forces_span", &span, contacts_error(&contacts));
 

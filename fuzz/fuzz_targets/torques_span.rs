@@ -7,7 +7,7 @@
 #![no_main]
 
 use graspspan::capi::graspspan_torques_span;
-use graspspan::{torques_span, verify_torque_certificate, Contact, Error};
+use graspspan::{torques_span, verify_torque_certificate, Error};
 use graspspan_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 
@@ -17,13 +17,9 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let count = usize::from(head % 6);
-    let mut contacts: Vec<Contact> = Vec::new();
-    for _ in 0..count {
-        let Some(c) = r.contact() else {
-            return;
-        };
-        contacts.push(c);
-    }
+    let Some(contacts) = r.contacts(count) else {
+        return;
+    };
     let span = torques_span(&contacts, origin);
     let origin_finite = origin.x.is_finite() && origin.y.is_finite() && origin.z.is_finite();
     let expected = contacts_error(&contacts).or((!origin_finite).then_some(Error::NonFiniteOrigin));

@@ -15,8 +15,8 @@ use std::ffi::CStr;
 
 use graspspan::capi::{graspspan_status_str, graspspan_version};
 use graspspan::{
-    verify_force_certificate, verify_torque_certificate, verify_wrench_certificate, Contact, Error,
-    Grasp, Vec3, WrenchCertificate,
+    verify_force_certificate, verify_torque_certificate, verify_wrench_certificate, Error, Grasp,
+    Vec3, WrenchCertificate,
 };
 use graspspan_fuzz::*;
 use graspspan_testkit::check::{force_violation, torque_violation, wrench_violation, SLACK};
@@ -42,13 +42,9 @@ fuzz_target!(|data: &[u8]| {
     assert_c_string(graspspan_version());
 
     let count = usize::from(head % 6);
-    let mut contacts: Vec<Contact> = Vec::new();
-    for _ in 0..count {
-        let Some(c) = r.contact() else {
-            return;
-        };
-        contacts.push(c);
-    }
+    let Some(contacts) = r.contacts(count) else {
+        return;
+    };
     let expected = contacts_error(&contacts);
     let force = verify_force_certificate(&contacts, v);
     assert_contract("verify_force_certificate", &force, expected);

@@ -57,6 +57,16 @@ impl<'a> Reader<'a> {
         Some(Contact::new(self.vec3()?, self.vec3()?, self.f32()?))
     }
 
+    /// `count` contacts, or `None` if the input ends first.
+    pub fn contacts(&mut self, count: usize) -> Option<Vec<Contact>> {
+        (0..count).map(|_| self.contact()).collect()
+    }
+
+    /// `count` grasps, or `None` if the input ends first.
+    pub fn grasps(&mut self, count: usize) -> Option<Vec<Grasp>> {
+        (0..count).map(|_| self.grasp()).collect()
+    }
+
     /// Four contacts (112 bytes).
     pub fn grasp(&mut self) -> Option<Grasp> {
         Some(Grasp::new([
