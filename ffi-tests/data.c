@@ -35,11 +35,16 @@ static bool parse_grasp(char *line, graspspan_grasp *g) {
   return true;
 }
 
-size_t read_grasps(const char *path, graspspan_grasp **out) {
+/* Reads one record per line of `path` into a growing array of `size`-byte
+   records, each parsed by `parse` (false: the line is refused with
+   `complaint`). The count read, with the array in `*out` (NULL and 0 when
+   the file cannot be read or a line is refused). */
+static size_t read_records(const char *path, size_t size, bool (*parse)(char *, void *),
+                           const char *complaint, void **out) {
   char line[LINE_MAX_CHARS];
   size_t n = 0;
   size_t cap = 64;
-  graspspan_grasp *all = (graspspan_grasp *)malloc(cap * sizeof *all);
+  char *all = (char *)malloc(cap * size);
   FILE *f = fopen(path, "r");
   *out = NULL;
   if (f == NULL || all == NULL) {
@@ -52,16 +57,16 @@ size_t read_grasps(const char *path, graspspan_grasp **out) {
   }
   while (fgets(line, sizeof line, f) != NULL) {
     if (n == cap) {
-      graspspan_grasp *bigger;
+      char *bigger;
       cap *= 2;
-      bigger = (graspspan_grasp *)realloc(all, cap * sizeof *all);
+      bigger = (char *)realloc(all, cap * size);
       if (bigger == NULL) {
         break;
       }
       all = bigger;
     }
-    if (!parse_grasp(line, &all[n])) {
-      fprintf(stderr, "%s:%lu: not 28 numbers\n", path, (unsigned long)(n + 1));
+    if (!parse(line, all + n * size)) {
+      fprintf(stderr, "%s:%lu: %s\n", path, (unsigned long)(n + 1), complaint);
       free(all);
       fclose(f);
       return 0;
@@ -73,45 +78,28 @@ size_t read_grasps(const char *path, graspspan_grasp **out) {
   return n;
 }
 
+static bool parse_grasp_record(char *line, void *record) {
+  return parse_grasp(line, (graspspan_grasp *)record);
+}
+
+size_t read_grasps(const char *path, graspspan_grasp **out) {
+  void *all;
+  size_t n = read_records(path, sizeof **out, parse_grasp_record, "not 28 numbers", &all);
+  *out = (graspspan_grasp *)all;
+  return n;
+}
+
+static bool parse_labels(char *line, void *record) {
+  char family[256];
+  labels *l = (labels *)record;
+  return sscanf(line, "%255s %d %d %d %d %d %d", family, &l->force, &l->torques[0],
+                &l->torques[1], &l->torques[2], &l->torques[3], &l->closure) == 7;
+}
+
 size_t read_labels(const char *path, labels **out) {
-  char line[LINE_MAX_CHARS];
-  size_t n = 0;
-  size_t cap = 64;
-  labels *all = (labels *)malloc(cap * sizeof *all);
-  FILE *f = fopen(path, "r");
-  *out = NULL;
-  if (f == NULL || all == NULL) {
-    fprintf(stderr, "cannot read %s\n", path);
-    free(all);
-    if (f != NULL) {
-      fclose(f);
-    }
-    return 0;
-  }
-  while (fgets(line, sizeof line, f) != NULL) {
-    char family[256];
-    labels *l;
-    if (n == cap) {
-      labels *bigger;
-      cap *= 2;
-      bigger = (labels *)realloc(all, cap * sizeof *all);
-      if (bigger == NULL) {
-        break;
-      }
-      all = bigger;
-    }
-    l = &all[n];
-    if (sscanf(line, "%255s %d %d %d %d %d %d", family, &l->force, &l->torques[0],
-               &l->torques[1], &l->torques[2], &l->torques[3], &l->closure) != 7) {
-      fprintf(stderr, "%s:%lu: bad label line\n", path, (unsigned long)(n + 1));
-      free(all);
-      fclose(f);
-      return 0;
-    }
-    n++;
-  }
-  fclose(f);
-  *out = all;
+  void *all;
+  size_t n = read_records(path, sizeof **out, parse_labels, "bad label line", &all);
+  *out = (labels *)all;
   return n;
 }
 
