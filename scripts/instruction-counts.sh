@@ -11,8 +11,8 @@
 #            (48 force closure) at the default tolerance 1e-3: 27.9 million
 #            today; the guard is 35 million.
 #   filter   the filter on 5,000 grasps that pass all five tests
-#            (examples/filter_classes pass 5000 spot): 22.4 million today
-#            (4,486 a grasp); the guard is 25 million (5,000 a grasp).
+#            (examples/filter_classes pass 5000 spot): 21.9 million today
+#            (4,381 a grasp); the guard is 25 million (5,000 a grasp).
 #
 #   scripts/instruction-counts.sh     all three (builds the examples first)
 set -euo pipefail

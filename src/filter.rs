@@ -14,7 +14,7 @@ use crate::fans;
 use crate::force;
 use crate::math::lanes::{or, Mask, V3s};
 use crate::math::Vec3;
-use crate::screen::{pick, Block, OTHERS};
+use crate::screen::{pick, Block, Levers, OTHERS};
 use crate::torque;
 
 /// The verdicts of all five tests of the filter.
@@ -78,13 +78,14 @@ pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
     if let Some(v) = accepted(&block.force_certificate(), 0) {
         return Ok(Some(Rejection::Forces(v)));
     }
-    let torques = block.first_torque_certificates();
+    let levers = block.levers(0);
+    let torques = block.first_torque_certificates(&levers);
     if let Some(rejection) = (0..4).find_map(|about| {
         accepted(&torques, about).map(|certificate| Rejection::Torques { about, certificate })
     }) {
         return Ok(Some(rejection));
     }
-    staged_rejection(grasp, &block)
+    staged_rejection(grasp, &block, &levers)
 }
 
 /// Whether the five tests' cheap candidates and quick proofs are formed four
@@ -111,8 +112,12 @@ fn accepted<const L: usize>((v, ok): &(V3s<L>, Mask<L>), l: usize) -> Option<Vec
 }
 
 /// The five tests in order on a validated grasp whose first candidates
-/// failed.
-fn staged_rejection(grasp: &Grasp, block: &Block<4>) -> Result<Option<Rejection>, Error> {
+/// failed (`levers`: its block's `levers(0)`).
+fn staged_rejection(
+    grasp: &Grasp,
+    block: &Block<4>,
+    levers: &Levers<4>,
+) -> Result<Option<Rejection>, Error> {
     let prepared = Prepared::new(grasp)?;
     if let Some(v) = prepared.forces(block).certificate() {
         return Ok(Some(Rejection::Forces(v)));
@@ -120,13 +125,13 @@ fn staged_rejection(grasp: &Grasp, block: &Block<4>) -> Result<Option<Rejection>
     // The torque tests' further candidates, all four at once, before their
     // quick proofs: most grasps that reach this point and do not span are
     // rejected by one, and a test that a candidate rejects cannot span.
-    let further = block.further_torque_certificates();
+    let further = block.further_torque_certificates(levers);
     if let Some(rejection) = (0..4).find_map(|about| {
         accepted(&further, about).map(|certificate| Rejection::Torques { about, certificate })
     }) {
         return Ok(Some(rejection));
     }
-    let quick = prepared.quick_torques(block);
+    let quick = prepared.quick_torques(levers);
     for (about, &quick) in quick.iter().enumerate() {
         if quick {
             continue;
@@ -157,22 +162,24 @@ pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
         return Ok(one_by_one::first_candidates(&block).is_none()
             && one_by_one::staged_rejection(grasp, &block)?.is_none());
     }
+    // The first candidates: the force test's (lane 0), then the four torque
+    // tests' together, so that one branch follows each (one branch for all
+    // five measured slower: the force test alone rejects about half, and
+    // needs no levers).
     let block = Block::of_origins(grasp);
-    Ok(survives_screen(&block) && staged_rejection(grasp, &block)?.is_none())
-}
-
-/// Whether no first candidate of the five tests is accepted on a
-/// [`Block::of_origins`] block: the force test's (lane 0), then the four
-/// torque tests' together, so that one branch follows each (one branch for
-/// all five measured slower: the force test alone rejects about half).
-#[inline]
-fn survives_screen(block: &Block<4>) -> bool {
-    block.force_certificate().1[0] == 0
-        && block
-            .first_torque_certificates()
-            .1
-            .iter()
-            .all(|&ok| ok == 0)
+    if block.force_certificate().1[0] != 0 {
+        return Ok(false);
+    }
+    let levers = block.levers(0);
+    if block
+        .first_torque_certificates(&levers)
+        .1
+        .iter()
+        .any(|&ok| ok != 0)
+    {
+        return Ok(false);
+    }
+    Ok(staged_rejection(grasp, &block, &levers)?.is_none())
 }
 
 /// All five tests, with their certificates.
@@ -187,9 +194,10 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
         Some(certificate) => Span::DoesNotSpan { certificate },
         None => prepared.forces(&block),
     };
+    let levers = block.levers(0);
     let (first, further) = (
-        block.first_torque_certificates(),
-        block.further_torque_certificates(),
+        block.first_torque_certificates(&levers),
+        block.further_torque_certificates(&levers),
     );
     // The quick proofs only for a test no candidate rejects, formed once
     // (all four lanes) when the first such test asks.
@@ -199,7 +207,7 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
         *t = match accepted(&first, k).or_else(|| accepted(&further, k)) {
             Some(certificate) => Span::DoesNotSpan { certificate },
             None if *pick(
-                quick.get_or_insert_with(|| prepared.quick_torques(&block)),
+                quick.get_or_insert_with(|| prepared.quick_torques(&levers)),
                 k,
             ) =>
             {
@@ -228,9 +236,9 @@ impl<'a> Prepared<'a> {
     }
 
     /// The quick proofs of the four torque tests, in four lanes, with the
-    /// levers of the grasp's [`Block::of_origins`] block.
-    fn quick_torques(&self, block: &Block<4>) -> [bool; 4] {
-        fans::quick_about_each(&block.levers(0), &self.cones)
+    /// levers of the grasp's [`Block::of_origins`] block (`levers(0)`).
+    fn quick_torques(&self, levers: &Levers<4>) -> [bool; 4] {
+        fans::quick_about_each(levers, &self.cones)
     }
 
     /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the
@@ -419,7 +427,8 @@ fn filter_block(grasps: &[Grasp], passes: &mut [bool]) -> Result<(), Error> {
             continue;
         }
         let staged = if FOUR_LANES {
-            staged_rejection(g, &Block::of_origins(g))
+            let block = Block::of_origins(g);
+            staged_rejection(g, &block, &block.levers(0))
         } else {
             one_by_one::staged_rejection(g, &Block::<1>::of_grasps(&[g]))
         };

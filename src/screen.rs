@@ -92,16 +92,18 @@ impl Block<4> {
     }
 
     /// The torque tests' first candidates, lane `k` about `p_k`, and the
-    /// lanes where they are accepted.
+    /// lanes where they are accepted, for the block's `levers(0)` (formed
+    /// once by the caller for every step that needs them).
     #[inline]
-    pub fn first_torque_certificates(&self) -> (V3s<4>, Mask<4>) {
-        self.torque_certificate(&self.levers(0))
+    pub fn first_torque_certificates(&self, levers: &Levers<4>) -> (V3s<4>, Mask<4>) {
+        self.torque_certificate(levers)
     }
 
-    /// The torque tests' further candidates, lane `k` about `p_k`.
+    /// The torque tests' further candidates, lane `k` about `p_k`, for the
+    /// block's `levers(0)`.
     #[inline]
-    pub fn further_torque_certificates(&self) -> (V3s<4>, Mask<4>) {
-        self.torque_certificate_extra(&self.levers(0))
+    pub fn further_torque_certificates(&self, levers: &Levers<4>) -> (V3s<4>, Mask<4>) {
+        self.torque_certificate_extra(levers)
     }
 }
 
