@@ -33,9 +33,14 @@ count() {
   sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "$out.log"
 }
 
-# check NAME VALUE LIMIT
+# check NAME VALUE LIMIT [FLOOR]: VALUE <= LIMIT, and >= FLOOR (a count of
+# almost nothing means the collected function was not found, renamed or
+# inlined away, and the guard would hold for any code).
 check() {
-  if [ "$2" -le "$3" ]; then
+  if [ "$2" -lt "${4:-0}" ]; then
+    printf 'FAIL %-8s %12d instructions: below %d, the collected function was not found\n' "$1" "$2" "$4"
+    failed=1
+  elif [ "$2" -le "$3" ]; then
     printf 'ok   %-8s %12d instructions (guard %d)\n' "$1" "$2" "$3"
   else
     printf 'FAIL %-8s %12d instructions (guard %d)\n' "$1" "$2" "$3"
@@ -49,10 +54,10 @@ check memset "${memset:-0}" 1000000
 
 quality=$(count "$work/quality" -- --toggle-collect='graspspan::quality::quality_in' \
   "$bin/quality_dump" --mesh 12 --seed 3 --out /dev/null)
-check quality "${quality:-999999999999}" 35000000
+check quality "${quality:-0}" 35000000 1000000
 
 filter=$(count "$work/filter" -- --toggle-collect='filter_classes::run*' \
   "$bin/filter_classes" pass 5000 spot)
-check filter "${filter:-999999999999}" 25000000
+check filter "${filter:-0}" 25000000 1000000
 
 exit "$failed"
