@@ -5,14 +5,14 @@
 #
 #   memset   `memset` inside a run of examples/quality_dump, which calls
 #            `quality` (a fresh workspace per call) on 20 mesh grasps:
-#            0 today; a workspace written whole on creation (0.8 MB, what
+#            3,372 today; a workspace written whole on creation (0.8 MB, what
 #            rustc does for an all-zero constant) costs ~28 million a call.
 #   quality  `quality_in` on the 96 grasps of `quality_dump --mesh 12 --seed 3`
 #            (48 force closure) at the default tolerance 1e-3: 27.9 million
 #            today; the guard is 35 million.
 #   filter   the filter on 5,000 grasps that pass all five tests
-#            (examples/filter_classes pass 5000 spot): 21.9 million today
-#            (4,381 a grasp); the guard is 25 million (5,000 a grasp).
+#            (examples/filter_classes pass 5000 spot): 21.8 million today
+#            (4,368 a grasp); the guard is 25 million (5,000 a grasp).
 #
 #   scripts/instruction-counts.sh     all three (builds the examples first)
 set -euo pipefail
@@ -30,7 +30,10 @@ count() {
   shift 2
   valgrind --tool=callgrind --callgrind-out-file="$out" "$@" >"$out.log" 2>&1 ||
     { cat "$out.log" >&2; echo "FAIL: valgrind $*" >&2; return 1; }
-  sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "$out.log"
+  local total
+  total=$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "$out.log")
+  [ -n "$total" ] || { cat "$out.log" >&2; echo "FAIL: no count from valgrind $*" >&2; return 1; }
+  echo "$total"
 }
 
 # check NAME VALUE LIMIT [FLOOR]: VALUE <= LIMIT, and >= FLOOR (a count of

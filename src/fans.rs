@@ -257,6 +257,8 @@ mod tests {
                 let c = crate::Contact::new(positions[i], n, mu);
                 FrictionCone::of_contact(&c, i).unwrap_or(FrictionCone::PLACEHOLDER)
             });
+            // Only the positions enter the block's levers; the cones above
+            // carry the normals and friction.
             let grasp = crate::Grasp::new(core::array::from_fn(|i| {
                 crate::Contact::new(positions[i], Vec3::new(0.0, 0.0, 1.0), 0.5)
             }));

@@ -79,7 +79,7 @@ pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
         return Ok(Some(Rejection::Forces(v)));
     }
     let levers = block.levers(0);
-    let torques = block.first_torque_certificates(&levers);
+    let torques = block.torque_certificate(&levers);
     if let Some(rejection) = (0..4).find_map(|about| {
         accepted(&torques, about).map(|certificate| Rejection::Torques { about, certificate })
     }) {
@@ -125,7 +125,7 @@ fn staged_rejection(
     // The torque tests' further candidates, all four at once, before their
     // quick proofs: most grasps that reach this point and do not span are
     // rejected by one, and a test that a candidate rejects cannot span.
-    let further = block.further_torque_certificates(levers);
+    let further = block.torque_certificate_extra(levers);
     if let Some(rejection) = (0..4).find_map(|about| {
         accepted(&further, about).map(|certificate| Rejection::Torques { about, certificate })
     }) {
@@ -172,7 +172,7 @@ pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
     }
     let levers = block.levers(0);
     if block
-        .first_torque_certificates(&levers)
+        .torque_certificate(&levers)
         .1
         .iter()
         .any(|&ok| ok != 0)
@@ -196,8 +196,8 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
     };
     let levers = block.levers(0);
     let (first, further) = (
-        block.first_torque_certificates(&levers),
-        block.further_torque_certificates(&levers),
+        block.torque_certificate(&levers),
+        block.torque_certificate_extra(&levers),
     );
     // The quick proofs only for a test no candidate rejects, formed once
     // (all four lanes) when the first such test asks.

@@ -90,21 +90,6 @@ impl Block<4> {
     pub fn of_origins(grasp: &Grasp) -> Block<4> {
         Block::of_lanes::<false>(|k, i| pick(&grasp.contacts, *pick(pick(&ORIGIN_ORDER, k), i)))
     }
-
-    /// The torque tests' first candidates, lane `k` about `p_k`, and the
-    /// lanes where they are accepted, for the block's `levers(0)` (formed
-    /// once by the caller for every step that needs them).
-    #[inline]
-    pub fn first_torque_certificates(&self, levers: &Levers<4>) -> (V3s<4>, Mask<4>) {
-        self.torque_certificate(levers)
-    }
-
-    /// The torque tests' further candidates, lane `k` about `p_k`, for the
-    /// block's `levers(0)`.
-    #[inline]
-    pub fn further_torque_certificates(&self, levers: &Levers<4>) -> (V3s<4>, Mask<4>) {
-        self.torque_certificate_extra(levers)
-    }
 }
 
 /// The levers `p_j − p_k` of the torque test about `p_k` (contacts

@@ -53,8 +53,9 @@ macro_rules! unlinkable_panic_handler {
 }
 
 /// A size probe's whole image: [`unlinkable_panic_handler!`] and an entry
-/// that forever reads the opaque grasp into `g` and keeps `$probe(g)`'s
-/// value opaque, so the image holds the runtime and what `$probe` calls.
+/// that forever reads the opaque grasp into `g` and keeps the value of the
+/// expression `$probe` opaque, so the image holds the runtime and what
+/// `$probe` calls.
 #[macro_export]
 macro_rules! size_probe {
     (|$g:ident| $probe:expr) => {
