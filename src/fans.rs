@@ -16,6 +16,7 @@
 use crate::cone::FrictionCone;
 use crate::math::lanes::{and, map2, mask, or, sqrt, Lanes, Mask, V3s};
 use crate::screen::{pick, Levers};
+use crate::torque::three_fans_span;
 
 /// Threshold of the quick proofs on products of unit vectors (the one-test
 /// code's).
@@ -33,10 +34,8 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &[FrictionCone; 4]) ->
     let [a, b, c] = &sets;
     // Three fans: Lemma 3.1 with each fan's two edges.
     let all_fans = and(&and(&a.fan, &b.fan), &c.fan);
-    let lemma = or(
-        &or(&pair_spans(a, b, c), &pair_spans(b, a, c)),
-        &pair_spans(c, a, b),
-    );
+    let edges = |s: &Sets| [s.plus, s.minus];
+    let lemma = three_fans_span(&edges(a), &edges(b), &edges(c));
     let fans_span = and(&all_fans, &lemma);
     // A whole plane among them (the first one decides, as in the one-test
     // code): the other sets must reach both of its sides.
@@ -135,38 +134,6 @@ impl Sets {
     }
 }
 
-/// Lemma 3.1 with both edges `p, q` of fan `a`, one edge `x` of `b` and one
-/// edge `y` of `c`, for the four choices of `x, y` (`fan_pair_spans` of
-/// the one-test code, every choice formed): a choice proves spanning when
-/// `x` and `y` lie clearly on opposite sides of the plane of `p, q` and
-/// `σ·q·(x × y)`, `−σ·p·(x × y)` exceed the margin, `σ = ±1` the side
-/// (multiplying by `σ` is exact, so comparing `±value` is the same test).
-#[inline(always)]
-fn pair_spans(a: &Sets, b: &Sets, c: &Sets) -> Mask<4> {
-    let (p, q) = (&a.plus, &a.minus);
-    let pq = p.cross(q);
-    let (dx1, dx2) = (neg(&pq.dot(&b.plus)), neg(&pq.dot(&b.minus)));
-    let (dy1, dy2) = (pq.dot(&c.plus), pq.dot(&c.minus));
-    let above = |d: &Lanes<4>| test(d, |d| d > QUICK_MARGIN);
-    let below = |d: &Lanes<4>| test(d, |d| d < -QUICK_MARGIN);
-    let choice = |x: &V3s<4>, dx: &Lanes<4>, y: &V3s<4>, dy: &Lanes<4>| -> Mask<4> {
-        let xy = x.cross(y);
-        let (qxy, pxy) = (q.dot(&xy), neg(&p.dot(&xy)));
-        let plus = and(
-            &and(&above(dx), &above(dy)),
-            &and(&above(&qxy), &above(&pxy)),
-        );
-        let (nq, np) = (neg(&qxy), neg(&pxy));
-        let minus = and(&and(&below(dx), &below(dy)), &and(&above(&nq), &above(&np)));
-        or(&plus, &minus)
-    };
-    let (x1, x2, y1, y2) = (&b.plus, &b.minus, &c.plus, &c.minus);
-    or(
-        &or(&choice(x1, &dx1, y1, &dy1), &choice(x1, &dx1, y2, &dy2)),
-        &or(&choice(x2, &dx2, y1, &dy1), &choice(x2, &dx2, y2, &dy2)),
-    )
-}
-
 /// Lanes where slot `p`'s set is a plane that the other two sets reach on
 /// both sides (`plane_is_crossed` of the one-test code): a fan by an edge
 /// beyond the margin, another plane unless it is the same plane; any other
@@ -197,12 +164,6 @@ fn plane_is_crossed(sets: &[Sets; 3], p: usize) -> Mask<4> {
         known = and(&known, &or(&set.fan, &set.plane));
     }
     and(&known, &and(&above, &below))
-}
-
-/// Lane-wise negation (exact).
-#[inline(always)]
-fn neg(a: &Lanes<4>) -> Lanes<4> {
-    a.map(|a| -a)
 }
 
 /// Lanes where `f(a)` holds.

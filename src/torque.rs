@@ -41,6 +41,7 @@ use crate::certificate::{kernel_torque_admits, lever_cones, placeholder_lever, L
 use crate::cone::FrictionCone;
 use crate::contact::Contact;
 use crate::error::Error;
+use crate::math::lanes::{mask, Lanes, Mask, V3s};
 use crate::math::{scalar, Vec3};
 use crate::separation::{dual_of, plane_normals_through_pairs, Dual, Polygon, MAX_GENERATORS};
 
@@ -206,39 +207,79 @@ fn shapes_span(sets: &[Shape; 3]) -> bool {
     let [Shape::Fan(a), Shape::Fan(b), Shape::Fan(c)] = *sets else {
         return false;
     };
-    fan_pair_spans(a, b, c) || fan_pair_spans(b, a, c) || fan_pair_spans(c, a, b)
+    let one = |(p, q): (Vec3, Vec3)| [V3s::<1>::of(p), V3s::<1>::of(q)];
+    three_fans_span(&one(a), &one(b), &one(c))[0] != 0
 }
 
-/// Lemma 3.1 with both unit edges `p, q` of one fan, one edge `x` of the
-/// second and one edge `y` of the third, for the four choices of `x, y`:
-/// the Cramer coefficients of `λ_p p + λ_q q + λ_x x + λ_y y = 0`, `(q·(x ×
-/// y), −p·(x × y), (p × q)·y, −(p × q)·x)`, share a strict sign beyond
-/// [`QUICK_MARGIN`]. The last two are formed once per edge, and a choice
-/// whose edges are not clearly on opposite sides of the plane of `p, q`
-/// is dropped before its cross product is formed.
-#[inline]
-fn fan_pair_spans((p, q): (Vec3, Vec3), (x1, x2): (Vec3, Vec3), (y1, y2): (Vec3, Vec3)) -> bool {
-    let pq = p.cross(q);
-    let (dx1, dx2) = (-pq.dot(x1), -pq.dot(x2));
-    let (dy1, dy2) = (pq.dot(y1), pq.dot(y2));
-    [
-        (x1, dx1, y1, dy1),
-        (x1, dx1, y2, dy2),
-        (x2, dx2, y1, dy1),
-        (x2, dx2, y2, dy2),
-    ]
-    .into_iter()
-    .any(|(x, dx, y, dy)| {
-        let sign = if dx > QUICK_MARGIN && dy > QUICK_MARGIN {
-            1.0
-        } else if dx < -QUICK_MARGIN && dy < -QUICK_MARGIN {
-            -1.0
-        } else {
-            return false;
-        };
-        let xy = x.cross(y);
-        sign * q.dot(xy) > QUICK_MARGIN && sign * -p.dot(xy) > QUICK_MARGIN
-    })
+/// Lemma 3.1 on three fans, lane by lane: the lanes where some four of the
+/// six unit edges (`a = [a1, a2]`, and so on) positively span R^3 beyond
+/// [`QUICK_MARGIN`]. The four are the two edges `p, q` of one fan, an edge
+/// `x` of the second and an edge `y` of the third; they span when the
+/// Cramer coefficients of `λ_p p + λ_q q + λ_x x + λ_y y = 0`,
+/// `(det(q, x, y), −det(p, x, y), (p × q)·y, −(p × q)·x)`, share a strict
+/// sign. The twelve choices share their determinants: the eight
+/// `det(a_i, b_j, c_k) = a_i·(b_j × c_k)` (a `det(q, x, y)` of any choice
+/// is one of them up to an exact sign, the order of its rows being a
+/// permutation) and the twelve products of each fan's `e1 × e2` with the
+/// other fans' edges, 7 cross products and 20 dot products in all. Each
+/// is within `2^-21` of its exact value for unit edges, far inside the
+/// margin, so a lane that passes spans exactly. One code for the one-test
+/// quick proof (`L = 1`) and the filter's four-lane one (`L = 4`), so they
+/// decide bit for bit alike.
+#[inline(always)]
+pub(crate) fn three_fans_span<const L: usize>(
+    a: &[V3s<L>; 2],
+    b: &[V3s<L>; 2],
+    c: &[V3s<L>; 2],
+) -> Mask<L> {
+    let ([a1, a2], [b1, b2], [c1, c2]) = (a, b, c);
+    // The products of each fan's edge normal with the other fans' edges.
+    let (pa, pb, pc) = (a1.cross(a2), b1.cross(b2), c1.cross(c2));
+    let (ab1, ab2, ac1, ac2) = (pa.dot(b1), pa.dot(b2), pa.dot(c1), pa.dot(c2));
+    let (ba1, ba2, bc1, bc2) = (pb.dot(a1), pb.dot(a2), pb.dot(c1), pb.dot(c2));
+    let (ca1, ca2, cb1, cb2) = (pc.dot(a1), pc.dot(a2), pc.dot(b1), pc.dot(b2));
+    // `tijk`: det(a_i, b_j, c_k) = a_i·(b_j × c_k).
+    let (m11, m12, m21, m22) = (b1.cross(c1), b1.cross(c2), b2.cross(c1), b2.cross(c2));
+    let (t111, t211) = (a1.dot(&m11), a2.dot(&m11));
+    let (t112, t212) = (a1.dot(&m12), a2.dot(&m12));
+    let (t121, t221) = (a1.dot(&m21), a2.dot(&m21));
+    let (t122, t222) = (a1.dot(&m22), a2.dot(&m22));
+    // A choice's coefficients are `(u1, −v1, u2, −v2)`: they share a sign
+    // beyond the margin when `min(u) > M` and `max(v) < −M`, or the
+    // reverse (negation is exact).
+    let choices = [
+        // Fan a as the pair (x = b_j, y = c_k): (det(a2, b_j, c_k),
+        // −det(a1, b_j, c_k), A·c_k, −A·b_j).
+        [t211, ac1, t111, ab1],
+        [t212, ac2, t112, ab1],
+        [t221, ac1, t121, ab2],
+        [t222, ac2, t122, ab2],
+        // Fan b as the pair (x = a_i, y = c_k): (det(a_i, b1, c_k),
+        // B·c_k, −det(a_i, b2, c_k), −B·a_i).
+        [t111, bc1, t121, ba1],
+        [t112, bc2, t122, ba1],
+        [t211, bc1, t221, ba2],
+        [t212, bc2, t222, ba2],
+        // Fan c as the pair (x = a_i, y = b_j): (det(a_i, b_j, c2),
+        // C·b_j, −det(a_i, b_j, c1), −C·a_i).
+        [t112, cb1, t111, ca1],
+        [t122, cb2, t121, ca1],
+        [t212, cb1, t211, ca2],
+        [t222, cb2, t221, ca2],
+    ];
+    let mut found = [0; L];
+    for [u1, u2, v1, v2] in &choices {
+        for (l, f) in found.iter_mut().enumerate() {
+            let at = |a: &Lanes<L>| a.get(l).copied().unwrap_or(0.0);
+            let (u1, u2, v1, v2) = (at(u1), at(u2), at(v1), at(v2));
+            let plus = (u1 > QUICK_MARGIN) & (u2 > QUICK_MARGIN);
+            let plus = plus & (v1 < -QUICK_MARGIN) & (v2 < -QUICK_MARGIN);
+            let minus = (u1 < -QUICK_MARGIN) & (u2 < -QUICK_MARGIN);
+            let minus = minus & (v1 > QUICK_MARGIN) & (v2 > QUICK_MARGIN);
+            *f |= mask(plus | minus);
+        }
+    }
+    found
 }
 
 /// Threshold of the quick proofs on products of unit vectors.
@@ -396,4 +437,131 @@ fn find_separating_direction(levers: &[LeverCone]) -> Option<Vec3> {
                 .chain(core::iter::once(Vec3::new(0.0, 0.0, 1.0)))
                 .find_map(|r| verify(r).or_else(|| verify(-r)))
         })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    type F3 = [f64; 3];
+
+    fn f64v(v: Vec3) -> F3 {
+        [f64::from(v.x), f64::from(v.y), f64::from(v.z)]
+    }
+
+    fn cross(a: F3, b: F3) -> F3 {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    }
+
+    fn dot(a: F3, b: F3) -> f64 {
+        a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    }
+
+    /// Lemma 3.1 in f64, written from its statement: for each fan as the
+    /// pair `p, q` and each edge `x`, `y` of the other two, the Cramer
+    /// coefficients `(q·(x × y), −p·(x × y), (p × q)·y, −(p × q)·x)` share a
+    /// sign beyond the margin. `None` when some coefficient lies within
+    /// `1e-5` of `±M` (the f32 code's rounding, below `2^-21`, could then
+    /// decide either way).
+    fn lemma_in_f64(fans: [[F3; 2]; 3]) -> Option<bool> {
+        let m = f64::from(QUICK_MARGIN);
+        let mut spans = false;
+        for pair in 0..3 {
+            let [p, q] = fans[pair];
+            let (o1, o2) = ((pair + 1) % 3, (pair + 2) % 3);
+            let (first, second) = (fans[o1.min(o2)], fans[o1.max(o2)]);
+            for x in first {
+                for y in second {
+                    let xy = cross(x, y);
+                    let pq = cross(p, q);
+                    let l = [dot(q, xy), -dot(p, xy), dot(pq, y), -dot(pq, x)];
+                    if l.iter().any(|v| (v.abs() - m).abs() < 1e-5) {
+                        return None;
+                    }
+                    spans |= l.iter().all(|&v| v > m) || l.iter().all(|&v| v < -m);
+                }
+            }
+        }
+        Some(spans)
+    }
+
+    /// Six unit vectors that pass the lemma positively span R^3: no plane
+    /// through two of them has all six on one closed side.
+    fn positively_span(e: &[F3; 6]) -> bool {
+        (0..6).all(|i| {
+            (i + 1..6).all(|j| {
+                let n = cross(e[i], e[j]);
+                dot(n, n) < 1e-18
+                    || (e.iter().any(|&v| dot(n, v) < -1e-9) && e.iter().any(|&v| dot(n, v) > 1e-9))
+            })
+        })
+    }
+
+    /// The shared-determinant form decides as the lemma's statement in
+    /// f64 wherever rounding cannot matter, in one lane and in four, and
+    /// every "spans" is a positive spanning set.
+    #[test]
+    fn three_fans_span_decides_as_lemma_3_1() {
+        let mut rng = ChaCha8Rng::seed_from_u64(41);
+        let unit = |rng: &mut ChaCha8Rng| loop {
+            let v = Vec3::new(
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+            );
+            if let Some(u) = v.normalized() {
+                break u;
+            }
+        };
+        let (mut spans, mut not, mut near) = (0, 0, 0);
+        for _ in 0..50_000 {
+            let mut lanes = [[[V3s::<4>::ZERO; 2]; 3]; 1];
+            let mut each = [[[Vec3::ZERO; 2]; 3]; 4];
+            for (l, fans) in each.iter_mut().enumerate() {
+                for (f, fan) in fans.iter_mut().enumerate() {
+                    let first = unit(&mut rng);
+                    // Some fans narrow (nearly coplanar choices).
+                    let second = if rng.gen_bool(0.2) {
+                        (first + unit(&mut rng) * 0.01)
+                            .normalized()
+                            .unwrap_or(first)
+                    } else {
+                        unit(&mut rng)
+                    };
+                    *fan = [first, second];
+                    lanes[0][f][0].set_lane(l, first);
+                    lanes[0][f][1].set_lane(l, second);
+                }
+            }
+            let [a, b, c] = &lanes[0];
+            let four = three_fans_span(a, b, c);
+            for (l, fans) in each.iter().enumerate() {
+                let one = |f: usize| [V3s::<1>::of(fans[f][0]), V3s::<1>::of(fans[f][1])];
+                let single = three_fans_span(&one(0), &one(1), &one(2))[0] != 0;
+                assert_eq!(single, four[l] != 0, "{fans:?}");
+                let exact = fans.map(|f| f.map(f64v));
+                match lemma_in_f64(exact) {
+                    Some(expected) => assert_eq!(single, expected, "{fans:?}"),
+                    None => near += 1,
+                }
+                if single {
+                    let e = [0, 1, 2, 3, 4, 5].map(|i| exact[i / 2][i % 2]);
+                    assert!(positively_span(&e), "{fans:?}");
+                    spans += 1;
+                } else {
+                    not += 1;
+                }
+            }
+        }
+        assert!(
+            spans > 40_000 && not > 40_000 && near < 4_000,
+            "{spans} {not} {near}"
+        );
+    }
 }

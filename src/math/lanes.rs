@@ -245,6 +245,16 @@ impl<const L: usize> V3s<L> {
         super::Vec3::new(get(&self.x), get(&self.y), get(&self.z))
     }
 
+    /// `v` in every lane.
+    #[inline(always)]
+    pub fn of(v: super::Vec3) -> V3s<L> {
+        V3s {
+            x: [v.x; L],
+            y: [v.y; L],
+            z: [v.z; L],
+        }
+    }
+
     /// Writes `v` into lane `l` (no-op past the last lane).
     #[inline(always)]
     pub fn set_lane(&mut self, l: usize, v: super::Vec3) {
