@@ -46,9 +46,13 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &[FrictionCone; 4]) ->
     if some_plane.iter().any(|&p| p != 0) {
         let mut earlier_plane = [0; 4];
         for p in 0..3 {
-            let first = and(&pick(&sets, p).plane, &earlier_plane.map(|e| !e));
-            planes_span = or(&planes_span, &and(&first, &plane_is_crossed(&sets, p)));
-            earlier_plane = or(&earlier_plane, &pick(&sets, p).plane);
+            let plane = &pick(&sets, p).plane;
+            let first = and(plane, &earlier_plane.map(|e| !e));
+            // A slot that is the first plane of no lane decides nothing.
+            if first.iter().any(|&f| f != 0) {
+                planes_span = or(&planes_span, &and(&first, &plane_is_crossed(&sets, p)));
+            }
+            earlier_plane = or(&earlier_plane, plane);
         }
     }
     or(&fans_span, &planes_span).map(|m| m != 0)
