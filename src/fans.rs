@@ -13,8 +13,8 @@
 //! half-plane, `{0}`, a set near a boundary between the shapes, a lever out
 //! of range) is left to the one-test code, which treats those cases.
 
-use crate::cone::FrictionCone;
-use crate::math::lanes::{and, map2, mask, or, sqrt, Lanes, Mask, V3s};
+use crate::cone::FourCones;
+use crate::math::lanes::{and, map2, mask, or, permuted, sqrt, Lanes, Mask, V3s};
 use crate::screen::{pick, Levers};
 use crate::torque::three_fans_span;
 
@@ -28,7 +28,7 @@ const QUICK_MARGIN: f32 = 1e-4;
 /// [`crate::screen::Block::of_origins`] levers about lane `k`'s contact (`levers(0)`),
 /// the same f32 differences `p_j − p_k` and squared norms the one-test code
 /// forms.
-pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &[FrictionCone; 4]) -> [bool; 4] {
+pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 4] {
     let (r, r2) = levers.lanes();
     let sets = [0, 1, 2].map(|slot| Sets::of_slot(pick(r, slot), pick(r2, slot), cones, slot));
     let [a, b, c] = &sets;
@@ -77,18 +77,11 @@ impl Sets {
     /// The fans of slot `slot` (`Shape::of_lever` of the one-test code,
     /// lane by lane), for its levers `r` and their squared norms `r2`.
     #[inline(always)]
-    fn of_slot(r: &V3s<4>, r2: &Lanes<4>, cones: &[FrictionCone; 4], slot: usize) -> Sets {
+    fn of_slot(r: &V3s<4>, r2: &Lanes<4>, cones: &FourCones, slot: usize) -> Sets {
         let r = *r;
-        let contacts = *pick(&SLOT_CONTACTS, slot);
-        let lanes = |f: fn(&FrictionCone) -> f32| -> Lanes<4> {
-            [0, 1, 2, 3].map(|k| f(pick(cones, *pick(&contacts, k))))
-        };
-        let axis = V3s {
-            x: lanes(|c| c.axis.x),
-            y: lanes(|c| c.axis.y),
-            z: lanes(|c| c.axis.z),
-        };
-        let s = lanes(|c| c.sin_half_angle);
+        let contacts = pick(&SLOT_CONTACTS, slot);
+        let axis = cones.axis.permuted(contacts);
+        let s = permuted(&cones.sin_half_angle, contacts);
         let m = r.cross(&axis);
         let m2 = m.norm_squared();
         let r2 = *r2;
@@ -189,6 +182,7 @@ fn test2(a: &Lanes<4>, b: &Lanes<4>, f: impl Fn(f32, f32) -> bool) -> Mask<4> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::cone::FrictionCone;
     use crate::math::Vec3;
     use crate::screen::{Block, OTHERS};
 
@@ -227,7 +221,8 @@ mod tests {
             let grasp = crate::Grasp::new(core::array::from_fn(|i| {
                 crate::Contact::new(positions[i], Vec3::new(0.0, 0.0, 1.0), 0.5)
             }));
-            let lanes = quick_about_each(&Block::of_origins(&grasp).levers(0), &cones);
+            let four = FourCones::of(&cones);
+            let lanes = quick_about_each(&Block::of_origins(&grasp).levers(0), &four);
             for (k, &quick) in lanes.iter().enumerate() {
                 let others = OTHERS[k].map(|j| (positions[j] - positions[k], &cones[j]));
                 assert_eq!(

@@ -7,7 +7,7 @@
 //! every failure comes with its certificate.
 
 use crate::certificate::{levers_about, placeholder_lever, LeverCone, Span};
-use crate::cone::FrictionCone;
+use crate::cone::{FourCones, FrictionCone};
 use crate::contact::Grasp;
 use crate::error::Error;
 use crate::fans;
@@ -118,7 +118,7 @@ fn staged_rejection(
     block: &Block<4>,
     levers: &Levers<4>,
 ) -> Result<Option<Rejection>, Error> {
-    let prepared = Prepared::new(grasp)?;
+    let (prepared, four) = Prepared::with_lanes(grasp, block)?;
     if let Some(v) = prepared.forces(block).certificate() {
         return Ok(Some(Rejection::Forces(v)));
     }
@@ -131,7 +131,7 @@ fn staged_rejection(
     }) {
         return Ok(Some(rejection));
     }
-    let quick = prepared.quick_torques(levers);
+    let quick = Prepared::quick_torques(levers, &four);
     for (about, &quick) in quick.iter().enumerate() {
         if quick {
             continue;
@@ -189,7 +189,7 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
         return one_by_one::report(grasp);
     }
     let block = Block::of_origins(grasp);
-    let prepared = Prepared::new(grasp)?;
+    let (prepared, four) = Prepared::with_lanes(grasp, &block)?;
     let forces = match accepted(&block.force_certificate(), 0) {
         Some(certificate) => Span::DoesNotSpan { certificate },
         None => prepared.forces(&block),
@@ -207,7 +207,7 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
         *t = match accepted(&first, k).or_else(|| accepted(&further, k)) {
             Some(certificate) => Span::DoesNotSpan { certificate },
             None if *pick(
-                quick.get_or_insert_with(|| prepared.quick_torques(&levers)),
+                quick.get_or_insert_with(|| Prepared::quick_torques(&levers, &four)),
                 k,
             ) =>
             {
@@ -235,10 +235,30 @@ impl<'a> Prepared<'a> {
         Ok(Prepared { grasp, cones })
     }
 
+    /// The cones of a validated grasp and its [`Block::of_origins`] block,
+    /// formed four at a time from the block's normals (the same values as
+    /// [`Prepared::new`]), and in lanes for the quick proofs.
+    fn with_lanes(grasp: &'a Grasp, block: &Block<4>) -> Result<(Prepared<'a>, FourCones), Error> {
+        let (normals, squared) = block.first_normals();
+        let mu = [0, 1, 2, 3].map(|i| pick(&grasp.contacts, i).mu);
+        if let Some(four) = FourCones::of_normals(normals, squared, &mu) {
+            return Ok((
+                Prepared {
+                    grasp,
+                    cones: four.cones(),
+                },
+                four,
+            ));
+        }
+        let prepared = Prepared::new(grasp)?;
+        let four = FourCones::of(&prepared.cones);
+        Ok((prepared, four))
+    }
+
     /// The quick proofs of the four torque tests, in four lanes, with the
     /// levers of the grasp's [`Block::of_origins`] block (`levers(0)`).
-    fn quick_torques(&self, levers: &Levers<4>) -> [bool; 4] {
-        fans::quick_about_each(levers, &self.cones)
+    fn quick_torques(levers: &Levers<4>, cones: &FourCones) -> [bool; 4] {
+        fans::quick_about_each(levers, cones)
     }
 
     /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the

@@ -92,6 +92,15 @@ impl Block<4> {
     }
 }
 
+impl<const L: usize> Block<L> {
+    /// The normals of contact slot 0 and their squared norms: in a
+    /// [`Block::of_origins`] block, lane `i` holds contact `i`'s.
+    #[inline(always)]
+    pub fn first_normals(&self) -> (&V3s<L>, &Lanes<L>) {
+        (pick(&self.normals, 0), pick(&self.normals_squared, 0))
+    }
+}
+
 /// The levers `p_j − p_k` of the torque test about `p_k` (contacts
 /// `OTHERS[k]`, in order), their squared norms, and the lanes where all
 /// three are within the guard.

@@ -78,6 +78,14 @@ pub fn within<const L: usize>(x: &Lanes<L>, lo: f32, hi: f32) -> Mask<L> {
     out
 }
 
+/// The lanes of `a` in the order `index` (exact: a permutation, one
+/// shuffle for constant indices).
+#[inline(always)]
+pub fn permuted(a: &Lanes<4>, &[i, j, k, l]: &[usize; 4]) -> Lanes<4> {
+    let at = |i: usize| a.get(i).copied().unwrap_or(0.0);
+    [at(i), at(j), at(k), at(l)]
+}
+
 /// An estimate of `1/√x` for normal positive `x`, within 2e-3 relative
 /// (an exponent-halving first guess, then one Newton step; no square root,
 /// no division). Only ever used to weight a candidate direction, never in a
@@ -262,6 +270,18 @@ impl<const L: usize> V3s<L> {
             (self.x.get_mut(l), self.y.get_mut(l), self.z.get_mut(l))
         {
             (*x, *y, *z) = (v.x, v.y, v.z);
+        }
+    }
+}
+
+impl V3s<4> {
+    /// The lanes in the order `index` ([`permuted`]).
+    #[inline(always)]
+    pub fn permuted(&self, index: &[usize; 4]) -> V3s<4> {
+        V3s {
+            x: permuted(&self.x, index),
+            y: permuted(&self.y, index),
+            z: permuted(&self.z, index),
         }
     }
 }
