@@ -41,7 +41,7 @@ use crate::certificate::{kernel_torque_admits, lever_cones, placeholder_lever, L
 use crate::cone::FrictionCone;
 use crate::contact::Contact;
 use crate::error::Error;
-use crate::math::lanes::{mask, Lanes, Mask, V3s};
+use crate::math::lanes::{map2, mask, Lanes, Mask, V3s};
 use crate::math::{scalar, Vec3};
 use crate::separation::{dual_of, plane_normals_through_pairs, Dual, Polygon, MAX_GENERATORS};
 
@@ -267,19 +267,35 @@ pub(crate) fn three_fans_span<const L: usize>(
         [t212, cb1, t211, ca2],
         [t222, cb2, t221, ca2],
     ];
+    // Through the lanes' smaller and larger of each pair (exact): the
+    // lanes of fans are finite, and the others' results are not read.
     let mut found = [0; L];
     for [u1, u2, v1, v2] in &choices {
-        for (l, f) in found.iter_mut().enumerate() {
-            let at = |a: &Lanes<L>| a.get(l).copied().unwrap_or(0.0);
-            let (u1, u2, v1, v2) = (at(u1), at(u2), at(v1), at(v2));
-            let plus = (u1 > QUICK_MARGIN) & (u2 > QUICK_MARGIN);
-            let plus = plus & (v1 < -QUICK_MARGIN) & (v2 < -QUICK_MARGIN);
-            let minus = (u1 < -QUICK_MARGIN) & (u2 < -QUICK_MARGIN);
-            let minus = minus & (v1 > QUICK_MARGIN) & (v2 > QUICK_MARGIN);
+        let (low_u, high_u) = (lesser(u1, u2), greater(u1, u2));
+        let (low_v, high_v) = (lesser(v1, v2), greater(v1, v2));
+        for ((f, (&lu, &hu)), (&lv, &hv)) in found
+            .iter_mut()
+            .zip(low_u.iter().zip(&high_u))
+            .zip(low_v.iter().zip(&high_v))
+        {
+            let plus = (lu > QUICK_MARGIN) & (hv < -QUICK_MARGIN);
+            let minus = (hu < -QUICK_MARGIN) & (lv > QUICK_MARGIN);
             *f |= mask(plus | minus);
         }
     }
     found
+}
+
+/// The smaller of each pair of lanes.
+#[inline(always)]
+fn lesser<const L: usize>(a: &Lanes<L>, b: &Lanes<L>) -> Lanes<L> {
+    map2(a, b, |a, b| if a < b { a } else { b })
+}
+
+/// The larger of each pair of lanes.
+#[inline(always)]
+fn greater<const L: usize>(a: &Lanes<L>, b: &Lanes<L>) -> Lanes<L> {
+    map2(a, b, |a, b| if a > b { a } else { b })
 }
 
 /// Threshold of the quick proofs on products of unit vectors.
