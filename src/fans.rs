@@ -35,7 +35,7 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
     // Three fans: Lemma 3.1 with each fan's two edges.
     let all_fans = and(&and(&a.fan, &b.fan), &c.fan);
     let edges = |s: &Sets| [s.plus, s.minus];
-    let lemma = three_fans_span(&edges(a), &edges(b), &edges(c));
+    let lemma = three_fans_span(&edges(a), &edges(b), &edges(c), &all_fans);
     let fans_span = and(&all_fans, &lemma);
     // A whole plane among them (the first one decides, as in the one-test
     // code): the other sets must reach both of its sides.

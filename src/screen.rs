@@ -385,19 +385,23 @@ impl<const L: usize> Block<L> {
             &squared(&e_a_ac, &qac, a, rrc, rra),
             &squared(&e_b_bc, &qbc, b, rrc, rrb),
         );
-        let mut found = (V3s::<L>::ZERO, [0; L]);
-        for (r, fit, e1, e2, flip1, flip2) in [
-            (ra, &fit_a, &e_b_ab, &e_c_ac, false, false),
-            (rb, &fit_b, &e_a_ab, &e_c_bc, true, false),
-            (rc, &fit_c, &e_a_ac, &e_b_bc, true, true),
-        ] {
+        let signed = |fit: &Mask<L>, e1, e2, flip1: bool, flip2: bool| {
             let plus = and(fit, &and(&positive(e1, flip1), &positive(e2, flip2)));
             let minus = and(fit, &and(&positive(e1, !flip1), &positive(e2, !flip2)));
+            (plus, minus)
+        };
+        let a = signed(&fit_a, &e_b_ab, &e_c_ac, false, false);
+        let b = signed(&fit_b, &e_a_ab, &e_c_bc, true, false);
+        let c = signed(&fit_c, &e_a_ac, &e_b_bc, true, true);
+        // Most calls accept nothing: then no certificate is assembled.
+        let any = or(&or(&or(&a.0, &a.1), &or(&b.0, &b.1)), &or(&c.0, &c.1));
+        let mut found = (V3s::<L>::ZERO, [0; L]);
+        if any.iter().all(|&m| m == 0) {
+            return found;
+        }
+        for (r, (plus, minus)) in [(ra, a), (rb, b), (rc, c)] {
             found = first_of(found, (*r, plus));
             found = first_of(found, (r.neg(), minus));
-            if all(&found.1) {
-                return found;
-            }
         }
         found
     }

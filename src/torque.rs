@@ -208,7 +208,7 @@ fn shapes_span(sets: &[Shape; 3]) -> bool {
         return false;
     };
     let one = |(p, q): (Vec3, Vec3)| [V3s::<1>::of(p), V3s::<1>::of(q)];
-    three_fans_span(&one(a), &one(b), &one(c))[0] != 0
+    three_fans_span(&one(a), &one(b), &one(c), &[u32::MAX])[0] != 0
 }
 
 /// Lemma 3.1 on three fans, lane by lane: the lanes where some four of the
@@ -221,7 +221,9 @@ fn shapes_span(sets: &[Shape; 3]) -> bool {
 /// `det(a_i, b_j, c_k) = a_i·(b_j × c_k)` (a `det(q, x, y)` of any choice
 /// is one of them up to an exact sign, the order of its rows being a
 /// permutation) and the twelve products of each fan's `e1 × e2` with the
-/// other fans' edges, 7 cross products and 20 dot products in all. Each
+/// other fans' edges: at most 7 cross products and 20 dot products, the
+/// second and third fan taken as the pair only where a wanted lane is still
+/// open. Each
 /// is within `2^-21` of its exact value for unit edges, far inside the
 /// margin, so a lane that passes spans exactly. One code for the one-test
 /// quick proof (`L = 1`) and the filter's four-lane one (`L = 4`), so they
@@ -231,13 +233,9 @@ pub(crate) fn three_fans_span<const L: usize>(
     a: &[V3s<L>; 2],
     b: &[V3s<L>; 2],
     c: &[V3s<L>; 2],
+    wanted: &Mask<L>,
 ) -> Mask<L> {
     let ([a1, a2], [b1, b2], [c1, c2]) = (a, b, c);
-    // The products of each fan's edge normal with the other fans' edges.
-    let (pa, pb, pc) = (a1.cross(a2), b1.cross(b2), c1.cross(c2));
-    let (ab1, ab2, ac1, ac2) = (pa.dot(b1), pa.dot(b2), pa.dot(c1), pa.dot(c2));
-    let (ba1, ba2, bc1, bc2) = (pb.dot(a1), pb.dot(a2), pb.dot(c1), pb.dot(c2));
-    let (ca1, ca2, cb1, cb2) = (pc.dot(a1), pc.dot(a2), pc.dot(b1), pc.dot(b2));
     // `tijk`: det(a_i, b_j, c_k) = a_i·(b_j × c_k).
     let (m11, m12, m21, m22) = (b1.cross(c1), b1.cross(c2), b2.cross(c1), b2.cross(c2));
     let (t111, t211) = (a1.dot(&m11), a2.dot(&m11));
@@ -246,31 +244,70 @@ pub(crate) fn three_fans_span<const L: usize>(
     let (t122, t222) = (a1.dot(&m22), a2.dot(&m22));
     // A choice's coefficients are `(u1, −v1, u2, −v2)`: they share a sign
     // beyond the margin when `min(u) > M` and `max(v) < −M`, or the
-    // reverse (negation is exact).
-    let choices = [
-        // Fan a as the pair (x = b_j, y = c_k): (det(a2, b_j, c_k),
-        // −det(a1, b_j, c_k), A·c_k, −A·b_j).
-        [t211, ac1, t111, ab1],
-        [t212, ac2, t112, ab1],
-        [t221, ac1, t121, ab2],
-        [t222, ac2, t122, ab2],
-        // Fan b as the pair (x = a_i, y = c_k): (det(a_i, b1, c_k),
-        // B·c_k, −det(a_i, b2, c_k), −B·a_i).
-        [t111, bc1, t121, ba1],
-        [t112, bc2, t122, ba1],
-        [t211, bc1, t221, ba2],
-        [t212, bc2, t222, ba2],
-        // Fan c as the pair (x = a_i, y = b_j): (det(a_i, b_j, c2),
-        // C·b_j, −det(a_i, b_j, c1), −C·a_i).
-        [t112, cb1, t111, ca1],
-        [t122, cb2, t121, ca1],
-        [t212, cb1, t211, ca2],
-        [t222, cb2, t221, ca2],
-    ];
-    // Through the lanes' smaller and larger of each pair (exact): the
-    // lanes of fans are finite, and the others' results are not read.
+    // reverse (negation is exact). Each fan in turn is the pair, with the
+    // products of its `e1 × e2` with the other fans' edges; the next fan
+    // is tried only where some wanted lane is still open.
     let mut found = [0; L];
-    for [u1, u2, v1, v2] in &choices {
+    // Fan a as the pair (x = b_j, y = c_k): (det(a2, b_j, c_k),
+    // −det(a1, b_j, c_k), A·c_k, −A·b_j).
+    let pa = a1.cross(a2);
+    let (ab1, ab2, ac1, ac2) = (pa.dot(b1), pa.dot(b2), pa.dot(c1), pa.dot(c2));
+    choose(
+        &mut found,
+        [
+            [&t211, &ac1, &t111, &ab1],
+            [&t212, &ac2, &t112, &ab1],
+            [&t221, &ac1, &t121, &ab2],
+            [&t222, &ac2, &t122, &ab2],
+        ],
+    );
+    if settled(&found, wanted) {
+        return found;
+    }
+    // Fan b as the pair (x = a_i, y = c_k): (det(a_i, b1, c_k), B·c_k,
+    // −det(a_i, b2, c_k), −B·a_i).
+    let pb = b1.cross(b2);
+    let (ba1, ba2, bc1, bc2) = (pb.dot(a1), pb.dot(a2), pb.dot(c1), pb.dot(c2));
+    choose(
+        &mut found,
+        [
+            [&t111, &bc1, &t121, &ba1],
+            [&t112, &bc2, &t122, &ba1],
+            [&t211, &bc1, &t221, &ba2],
+            [&t212, &bc2, &t222, &ba2],
+        ],
+    );
+    if settled(&found, wanted) {
+        return found;
+    }
+    // Fan c as the pair (x = a_i, y = b_j): (det(a_i, b_j, c2), C·b_j,
+    // −det(a_i, b_j, c1), −C·a_i).
+    let pc = c1.cross(c2);
+    let (ca1, ca2, cb1, cb2) = (pc.dot(a1), pc.dot(a2), pc.dot(b1), pc.dot(b2));
+    choose(
+        &mut found,
+        [
+            [&t112, &cb1, &t111, &ca1],
+            [&t122, &cb2, &t121, &ca1],
+            [&t212, &cb1, &t211, &ca2],
+            [&t222, &cb2, &t221, &ca2],
+        ],
+    );
+    found
+}
+
+/// Every wanted lane is found.
+#[inline(always)]
+fn settled<const L: usize>(found: &Mask<L>, wanted: &Mask<L>) -> bool {
+    found.iter().zip(wanted).all(|(&f, &w)| f != 0 || w == 0)
+}
+
+/// Sets the lanes where one of four choices `[u1, u2, v1, v2]` spans,
+/// through the lanes' smaller and larger of each pair (exact): the lanes
+/// of fans are finite, and the others' results are not read.
+#[inline(always)]
+fn choose<const L: usize>(found: &mut Mask<L>, choices: [[&Lanes<L>; 4]; 4]) {
+    for [u1, u2, v1, v2] in choices {
         let (low_u, high_u) = (lesser(u1, u2), greater(u1, u2));
         let (low_v, high_v) = (lesser(v1, v2), greater(v1, v2));
         for ((f, (&lu, &hu)), (&lv, &hv)) in found
@@ -283,7 +320,6 @@ pub(crate) fn three_fans_span<const L: usize>(
             *f |= mask(plus | minus);
         }
     }
-    found
 }
 
 /// The smaller of each pair of lanes.
@@ -556,10 +592,10 @@ mod tests {
                 }
             }
             let [a, b, c] = &lanes[0];
-            let four = three_fans_span(a, b, c);
+            let four = three_fans_span(a, b, c, &[u32::MAX; 4]);
             for (l, fans) in each.iter().enumerate() {
                 let one = |f: usize| [V3s::<1>::of(fans[f][0]), V3s::<1>::of(fans[f][1])];
-                let single = three_fans_span(&one(0), &one(1), &one(2))[0] != 0;
+                let single = three_fans_span(&one(0), &one(1), &one(2), &[u32::MAX])[0] != 0;
                 assert_eq!(single, four[l] != 0, "{fans:?}");
                 let exact = fans.map(|f| f.map(f64v));
                 match lemma_in_f64(exact) {
