@@ -34,8 +34,12 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
     let [a, b, c] = &sets;
     // Three fans: Lemma 3.1 with each fan's two edges.
     let all_fans = and(&and(&a.fan, &b.fan), &c.fan);
-    let edges = |s: &Sets| [s.plus, s.minus];
-    let lemma = three_fans_span(&edges(a), &edges(b), &edges(c), &all_fans);
+    let lemma = three_fans_span(
+        [&a.plus, &a.minus],
+        [&b.plus, &b.minus],
+        [&c.plus, &c.minus],
+        &all_fans,
+    );
     let fans_span = and(&all_fans, &lemma);
     // A whole plane among them (the first one decides, as in the one-test
     // code): the other sets must reach both of its sides.
@@ -44,13 +48,19 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
     // are skipped (the one branch of the proof).
     let some_plane = or(&or(&a.plane, &b.plane), &c.plane);
     if some_plane.iter().any(|&p| p != 0) {
+        // The planes' unit normals: the levers' directions.
+        let normals = [0, 1, 2].map(|s| {
+            let inv_r = sqrt(pick(r2, s)).map(|r| 1.0 / r);
+            pick(r, s).scale(&inv_r)
+        });
         let mut earlier_plane = [0; 4];
         for p in 0..3 {
             let plane = &pick(&sets, p).plane;
             let first = and(plane, &earlier_plane.map(|e| !e));
             // A slot that is the first plane of no lane decides nothing.
             if first.iter().any(|&f| f != 0) {
-                planes_span = or(&planes_span, &and(&first, &plane_is_crossed(&sets, p)));
+                let crossed = plane_is_crossed(&sets, &normals, p);
+                planes_span = or(&planes_span, &and(&first, &crossed));
             }
             earlier_plane = or(&earlier_plane, plane);
         }
@@ -60,12 +70,11 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
 
 /// One slot of the four tests: lane `k` holds the set of contact
 /// `OTHERS[k][slot]` about `p_k` as the one-test code classifies it: a
-/// fan's two unit edges where `fan` is set, the plane's unit normal (the
-/// lever's direction) where `plane` is set, anything else where neither is.
+/// fan's two unit edges where `fan` is set, a whole plane (orthogonal to
+/// the lever) where `plane` is set, anything else where neither is.
 struct Sets {
     plus: V3s<4>,
     minus: V3s<4>,
-    normal: V3s<4>,
     fan: Mask<4>,
     plane: Mask<4>,
 }
@@ -124,7 +133,6 @@ impl Sets {
         Sets {
             plus: hm.add(&side),
             minus: hm.sub(&side),
-            normal: r.scale(&inv_r),
             fan: or(&clear, &wide),
             plane,
         }
@@ -134,12 +142,13 @@ impl Sets {
 /// Lanes where slot `p`'s set is a plane that the other two sets reach on
 /// both sides (`plane_is_crossed` of the one-test code): a fan by an edge
 /// beyond the margin, another plane unless it is the same plane; any other
-/// set fails the lane.
+/// set fails the lane. `normals`: the slots' unit levers, the planes'
+/// normals.
 #[inline(always)]
-fn plane_is_crossed(sets: &[Sets; 3], p: usize) -> Mask<4> {
-    let normal = &pick(sets, p).normal;
+fn plane_is_crossed(sets: &[Sets; 3], normals: &[V3s<4>; 3], p: usize) -> Mask<4> {
+    let normal = pick(normals, p);
     let (mut above, mut below, mut known) = ([0; 4], [0; 4], [u32::MAX; 4]);
-    for (i, set) in sets.iter().enumerate() {
+    for (i, (set, other)) in sets.iter().zip(normals).enumerate() {
         if i == p {
             continue;
         }
@@ -152,9 +161,7 @@ fn plane_is_crossed(sets: &[Sets; 3], p: usize) -> Mask<4> {
             &test(&d1, |d| d < -QUICK_MARGIN),
             &test(&d2, |d| d < -QUICK_MARGIN),
         );
-        let both = test(&set.normal.cross(normal).norm_squared(), |q| {
-            q > QUICK_MARGIN
-        });
+        let both = test(&other.cross(normal).norm_squared(), |q| q > QUICK_MARGIN);
         let plane_both = and(&set.plane, &both);
         above = or(&above, &or(&and(&set.fan, &fan_above), &plane_both));
         below = or(&below, &or(&and(&set.fan, &fan_below), &plane_both));

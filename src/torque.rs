@@ -208,7 +208,8 @@ fn shapes_span(sets: &[Shape; 3]) -> bool {
         return false;
     };
     let one = |(p, q): (Vec3, Vec3)| [V3s::<1>::of(p), V3s::<1>::of(q)];
-    three_fans_span(&one(a), &one(b), &one(c), &[u32::MAX])[0] != 0
+    let ([a1, a2], [b1, b2], [c1, c2]) = (one(a), one(b), one(c));
+    three_fans_span([&a1, &a2], [&b1, &b2], [&c1, &c2], &[u32::MAX])[0] != 0
 }
 
 /// Lemma 3.1 on three fans, lane by lane: the lanes where some four of the
@@ -230,12 +231,11 @@ fn shapes_span(sets: &[Shape; 3]) -> bool {
 /// decide bit for bit alike.
 #[inline(always)]
 pub(crate) fn three_fans_span<const L: usize>(
-    a: &[V3s<L>; 2],
-    b: &[V3s<L>; 2],
-    c: &[V3s<L>; 2],
+    [a1, a2]: [&V3s<L>; 2],
+    [b1, b2]: [&V3s<L>; 2],
+    [c1, c2]: [&V3s<L>; 2],
     wanted: &Mask<L>,
 ) -> Mask<L> {
-    let ([a1, a2], [b1, b2], [c1, c2]) = (a, b, c);
     // `tijk`: det(a_i, b_j, c_k) = a_i·(b_j × c_k).
     let (m11, m12, m21, m22) = (b1.cross(c1), b1.cross(c2), b2.cross(c1), b2.cross(c2));
     let (t111, t211) = (a1.dot(&m11), a2.dot(&m11));
@@ -591,11 +591,12 @@ mod tests {
                     lanes[0][f][1].set_lane(l, second);
                 }
             }
-            let [a, b, c] = &lanes[0];
-            let four = three_fans_span(a, b, c, &[u32::MAX; 4]);
+            let [[a1, a2], [b1, b2], [c1, c2]] = &lanes[0];
+            let four = three_fans_span([a1, a2], [b1, b2], [c1, c2], &[u32::MAX; 4]);
             for (l, fans) in each.iter().enumerate() {
-                let one = |f: usize| [V3s::<1>::of(fans[f][0]), V3s::<1>::of(fans[f][1])];
-                let single = three_fans_span(&one(0), &one(1), &one(2), &[u32::MAX])[0] != 0;
+                let one: [[V3s<1>; 2]; 3] = fans.map(|[p, q]| [V3s::of(p), V3s::of(q)]);
+                let [[a1, a2], [b1, b2], [c1, c2]] = &one;
+                let single = three_fans_span([a1, a2], [b1, b2], [c1, c2], &[u32::MAX])[0] != 0;
                 assert_eq!(single, four[l] != 0, "{fans:?}");
                 let exact = fans.map(|f| f.map(f64v));
                 match lemma_in_f64(exact) {
