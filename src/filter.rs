@@ -14,7 +14,7 @@ use crate::fans;
 use crate::force;
 use crate::math::lanes::{or, Mask, V3s};
 use crate::math::Vec3;
-use crate::screen::{pick, Block, Levers, OTHERS};
+use crate::screen::{pick, Block, Contacts, Levers, OTHERS};
 use crate::torque;
 
 /// The verdicts of all five tests of the filter.
@@ -74,10 +74,11 @@ pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
         }
         return one_by_one::staged_rejection(grasp, &block);
     }
-    let block = Block::of_origins(grasp);
-    if let Some(v) = accepted(&block.force_certificate(), 0) {
+    let contacts = Contacts::of(grasp);
+    if let Some(v) = accepted_force(contacts.force_certificate()) {
         return Ok(Some(Rejection::Forces(v)));
     }
+    let block = Block::of_contacts(&contacts);
     let levers = block.levers(0);
     let torques = block.torque_certificate(&levers);
     if let Some(rejection) = (0..4).find_map(|about| {
@@ -106,6 +107,17 @@ pub(crate) const FOUR_LANES: bool = cfg!(any(
 fn accepted<const L: usize>((v, ok): &(V3s<L>, Mask<L>), l: usize) -> Option<Vec3> {
     if ok.get(l).is_some_and(|&ok| ok != 0) {
         v.lane(l).normalized()
+    } else {
+        None
+    }
+}
+
+/// The unit force certificate of [`Contacts::force_certificate`], if
+/// accepted.
+#[inline]
+fn accepted_force((v, ok): (Vec3, bool)) -> Option<Vec3> {
+    if ok {
+        v.normalized()
     } else {
         None
     }
@@ -166,10 +178,11 @@ pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
     // tests' together, so that one branch follows each (one branch for all
     // five measured slower: the force test alone rejects about half, and
     // needs no levers).
-    let block = Block::of_origins(grasp);
-    if block.force_certificate().1[0] != 0 {
+    let contacts = Contacts::of(grasp);
+    if contacts.force_certificate().1 {
         return Ok(false);
     }
+    let block = Block::of_contacts(&contacts);
     let levers = block.levers(0);
     if block
         .torque_certificate(&levers)
@@ -188,9 +201,10 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
     if !FOUR_LANES {
         return one_by_one::report(grasp);
     }
-    let block = Block::of_origins(grasp);
+    let contacts = Contacts::of(grasp);
+    let block = Block::of_contacts(&contacts);
     let (prepared, four) = Prepared::with_lanes(grasp, &block)?;
-    let forces = match accepted(&block.force_certificate(), 0) {
+    let forces = match accepted_force(contacts.force_certificate()) {
         Some(certificate) => Span::DoesNotSpan { certificate },
         None => prepared.forces(&block),
     };

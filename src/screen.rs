@@ -46,8 +46,10 @@
 
 use crate::contact::{Contact, Grasp};
 use crate::math::lanes::{
-    and, div, map2, map_mask, mask, or, rsqrt_estimate, within, Lanes, Mask, V3s,
+    and, div, map2, map_mask, mask, or, rsqrt_estimate, shuffled, transpose, within, Lanes, Mask,
+    V3s,
 };
+use crate::math::Vec3;
 
 /// Margin of the screen's strict acceptance, in units of `|v|²·|n|²` (force)
 /// or `|v|²·|r|²·|n|²` (torque); more than four times the check's rounding
@@ -77,6 +79,7 @@ pub(crate) struct Block<const L: usize> {
 
 /// Lane `k` of a [`Block::of_origins`] block: contact `k` first, then
 /// `OTHERS[k]` in order.
+#[cfg(test)]
 const ORIGIN_ORDER: [[usize; 4]; 4] = [[0, 1, 2, 3], [1, 0, 2, 3], [2, 0, 1, 3], [3, 0, 1, 2]];
 
 impl Block<4> {
@@ -88,7 +91,114 @@ impl Block<4> {
     /// are formed and checked at once, each lane bit for bit as one by one.
     #[inline]
     pub fn of_origins(grasp: &Grasp) -> Block<4> {
-        Block::of_lanes::<false>(|k, i| pick(&grasp.contacts, *pick(pick(&ORIGIN_ORDER, k), i)))
+        Block::of_contacts(&Contacts::of(grasp))
+    }
+
+    /// [`Block::of_origins`] of the grasp whose contacts are `c`: its
+    /// per-contact quantities moved into the four orders by lane shuffles
+    /// (exact), the same values as forming them in every order.
+    #[inline(always)]
+    pub fn of_contacts(c: &Contacts) -> Block<4> {
+        // Slot `s` holds in lane `k` contact `ORIGIN_ORDER[k][s]`: slot 0 the
+        // grasp as given, slot 1 `[1, 0, 0, 0]`, slot 2 `[2, 2, 1, 1]`,
+        // slot 3 `[3, 3, 3, 2]`, as `shufps` selectors.
+        const S1: i32 = 0b00_00_00_01;
+        const S2: i32 = 0b01_01_10_10;
+        const S3: i32 = 0b10_11_11_11;
+        let slots = |a: &Lanes<4>| [*a, shuffled::<S1>(a), shuffled::<S2>(a), shuffled::<S3>(a)];
+        let (p, n) = (&c.positions, &c.normals);
+        Block {
+            positions: [
+                *p,
+                p.shuffled::<S1>(),
+                p.shuffled::<S2>(),
+                p.shuffled::<S3>(),
+            ],
+            normals: [
+                *n,
+                n.shuffled::<S1>(),
+                n.shuffled::<S2>(),
+                n.shuffled::<S3>(),
+            ],
+            weights: slots(&c.weights),
+            sin2: slots(&c.sin2),
+            normals_in_range: [mask(c.normals_in_range); 4],
+            normals_squared: slots(&c.normals_squared),
+            valid: [0; 4],
+        }
+    }
+}
+
+/// A grasp's four contacts one per lane (lane `i`: contact `i`), with the
+/// per-contact quantities of a [`Block`] formed once: the force test's
+/// first candidate is checked on them, all four contacts in one pass, and
+/// a grasp it does not reject gets its [`Block::of_contacts`] from them.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Contacts {
+    positions: V3s<4>,
+    normals: V3s<4>,
+    weights: Lanes<4>,
+    sin2: Lanes<4>,
+    normals_squared: Lanes<4>,
+    normals_in_range: bool,
+}
+
+impl Contacts {
+    /// The contacts of a validated grasp, transposed: each contact read as
+    /// the rows `(p, n.x)` and `(n, mu)`.
+    #[inline(always)]
+    pub fn of(grasp: &Grasp) -> Contacts {
+        let head = |c: &Contact| [c.position.x, c.position.y, c.position.z, c.normal.x];
+        let tail = |c: &Contact| [c.normal.x, c.normal.y, c.normal.z, c.mu];
+        let [c0, c1, c2, c3] = &grasp.contacts;
+        let [px, py, pz, _] = transpose(&[head(c0), head(c1), head(c2), head(c3)]);
+        let [nx, ny, nz, mu] = transpose(&[tail(c0), tail(c1), tail(c2), tail(c3)]);
+        let normals = V3s {
+            x: nx,
+            y: ny,
+            z: nz,
+        };
+        let nn = normals.norm_squared();
+        let [r0, r1, r2, r3] = within(&nn, 1e-6, 1e6);
+        Contacts {
+            positions: V3s {
+                x: px,
+                y: py,
+                z: pz,
+            },
+            normals,
+            weights: rsqrt_estimate(&nn),
+            sin2: sin2_of(&mu),
+            normals_squared: nn,
+            normals_in_range: (r0 & r1) & (r2 & r3) != 0,
+        }
+    }
+
+    /// The force test's first candidate `Σ n̂_i` and whether it is accepted:
+    /// lane 0 of [`Block::force_certificate`] of the same grasp, bit for bit
+    /// (the sum in the order `0 + n̂_0 + n̂_1 + n̂_2 + n̂_3`, the checks of
+    /// [`Block::force_admits`] on each contact, here one per lane).
+    #[inline(always)]
+    pub fn force_certificate(&self) -> (Vec3, bool) {
+        let units = self.normals.scale(&self.weights);
+        let sum = |a: &Lanes<4>| (((0.0 + *pick(a, 0)) + *pick(a, 1)) + *pick(a, 2)) + *pick(a, 3);
+        let v = Vec3::new(sum(&units.x), sum(&units.y), sum(&units.z));
+        let vv = v.norm_squared();
+        let d = V3s::<4>::of(v).dot(&self.normals);
+        let mut inside = [0; 4];
+        for (((o, &d), &s2), &nn) in inside
+            .iter_mut()
+            .zip(&d)
+            .zip(&self.sin2)
+            .zip(&self.normals_squared)
+        {
+            let bound = ((s2 + SCREEN_MARGIN) * vv) * nn;
+            *o = mask((d > 0.0) & (d * d >= bound));
+        }
+        let [i0, i1, i2, i3] = inside;
+        let all_inside = (i0 & i1) & (i2 & i3) != 0;
+        let ok = self.normals_in_range & (1e-12..=1e12).contains(&vv) & all_inside;
+        (v, ok)
     }
 }
 
@@ -183,11 +293,6 @@ impl<const L: usize> Block<L> {
             &and(&within(q0, 1e-6, 1e6), &within(q1, 1e-6, 1e6)),
             &and(&within(q2, 1e-6, 1e6), &within(q3, 1e-6, 1e6)),
         );
-        let sin2_of = |m: &Lanes<L>| {
-            let m2 = map2(m, m, |a, b| a * b);
-            let one_plus = map2(&m2, &m2, |x, _| 1.0 + x);
-            div(&m2, &one_plus)
-        };
         let [m0, m1, m2, m3] = &mu;
         Block {
             positions,
@@ -439,6 +544,14 @@ impl<const L: usize> Block<L> {
     }
 }
 
+/// `sin²θ = mu²/(1 + mu²)`, lane by lane.
+#[inline(always)]
+fn sin2_of<const L: usize>(m: &Lanes<L>) -> Lanes<L> {
+    let m2 = map2(m, m, |a, b| a * b);
+    let one_plus = map2(&m2, &m2, |x, _| 1.0 + x);
+    div(&m2, &one_plus)
+}
+
 /// Lanes where a contact passes `Contact::looks_valid`'s rules, with its
 /// operations: every component finite (`x·0` is 0 for finite `x`, NaN
 /// otherwise, so one sum tests them all), a normal with `|x|+|y|+|z| > 0`,
@@ -617,6 +730,31 @@ mod tests {
             assert_eq!(v1.lane(0), v8.lane(l));
             v1.lane(0).normalized().unwrap_or(Vec3::ZERO)
         })
+    }
+
+    /// The shuffled per-contact block is, field by field and bit for bit,
+    /// the block that forms every quantity in every lane from the contacts
+    /// in lane `k`'s order (`k`, then `OTHERS[k]`), and the contacts' force
+    /// candidate is its lane 0's.
+    #[test]
+    fn origin_block_is_the_block_of_the_four_orders() {
+        let mut rng = ChaCha8Rng::seed_from_u64(31);
+        let mut accepted = 0;
+        for _ in 0..20_000 {
+            let g = random_grasp(&mut rng);
+            let each = Block::<4>::of_lanes::<false>(|k, i| &g.contacts[ORIGIN_ORDER[k][i]]);
+            assert_eq!(format!("{:?}", Block::of_origins(&g)), format!("{each:?}"));
+            let (v, ok) = Contacts::of(&g).force_certificate();
+            let (w, ok_w) = each.force_certificate();
+            assert_eq!(ok, ok_w[0] != 0);
+            assert_eq!(format!("{v:?}"), format!("{:?}", w.lane(0)));
+            accepted += usize::from(ok);
+        }
+        assert!(accepted > 1_000, "{accepted}");
+        for (k, order) in ORIGIN_ORDER.iter().enumerate() {
+            assert_eq!(order[0], k);
+            assert_eq!(order[1..], OTHERS[k]);
+        }
     }
 
     /// Lane `k` of a [`Block::of_origins`] block answers the torque test

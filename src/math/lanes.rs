@@ -86,6 +86,45 @@ pub fn permuted(a: &Lanes<4>, &[i, j, k, l]: &[usize; 4]) -> Lanes<4> {
     [at(i), at(j), at(k), at(l)]
 }
 
+/// The lanes of `a` reordered by `IMM`, two bits per output lane (lane
+/// `l` takes lane `(IMM >> 2l) & 3`, SSE's `shufps` encoding): exact, one
+/// instruction on x86_64.
+#[inline(always)]
+pub fn shuffled<const IMM: i32>(a: &Lanes<4>) -> Lanes<4> {
+    #[cfg(all(target_arch = "x86_64", not(miri)))]
+    #[allow(unsafe_code)]
+    {
+        use core::arch::x86_64::{_mm_loadu_ps, _mm_shuffle_ps, _mm_storeu_ps};
+        let mut out = [0.0f32; 4];
+        // SAFETY: SSE is part of every x86_64 target; the load reads the
+        // four floats of `a` and the store writes the four of `out` (16
+        // bytes each, no alignment needed with `loadu` and `storeu`).
+        unsafe {
+            let v = _mm_loadu_ps(a.as_ptr());
+            _mm_storeu_ps(out.as_mut_ptr(), _mm_shuffle_ps::<IMM>(v, v));
+        }
+        out
+    }
+    #[cfg(not(all(target_arch = "x86_64", not(miri))))]
+    {
+        let lane = |l: i32| (IMM >> (2 * l)) & 3;
+        let at = |i: i32| a.get(i as usize).copied().unwrap_or(0.0);
+        [at(lane(0)), at(lane(1)), at(lane(2)), at(lane(3))]
+    }
+}
+
+/// The transpose of a 4×4 block of lanes (exact: only moves).
+#[inline(always)]
+pub fn transpose(rows: &[Lanes<4>; 4]) -> [Lanes<4>; 4] {
+    let [[a0, a1, a2, a3], [b0, b1, b2, b3], [c0, c1, c2, c3], [d0, d1, d2, d3]] = *rows;
+    [
+        [a0, b0, c0, d0],
+        [a1, b1, c1, d1],
+        [a2, b2, c2, d2],
+        [a3, b3, c3, d3],
+    ]
+}
+
 /// An estimate of `1/√x` for normal positive `x`, within 2e-3 relative
 /// (an exponent-halving first guess, then one Newton step; no square root,
 /// no division). Only ever used to weight a candidate direction, never in a
@@ -282,6 +321,18 @@ impl V3s<4> {
             x: permuted(&self.x, index),
             y: permuted(&self.y, index),
             z: permuted(&self.z, index),
+        }
+    }
+}
+
+impl V3s<4> {
+    /// The lanes reordered by `IMM` ([`shuffled`]).
+    #[inline(always)]
+    pub fn shuffled<const IMM: i32>(&self) -> V3s<4> {
+        V3s {
+            x: shuffled::<IMM>(&self.x),
+            y: shuffled::<IMM>(&self.y),
+            z: shuffled::<IMM>(&self.z),
         }
     }
 }
