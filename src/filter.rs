@@ -66,8 +66,8 @@ pub enum Rejection {
 /// step, the lowest test), so a grasp that several tests reject may be
 /// reported by any of them; the verdicts do not depend on the order.
 pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
-    grasp.validate()?;
     if !FOUR_LANES {
+        grasp.validate()?;
         let block = Block::<1>::of_grasps(&[grasp]);
         if let Some(rejection) = one_by_one::first_candidates(&block) {
             return Ok(Some(rejection));
@@ -75,6 +75,9 @@ pub fn first_rejection(grasp: &Grasp) -> Result<Option<Rejection>, Error> {
         return one_by_one::staged_rejection(grasp, &block);
     }
     let contacts = Contacts::of(grasp);
+    if !contacts.valid() {
+        grasp.validate()?;
+    }
     if let Some(v) = accepted_force(contacts.force_certificate()) {
         return Ok(Some(Rejection::Forces(v)));
     }
@@ -168,8 +171,8 @@ fn staged_rejection(
 /// assert_eq!(filter(&grasp), Ok(true));
 /// ```
 pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
-    grasp.validate()?;
     if !FOUR_LANES {
+        grasp.validate()?;
         let block = Block::<1>::of_grasps(&[grasp]);
         return Ok(one_by_one::first_candidates(&block).is_none()
             && one_by_one::staged_rejection(grasp, &block)?.is_none());
@@ -179,6 +182,9 @@ pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
     // five measured slower: the force test alone rejects about half, and
     // needs no levers).
     let contacts = Contacts::of(grasp);
+    if !contacts.valid() {
+        grasp.validate()?;
+    }
     if contacts.force_certificate().1 {
         return Ok(false);
     }

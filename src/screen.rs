@@ -141,11 +141,15 @@ pub(crate) struct Contacts {
     sin2: Lanes<4>,
     normals_squared: Lanes<4>,
     normals_in_range: bool,
+    valid: bool,
 }
 
 impl Contacts {
-    /// The contacts of a validated grasp, transposed: each contact read as
-    /// the rows `(p, n.x)` and `(n, mu)`.
+    /// The contacts of a grasp, transposed: each contact read as the rows
+    /// `(p, n.x)` and `(n, mu)`. Any grasp (an invalid one's lanes compute
+    /// on its values, harmlessly): [`Contacts::valid`] tells whether it
+    /// passes [`Grasp::validate`], and nothing else is to be read unless it
+    /// does.
     #[inline(always)]
     pub fn of(grasp: &Grasp) -> Contacts {
         let head = |c: &Contact| [c.position.x, c.position.y, c.position.z, c.normal.x];
@@ -171,7 +175,26 @@ impl Contacts {
             sin2: sin2_of(&mu),
             normals_squared: nn,
             normals_in_range: (r0 & r1) & (r2 & r3) != 0,
+            valid: {
+                let [v0, v1, v2, v3] = looks_valid(
+                    &V3s {
+                        x: px,
+                        y: py,
+                        z: pz,
+                    },
+                    &normals,
+                    &mu,
+                );
+                (v0 & v1) & (v2 & v3) != 0
+            },
         }
+    }
+
+    /// Whether the four contacts pass [`Grasp::validate`]'s rules (the
+    /// same operations as its quick pass).
+    #[inline(always)]
+    pub fn valid(&self) -> bool {
+        self.valid
     }
 
     /// The force test's first candidate `Σ n̂_i` and whether it is accepted:
@@ -755,6 +778,39 @@ mod tests {
             assert_eq!(order[0], k);
             assert_eq!(order[1..], OTHERS[k]);
         }
+    }
+
+    /// The contacts in lanes pass exactly when the grasp passes
+    /// [`Grasp::validate`], over every kind of bad field.
+    #[test]
+    fn contacts_are_valid_exactly_when_the_grasp_is() {
+        let mut rng = ChaCha8Rng::seed_from_u64(32);
+        let bad = [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            -0.0,
+            0.0,
+            -1e-30,
+            1e-40,
+            -3.0,
+        ];
+        let mut invalid = 0;
+        for _ in 0..20_000 {
+            let mut g = random_grasp(&mut rng);
+            let c = &mut g.contacts[rng.gen_range(0..4)];
+            let value = bad[rng.gen_range(0..bad.len())];
+            match rng.gen_range(0..5) {
+                0 => c.position.y = value,
+                1 => c.normal.z = value,
+                2 => c.normal = Vec3::new(value, value, value),
+                3 => c.mu = value,
+                _ => {}
+            }
+            assert_eq!(Contacts::of(&g).valid(), g.validate().is_ok(), "{g:?}");
+            invalid += usize::from(g.validate().is_err());
+        }
+        assert!(invalid > 5_000, "{invalid}");
     }
 
     /// Lane `k` of a [`Block::of_origins`] block answers the torque test
