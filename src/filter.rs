@@ -127,7 +127,9 @@ fn accepted_force((v, ok): (Vec3, bool)) -> Option<Vec3> {
 }
 
 /// The five tests in order on a validated grasp whose first candidates
-/// failed (`levers`: its block's `levers(0)`).
+/// failed (`levers`: its block's `levers(0)`). Inlined always, so that the
+/// AVX2 builds of [`filter`] and of the batch hold it.
+#[inline(always)]
 fn staged_rejection(
     grasp: &Grasp,
     block: &Block<4>,
@@ -177,6 +179,17 @@ pub fn filter(grasp: &Grasp) -> Result<bool, Error> {
         return Ok(one_by_one::first_candidates(&block).is_none()
             && one_by_one::staged_rejection(grasp, &block)?.is_none());
     }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2"), not(miri)))]
+    if wide::available() {
+        return wide::filter(grasp);
+    }
+    filter_in_lanes(grasp)
+}
+
+/// [`filter`] where the target has 128-bit float vectors (inlined always,
+/// so that the AVX2 build of the crate's `wide` module holds it).
+#[inline(always)]
+fn filter_in_lanes(grasp: &Grasp) -> Result<bool, Error> {
     // The first candidates: the force test's (lane 0), then the four torque
     // tests' together, so that one branch follows each (one branch for all
     // five measured slower: the force test alone rejects about half, and
@@ -409,6 +422,19 @@ mod wide {
             }
             _xgetbv(0) & 0b110 == 0b110 && __cpuid_count(7, 0).ebx & (1 << 5) != 0
         }
+    }
+
+    /// [`super::filter`] compiled for AVX2 (three-operand instructions,
+    /// fewer register copies); call only where [`available`].
+    pub(super) fn filter(grasp: &Grasp) -> Result<bool, Error> {
+        // SAFETY: `filter` calls this only after `available()` returned
+        // true, so the processor executes AVX2 instructions.
+        unsafe { filter_avx2(grasp) }
+    }
+
+    #[target_feature(enable = "avx2")]
+    unsafe fn filter_avx2(grasp: &Grasp) -> Result<bool, Error> {
+        super::filter_in_lanes(grasp)
     }
 
     /// [`super::blocks`] compiled for AVX2; call only where [`available`].
