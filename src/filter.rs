@@ -136,7 +136,7 @@ fn staged_rejection(
     levers: &Levers<4>,
 ) -> Result<Option<Rejection>, Error> {
     let (prepared, four) = Prepared::with_lanes(grasp, block)?;
-    if let Some(v) = prepared.forces(block).certificate() {
+    if let Some(v) = prepared.forces_four(block, &four).certificate() {
         return Ok(Some(Rejection::Forces(v)));
     }
     // The torque tests' further candidates, all four at once, before their
@@ -225,7 +225,7 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
     let (prepared, four) = Prepared::with_lanes(grasp, &block)?;
     let forces = match accepted_force(contacts.force_certificate()) {
         Some(certificate) => Span::DoesNotSpan { certificate },
-        None => prepared.forces(&block),
+        None => prepared.forces_four(&block, &four),
     };
     let levers = block.levers(0);
     let (first, further) = (
@@ -300,6 +300,20 @@ impl<'a> Prepared<'a> {
         if force::spans_quickly(&self.cones) {
             return Span::Spans;
         }
+        self.forces_after_quick(block)
+    }
+
+    /// [`Prepared::forces`] with the cones also in lanes (`four`).
+    fn forces_four(&self, block: &Block<4>, four: &FourCones) -> Span {
+        if force::spans_quickly_four(&self.cones, four) {
+            return Span::Spans;
+        }
+        self.forces_after_quick(block)
+    }
+
+    /// Section IV once the quick proofs have failed.
+    #[inline(always)]
+    fn forces_after_quick<const L: usize>(&self, block: &Block<L>) -> Span {
         match accepted(&block.force_certificate_extra(), 0) {
             Some(certificate) => Span::DoesNotSpan { certificate },
             None => force::search(&self.cones),

@@ -26,9 +26,10 @@
 //! margin: constant time, no trigonometry, no loop without a bound.
 
 use crate::certificate::{kernel_force_admits, Span, KERNEL_SLACK};
-use crate::cone::{cones_of, FrictionCone};
+use crate::cone::{cones_of, FourCones, FrictionCone};
 use crate::contact::Contact;
 use crate::error::Error;
+use crate::math::lanes::{mask, shuffled, Lanes, V3s};
 use crate::math::{scalar, Vec3};
 
 /// Do the friction cones of 1 to 4 contacts positively span R^3?
@@ -64,6 +65,54 @@ pub fn cones_span(cones: &[FrictionCone]) -> Span {
 #[inline]
 pub(crate) fn spans_quickly(cones: &[FrictionCone]) -> bool {
     some_pair_spans(cones) || axes_span(cones) || outer_rays_span(cones)
+}
+
+/// [`spans_quickly`] on four cones, also given in lanes: Lemma 4.2 on the
+/// six pairs in two four-lane passes (each pair formed with the one-pair
+/// code's operations, so the same verdict), then the rest as there.
+#[inline]
+pub(crate) fn spans_quickly_four(cones: &[FrictionCone; 4], four: &FourCones) -> bool {
+    some_pair_spans_four(four) || axes_span(cones) || outer_rays_span(cones)
+}
+
+/// Lemma 4.2 on the pairs `(0,1), (0,2), (0,3), (1,2)` and then `(1,3),
+/// (2,3)` (twice), one per lane: `n̂_i·n̂_j < −(cos θ_i cos θ_j − sin θ_i
+/// sin θ_j)`.
+#[inline(always)]
+fn some_pair_spans_four(four: &FourCones) -> bool {
+    // `shufps` selectors: [0, 0, 0, 1] with [1, 2, 3, 2]; [1, 2, 1, 2]
+    // with [3, 3, 3, 3].
+    const A: i32 = 0b01_00_00_00;
+    const B: i32 = 0b10_11_10_01;
+    const C: i32 = 0b10_01_10_01;
+    const D: i32 = 0b11_11_11_11;
+    let (axis, sin, cos) = (&four.axis, &four.sin_half_angle, &four.cos_half_angle);
+    let pairs =
+        |i: &V3s<4>, j: &V3s<4>, si: &Lanes<4>, sj: &Lanes<4>, ci: &Lanes<4>, cj: &Lanes<4>| {
+            let d = i.dot(j);
+            let mut spans = 0;
+            for l in 0..4 {
+                let at = |a: &Lanes<4>| a.get(l).copied().unwrap_or(0.0);
+                let cos_sum = at(ci) * at(cj) - at(si) * at(sj);
+                spans |= mask(at(&d) < -cos_sum);
+            }
+            spans != 0
+        };
+    pairs(
+        &axis.shuffled::<A>(),
+        &axis.shuffled::<B>(),
+        &shuffled::<A>(sin),
+        &shuffled::<B>(sin),
+        &shuffled::<A>(cos),
+        &shuffled::<B>(cos),
+    ) || pairs(
+        &axis.shuffled::<C>(),
+        &axis.shuffled::<D>(),
+        &shuffled::<C>(sin),
+        &shuffled::<D>(sin),
+        &shuffled::<C>(cos),
+        &shuffled::<D>(cos),
+    )
 }
 
 /// Lemma 3.1 on one boundary ray of each cone: the ray of cone `i` farthest
@@ -279,4 +328,42 @@ fn three_cap_point(c: &[FrictionCone; 3]) -> Option<Vec3> {
     }
     // |a + t b| = |det|, so dividing by det gives the unit point (and its sign).
     Some((a + b * t) * (1.0 / det))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// Lemma 4.2 in lanes decides as the one-pair loop, pair by pair
+    /// formed alike, over cones of every width (wide ones make pairs span).
+    #[test]
+    fn pairs_in_lanes_decide_as_one_by_one() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
+        let (mut spans, mut not) = (0, 0);
+        for _ in 0..50_000 {
+            let cones: [FrictionCone; 4] = core::array::from_fn(|i| {
+                let n = Vec3::new(
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                );
+                let mu = [0.0, 0.1, 0.18, 0.5, 1.0, 2.0][rng.gen_range(0..6)];
+                FrictionCone::of_contact(&Contact::new(Vec3::ZERO, n, mu), i)
+                    .unwrap_or(FrictionCone::PLACEHOLDER)
+            });
+            let one = some_pair_spans(&cones);
+            assert_eq!(
+                some_pair_spans_four(&FourCones::of(&cones)),
+                one,
+                "{cones:?}"
+            );
+            if one {
+                spans += 1;
+            } else {
+                not += 1;
+            }
+        }
+        assert!(spans > 5_000 && not > 5_000, "{spans} {not}");
+    }
 }

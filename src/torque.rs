@@ -299,7 +299,12 @@ pub(crate) fn three_fans_span<const L: usize>(
 /// Every wanted lane is found.
 #[inline(always)]
 fn settled<const L: usize>(found: &Mask<L>, wanted: &Mask<L>) -> bool {
-    found.iter().zip(wanted).all(|(&f, &w)| f != 0 || w == 0)
+    // One AND over the lanes, then one branch.
+    found
+        .iter()
+        .zip(wanted)
+        .fold(u32::MAX, |all, (&f, &w)| all & (f | !w))
+        == u32::MAX
 }
 
 /// Sets the lanes where one of four choices `[u1, u2, v1, v2]` spans,
