@@ -168,11 +168,7 @@ mod tests {
         for _ in 0..50_000 {
             let contacts: [Contact; 4] = core::array::from_fn(|_| {
                 let scale = 10f32.powi(rng.gen_range(-17..=17));
-                let n = Vec3::new(
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..1.0),
-                ) * scale;
+                let n = crate::math::vec3::random_in_cube(&mut rng) * scale;
                 let mu = [0.0, 1e-20, 0.18, 1.0, 1.0000001, 3.0, 1e30][rng.gen_range(0..7)];
                 Contact::new(Vec3::ZERO, n, mu)
             });

@@ -343,11 +343,7 @@ mod tests {
         let (mut spans, mut not) = (0, 0);
         for _ in 0..50_000 {
             let cones: [FrictionCone; 4] = core::array::from_fn(|i| {
-                let n = Vec3::new(
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..1.0),
-                );
+                let n = crate::math::vec3::random_in_cube(&mut rng);
                 let mu = [0.0, 0.1, 0.18, 0.5, 1.0, 2.0][rng.gen_range(0..6)];
                 FrictionCone::of_contact(&Contact::new(Vec3::ZERO, n, mu), i)
                     .unwrap_or(FrictionCone::PLACEHOLDER)

@@ -567,11 +567,7 @@ mod tests {
     fn three_fans_span_decides_as_lemma_3_1() {
         let mut rng = ChaCha8Rng::seed_from_u64(41);
         let unit = |rng: &mut ChaCha8Rng| loop {
-            let v = Vec3::new(
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-            );
+            let v = crate::math::vec3::random_in_cube(rng);
             if let Some(u) = v.normalized() {
                 break u;
             }

@@ -151,6 +151,16 @@ impl Mul<f32> for Vec3 {
     }
 }
 
+/// A random vector with coordinates uniform in `[-1, 1)` (for tests).
+#[cfg(test)]
+pub(crate) fn random_in_cube(rng: &mut impl rand::Rng) -> Vec3 {
+    Vec3::new(
+        rng.gen_range(-1.0..1.0),
+        rng.gen_range(-1.0..1.0),
+        rng.gen_range(-1.0..1.0),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
