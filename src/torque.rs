@@ -223,12 +223,11 @@ fn shapes_span(sets: &[Shape; 3]) -> bool {
 /// is one of them up to an exact sign, the order of its rows being a
 /// permutation) and the twelve products of each fan's `e1 × e2` with the
 /// other fans' edges: at most 7 cross products and 20 dot products, the
-/// second and third fan taken as the pair only where a wanted lane is still
-/// open. Each
-/// is within `2^-21` of its exact value for unit edges, far inside the
-/// margin, so a lane that passes spans exactly. One code for the one-test
-/// quick proof (`L = 1`) and the filter's four-lane one (`L = 4`), so they
-/// decide bit for bit alike.
+/// second and third fan taken as the pair only while a lane of `wanted` is
+/// still open. Each is within `2^-21` of its exact value for unit edges,
+/// far inside the margin, so a lane that passes spans exactly. One code
+/// for the one-test quick proof (`L = 1`) and the filter's four-lane one
+/// (`L = 4`), so they decide bit for bit alike.
 #[inline(always)]
 pub(crate) fn three_fans_span<const L: usize>(
     [a1, a2]: [&V3s<L>; 2],
