@@ -183,7 +183,6 @@ mod tests {
                 continue;
             };
             for (i, (c, lane)) in contacts.iter().zip(four.cones()).enumerate() {
-                let one = FrictionCone::of_valid_contact(c, i).unwrap();
                 let bits = |c: &FrictionCone| {
                     [
                         c.axis.x,
@@ -194,7 +193,8 @@ mod tests {
                     ]
                     .map(f32::to_bits)
                 };
-                assert_eq!(bits(&one), bits(&lane), "{c:?}");
+                let one = FrictionCone::of_valid_contact(c, i);
+                assert_eq!(one.map(|one| bits(&one)), Ok(bits(&lane)), "{c:?}");
             }
             built += 1;
         }
