@@ -148,7 +148,7 @@ fn staged_rejection(
     }) {
         return Ok(Some(rejection));
     }
-    let quick = fans::quick_about_each(levers, &four);
+    let quick = Prepared::quick_torques(levers, &four);
     for (about, &quick) in quick.iter().enumerate() {
         if quick {
             continue;
@@ -240,7 +240,7 @@ pub fn filter_report(grasp: &Grasp) -> Result<FilterReport, Error> {
         *t = match accepted(&first, k).or_else(|| accepted(&further, k)) {
             Some(certificate) => Span::DoesNotSpan { certificate },
             None if *pick(
-                quick.get_or_insert_with(|| fans::quick_about_each(&levers, &four)),
+                quick.get_or_insert_with(|| Prepared::quick_torques(&levers, &four)),
                 k,
             ) =>
             {
@@ -286,6 +286,15 @@ impl<'a> Prepared<'a> {
         let prepared = Prepared::new(grasp)?;
         let four = FourCones::of(&prepared.cones);
         Ok((prepared, four))
+    }
+
+    /// The quick proofs of the four torque tests, in four lanes, with the
+    /// levers of the grasp's [`Block::of_origins`] block (`levers(0)`).
+    /// (Calling `fans::quick_about_each` directly instead measured 2 % more
+    /// instructions on passing grasps: the compiler lays the proofs out
+    /// differently.)
+    fn quick_torques(levers: &Levers<4>, cones: &FourCones) -> [bool; 4] {
+        fans::quick_about_each(levers, cones)
     }
 
     /// Section IV after the first candidate: Lemmas 4.2 and 3.1, the
