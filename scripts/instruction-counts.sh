@@ -11,8 +11,9 @@
 #            (48 force closure) at the default tolerance 1e-3: 27.9 million
 #            today; the guard is 35 million.
 #   filter   the filter on 5,000 grasps that pass all five tests
-#            (examples/filter_classes pass 5000 spot): 21.8 million today
-#            (4,368 a grasp); the guard is 25 million (5,000 a grasp).
+#            (examples/filter_classes pass 5000 spot): 15.3 million today
+#            (3,061 a grasp, the AVX2 build where the processor has AVX2);
+#            the guard is 18 million (3,600 a grasp).
 #
 #   scripts/instruction-counts.sh     all three (builds the examples first)
 set -euo pipefail
@@ -61,6 +62,6 @@ check quality "${quality:-0}" 35000000 1000000
 
 filter=$(count "$work/filter" -- --toggle-collect='filter_classes::run*' \
   "$bin/filter_classes" pass 5000 spot)
-check filter "${filter:-0}" 25000000 1000000
+check filter "${filter:-0}" 18000000 1000000
 
 exit "$failed"
