@@ -195,7 +195,10 @@ mod tests {
 
     /// Lane `k` decides exactly as the one-test quick proof on the sets
     /// about `p_k`, over grasps with fans, planes (wide cones, levers along
-    /// axes), half-planes, `{0}` and levers at the range limits.
+    /// axes), half-planes, `{0}` and levers at the range limits. Both share
+    /// Lemma 3.1's code (`three_fans_span`, held to the lemma in f64 by its
+    /// own test), so what this holds alike is the lanes' classification of
+    /// the sets, their fan edges and the whole-plane checks.
     #[test]
     fn lanes_decide_as_the_one_test_proof() {
         use crate::torque::three_span_quickly;

@@ -29,7 +29,7 @@ use crate::certificate::{kernel_force_admits, Span, KERNEL_SLACK};
 use crate::cone::{cones_of, FourCones, FrictionCone};
 use crate::contact::Contact;
 use crate::error::Error;
-use crate::math::lanes::{mask, shuffled, Lanes, V3s};
+use crate::math::lanes::{mask, shuffled, Lanes};
 use crate::math::{scalar, Vec3};
 
 /// Do the friction cones of 1 to 4 contacts positively span R^3?
@@ -86,33 +86,24 @@ fn some_pair_spans_four(four: &FourCones) -> bool {
     const B: i32 = 0b10_11_10_01;
     const C: i32 = 0b10_01_10_01;
     const D: i32 = 0b11_11_11_11;
-    let (axis, sin, cos) = (&four.axis, &four.sin_half_angle, &four.cos_half_angle);
-    let pairs =
-        |i: &V3s<4>, j: &V3s<4>, si: &Lanes<4>, sj: &Lanes<4>, ci: &Lanes<4>, cj: &Lanes<4>| {
-            let d = i.dot(j);
-            let mut spans = 0;
-            for l in 0..4 {
-                let at = |a: &Lanes<4>| a.get(l).copied().unwrap_or(0.0);
-                let cos_sum = at(ci) * at(cj) - at(si) * at(sj);
-                spans |= mask(at(&d) < -cos_sum);
-            }
-            spans != 0
-        };
-    pairs(
-        &axis.shuffled::<A>(),
-        &axis.shuffled::<B>(),
-        &shuffled::<A>(sin),
-        &shuffled::<B>(sin),
-        &shuffled::<A>(cos),
-        &shuffled::<B>(cos),
-    ) || pairs(
-        &axis.shuffled::<C>(),
-        &axis.shuffled::<D>(),
-        &shuffled::<C>(sin),
-        &shuffled::<D>(sin),
-        &shuffled::<C>(cos),
-        &shuffled::<D>(cos),
-    )
+    pairs_span::<A, B>(four) || pairs_span::<C, D>(four)
+}
+
+/// Lemma 4.2 on the pairs of cones `(I, J)` of each lane (`shufps`
+/// selectors of the cones' lanes).
+#[inline(always)]
+fn pairs_span<const I: i32, const J: i32>(four: &FourCones) -> bool {
+    let (sin, cos) = (&four.sin_half_angle, &four.cos_half_angle);
+    let d = four.axis.shuffled::<I>().dot(&four.axis.shuffled::<J>());
+    let (si, sj) = (shuffled::<I>(sin), shuffled::<J>(sin));
+    let (ci, cj) = (shuffled::<I>(cos), shuffled::<J>(cos));
+    let mut spans = 0;
+    for l in 0..4 {
+        let at = |a: &Lanes<4>| a.get(l).copied().unwrap_or(0.0);
+        let cos_sum = at(&ci) * at(&cj) - at(&si) * at(&sj);
+        spans |= mask(at(&d) < -cos_sum);
+    }
+    spans != 0
 }
 
 /// Lemma 3.1 on one boundary ray of each cone: the ray of cone `i` farthest

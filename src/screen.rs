@@ -157,36 +157,25 @@ impl Contacts {
         let [c0, c1, c2, c3] = &grasp.contacts;
         let [px, py, pz, _] = transpose(&[head(c0), head(c1), head(c2), head(c3)]);
         let [nx, ny, nz, mu] = transpose(&[tail(c0), tail(c1), tail(c2), tail(c3)]);
+        let positions = V3s {
+            x: px,
+            y: py,
+            z: pz,
+        };
         let normals = V3s {
             x: nx,
             y: ny,
             z: nz,
         };
         let nn = normals.norm_squared();
-        let [r0, r1, r2, r3] = within(&nn, 1e-6, 1e6);
         Contacts {
-            positions: V3s {
-                x: px,
-                y: py,
-                z: pz,
-            },
+            positions,
             normals,
             weights: rsqrt_estimate(&nn),
             sin2: sin2_of(&mu),
             normals_squared: nn,
-            normals_in_range: (r0 & r1) & (r2 & r3) != 0,
-            valid: {
-                let [v0, v1, v2, v3] = looks_valid(
-                    &V3s {
-                        x: px,
-                        y: py,
-                        z: pz,
-                    },
-                    &normals,
-                    &mu,
-                );
-                (v0 & v1) & (v2 & v3) != 0
-            },
+            normals_in_range: every(&within(&nn, 1e-6, 1e6)),
+            valid: every(&looks_valid(&positions, &normals, &mu)),
         }
     }
 
@@ -208,18 +197,12 @@ impl Contacts {
         let v = Vec3::new(sum(&units.x), sum(&units.y), sum(&units.z));
         let vv = v.norm_squared();
         let d = V3s::<4>::of(v).dot(&self.normals);
-        let mut inside = [0; 4];
-        for (((o, &d), &s2), &nn) in inside
-            .iter_mut()
-            .zip(&d)
-            .zip(&self.sin2)
-            .zip(&self.normals_squared)
-        {
-            let bound = ((s2 + SCREEN_MARGIN) * vv) * nn;
-            *o = mask((d > 0.0) & (d * d >= bound));
-        }
-        let [i0, i1, i2, i3] = inside;
-        let all_inside = (i0 & i1) & (i2 & i3) != 0;
+        let bound = map2(
+            &self.sin2.map(|s2| (s2 + SCREEN_MARGIN) * vv),
+            &self.normals_squared,
+            |a, nn| a * nn,
+        );
+        let all_inside = every(&strictly_inside(&d, &bound));
         let ok = self.normals_in_range & (1e-12..=1e12).contains(&vv) & all_inside;
         (v, ok)
     }
@@ -594,6 +577,12 @@ fn looks_valid<const L: usize>(p: &V3s<L>, n: &V3s<L>, mu: &Lanes<L>) -> Mask<L>
         *o = mask((z == 0.0) & (l1 > 0.0) & (m >= 0.0));
     }
     out
+}
+
+/// Every one of four lanes is set, without a branch per lane.
+#[inline(always)]
+fn every(&[a, b, c, d]: &Mask<4>) -> bool {
+    (a & b) & (c & d) != 0
 }
 
 /// Every lane is set.

@@ -249,8 +249,7 @@ pub(crate) fn three_fans_span<const L: usize>(
     let mut found = [0; L];
     // Fan a as the pair (x = b_j, y = c_k): (det(a2, b_j, c_k),
     // −det(a1, b_j, c_k), A·c_k, −A·b_j).
-    let pa = a1.cross(a2);
-    let (ab1, ab2, ac1, ac2) = (pa.dot(b1), pa.dot(b2), pa.dot(c1), pa.dot(c2));
+    let [ab1, ab2, ac1, ac2] = edge_products(a1, a2, [b1, b2, c1, c2]);
     choose(
         &mut found,
         [
@@ -265,8 +264,7 @@ pub(crate) fn three_fans_span<const L: usize>(
     }
     // Fan b as the pair (x = a_i, y = c_k): (det(a_i, b1, c_k), B·c_k,
     // −det(a_i, b2, c_k), −B·a_i).
-    let pb = b1.cross(b2);
-    let (ba1, ba2, bc1, bc2) = (pb.dot(a1), pb.dot(a2), pb.dot(c1), pb.dot(c2));
+    let [ba1, ba2, bc1, bc2] = edge_products(b1, b2, [a1, a2, c1, c2]);
     choose(
         &mut found,
         [
@@ -281,8 +279,7 @@ pub(crate) fn three_fans_span<const L: usize>(
     }
     // Fan c as the pair (x = a_i, y = b_j): (det(a_i, b_j, c2), C·b_j,
     // −det(a_i, b_j, c1), −C·a_i).
-    let pc = c1.cross(c2);
-    let (ca1, ca2, cb1, cb2) = (pc.dot(a1), pc.dot(a2), pc.dot(b1), pc.dot(b2));
+    let [ca1, ca2, cb1, cb2] = edge_products(c1, c2, [a1, a2, b1, b2]);
     choose(
         &mut found,
         [
@@ -293,6 +290,15 @@ pub(crate) fn three_fans_span<const L: usize>(
         ],
     );
     found
+}
+
+/// `(p × q)·e` for four edges `e`: a fan's edge normal against the other
+/// fans' edges.
+#[inline(always)]
+fn edge_products<const L: usize>(p: &V3s<L>, q: &V3s<L>, e: [&V3s<L>; 4]) -> [Lanes<L>; 4] {
+    let pq = p.cross(q);
+    let [e1, e2, e3, e4] = e;
+    [pq.dot(e1), pq.dot(e2), pq.dot(e3), pq.dot(e4)]
 }
 
 /// Every wanted lane is found.
