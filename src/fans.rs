@@ -48,10 +48,17 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
     // are skipped (the one branch of the proof).
     let some_plane = or(&or(&a.plane, &b.plane), &c.plane);
     if some_plane.iter().any(|&p| p != 0) {
-        // The planes' unit normals: the levers' directions.
+        // The planes' unit normals: the levers' directions, formed only
+        // for the slots that are a plane in some lane (no other slot's
+        // normal is read).
+        let planes = sets.each_ref().map(|s| s.plane.iter().any(|&p| p != 0));
         let normals = [0, 1, 2].map(|s| {
-            let inv_r = sqrt(pick(r2, s)).map(|r| 1.0 / r);
-            pick(r, s).scale(&inv_r)
+            if *pick(&planes, s) {
+                let inv_r = sqrt(pick(r2, s)).map(|r| 1.0 / r);
+                pick(r, s).scale(&inv_r)
+            } else {
+                V3s::ZERO
+            }
         });
         let mut earlier_plane = [0; 4];
         for p in 0..3 {
@@ -59,7 +66,7 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
             let first = and(plane, &earlier_plane.map(|e| !e));
             // A slot that is the first plane of no lane decides nothing.
             if first.iter().any(|&f| f != 0) {
-                let crossed = plane_is_crossed(&sets, &normals, p);
+                let crossed = plane_is_crossed(&sets, &normals, &planes, p);
                 planes_span = or(&planes_span, &and(&first, &crossed));
             }
             earlier_plane = or(&earlier_plane, plane);
@@ -123,13 +130,21 @@ impl Sets {
         let clear_hm = m.scale(&map2(&sqrt(&h2), &inv, |h, inv| h * inv));
         let clear_side = rm.scale(&map2(&s, &inv, |s, inv| s * inv));
         // Wide fans, half-planes and planes near the boundary: the inner fan
-        // of half-angle atan 1.7 about m.
-        let inv_m = sqrt(&m2).map(|m| 1.0 / m);
-        let inv_r = sqrt(&r2).map(|r| 1.0 / r);
-        let wide_hm = m.scale(&inv_m.map(|i| 0.5 * i));
-        let wide_side = rm.scale(&map2(&inv_m.map(|i| 0.85 * i), &inv_r, |a, b| a * b));
-        let hm = clear_hm.select(&wide, &wide_hm);
-        let side = clear_side.select(&wide, &wide_side);
+        // of half-angle atan 1.7 about m. The band 0.24 <= h²/|m|² < 0.25
+        // is rare, so the wide edges are formed only when a lane is in it
+        // (the other lanes take the clear edges either way).
+        let (hm, side) = if wide.iter().any(|&w| w != 0) {
+            let inv_m = sqrt(&m2).map(|m| 1.0 / m);
+            let inv_r = sqrt(&r2).map(|r| 1.0 / r);
+            let wide_hm = m.scale(&inv_m.map(|i| 0.5 * i));
+            let wide_side = rm.scale(&map2(&inv_m.map(|i| 0.85 * i), &inv_r, |a, b| a * b));
+            (
+                clear_hm.select(&wide, &wide_hm),
+                clear_side.select(&wide, &wide_side),
+            )
+        } else {
+            (clear_hm, clear_side)
+        };
         Sets {
             plus: hm.add(&side),
             minus: hm.sub(&side),
@@ -143,12 +158,17 @@ impl Sets {
 /// both sides (`plane_is_crossed` of the one-test code): a fan by an edge
 /// beyond the margin, another plane unless it is the same plane; any other
 /// set fails the lane. `normals`: the slots' unit levers, the planes'
-/// normals.
+/// normals, formed where `planes` says the slot is a plane in some lane.
 #[inline(always)]
-fn plane_is_crossed(sets: &[Sets; 3], normals: &[V3s<4>; 3], p: usize) -> Mask<4> {
+fn plane_is_crossed(
+    sets: &[Sets; 3],
+    normals: &[V3s<4>; 3],
+    planes: &[bool; 3],
+    p: usize,
+) -> Mask<4> {
     let normal = pick(normals, p);
     let (mut above, mut below, mut known) = ([0; 4], [0; 4], [u32::MAX; 4]);
-    for (i, (set, other)) in sets.iter().zip(normals).enumerate() {
+    for (i, ((set, other), &plane)) in sets.iter().zip(normals).zip(planes).enumerate() {
         if i == p {
             continue;
         }
@@ -161,8 +181,14 @@ fn plane_is_crossed(sets: &[Sets; 3], normals: &[V3s<4>; 3], p: usize) -> Mask<4
             &test(&d1, |d| d < -QUICK_MARGIN),
             &test(&d2, |d| d < -QUICK_MARGIN),
         );
-        let both = test(&other.cross(normal).norm_squared(), |q| q > QUICK_MARGIN);
-        let plane_both = and(&set.plane, &both);
+        // Another plane counts on both sides unless it is the same plane;
+        // a slot that is a plane in no lane has no normal, and needs none.
+        let plane_both = if plane {
+            let both = test(&other.cross(normal).norm_squared(), |q| q > QUICK_MARGIN);
+            and(&set.plane, &both)
+        } else {
+            [0; 4]
+        };
         above = or(&above, &or(&and(&set.fan, &fan_above), &plane_both));
         below = or(&below, &or(&and(&set.fan, &fan_below), &plane_both));
         known = and(&known, &or(&set.fan, &set.plane));

@@ -290,9 +290,11 @@ impl<'a> Prepared<'a> {
 
     /// The quick proofs of the four torque tests, in four lanes, with the
     /// levers of the grasp's [`Block::of_origins`] block (`levers(0)`).
-    /// (Calling `fans::quick_about_each` directly instead measured 2 % more
-    /// instructions on passing grasps: the compiler lays the proofs out
-    /// differently.)
+    /// Inlined always, so that the AVX2 build of [`filter`] holds them too
+    /// (28 fewer instructions on a grasp that passes all five tests; calling
+    /// `fans::quick_about_each` directly instead measured 2 % more: the
+    /// compiler lays the proofs out differently).
+    #[inline(always)]
     fn quick_torques(levers: &Levers<4>, cones: &FourCones) -> [bool; 4] {
         fans::quick_about_each(levers, cones)
     }
