@@ -131,8 +131,14 @@ pub fn dual_of<'a>(generators: &[Vec3], buffers: &'a mut [Polygon; 2]) -> Dual<'
 }
 
 /// Rescales a vertex by a power of two only when it drifts far from unit
-/// size (clipping multiplies magnitudes).
-#[inline]
+/// size (clipping multiplies magnitudes). (Out of line on
+/// microcontrollers: the rescaling is rare, and each inlined copy of it
+/// costs code.)
+#[cfg_attr(
+    not(any(target_arch = "x86_64", target_arch = "aarch64")),
+    inline(never)
+)]
+#[cfg_attr(any(target_arch = "x86_64", target_arch = "aarch64"), inline)]
 fn keep_in_range(v: Vec3) -> Vec3 {
     let size = v.l1_norm();
     if size > 1e-12 && size < 1e12 {

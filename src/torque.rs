@@ -314,8 +314,13 @@ fn settled<const L: usize>(found: &Mask<L>, wanted: &Mask<L>) -> bool {
 
 /// Sets the lanes where one of four choices `[u1, u2, v1, v2]` spans,
 /// through the lanes' smaller and larger of each pair (exact): the lanes
-/// of fans are finite, and the others' results are not read.
-#[inline(always)]
+/// of fans are finite, and the others' results are not read. (Out of line
+/// on microcontrollers: one copy for the three fans instead of three.)
+#[cfg_attr(any(target_arch = "x86_64", target_arch = "aarch64"), inline(always))]
+#[cfg_attr(
+    not(any(target_arch = "x86_64", target_arch = "aarch64")),
+    inline(never)
+)]
 fn choose<const L: usize>(found: &mut Mask<L>, choices: [[&Lanes<L>; 4]; 4]) {
     for [u1, u2, v1, v2] in choices {
         let (low_u, high_u) = (lesser(u1, u2), greater(u1, u2));

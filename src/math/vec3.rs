@@ -100,7 +100,13 @@ impl Vec3 {
     /// The unit vector in this direction, or `None` for the zero vector and
     /// non-finite input. Exact power-of-two rescaling first, so tiny
     /// (subnormal) and huge vectors normalise without under- or overflow.
-    #[inline]
+    /// (Out of line on microcontrollers, where each inlined copy of the
+    /// rescaling costs code.)
+    #[cfg_attr(any(target_arch = "x86_64", target_arch = "aarch64"), inline)]
+    #[cfg_attr(
+        not(any(target_arch = "x86_64", target_arch = "aarch64")),
+        inline(never)
+    )]
     pub fn normalized(self) -> Option<Vec3> {
         if !self.is_finite() {
             return None;
