@@ -46,12 +46,11 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
     let mut planes_span = [0; 4];
     // Most grasps have no whole-plane set at all: then the planes' checks
     // are skipped (the one branch of the proof).
-    let some_plane = or(&or(&a.plane, &b.plane), &c.plane);
-    if some_plane.iter().any(|&p| p != 0) {
+    let planes = sets.each_ref().map(|s| s.plane.iter().any(|&p| p != 0));
+    if planes.contains(&true) {
         // The planes' unit normals: the levers' directions, formed only
         // for the slots that are a plane in some lane (no other slot's
         // normal is read).
-        let planes = sets.each_ref().map(|s| s.plane.iter().any(|&p| p != 0));
         let normals = [0, 1, 2].map(|s| {
             if *pick(&planes, s) {
                 let inv_r = sqrt(pick(r2, s)).map(|r| 1.0 / r);
@@ -62,6 +61,10 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
         });
         let mut earlier_plane = [0; 4];
         for p in 0..3 {
+            // A slot that is a plane in no lane changes nothing.
+            if !*pick(&planes, p) {
+                continue;
+            }
             let plane = &pick(&sets, p).plane;
             let first = and(plane, &earlier_plane.map(|e| !e));
             // A slot that is the first plane of no lane decides nothing.
