@@ -11,8 +11,8 @@
 #            (48 force closure) at the default tolerance 1e-3: 27.9 million
 #            today; the guard is 35 million.
 #   filter   the filter on 5,000 grasps that pass all five tests
-#            (examples/filter_classes pass 5000 spot): 15.05 million today
-#            (3,009 a grasp, the AVX2 build where the processor has AVX2);
+#            (examples/filter_classes pass 5000 spot): 14.9 million today
+#            (2,981 a grasp, the AVX2 build where the processor has AVX2);
 #            the guard is 18 million (3,600 a grasp).
 #
 #   scripts/instruction-counts.sh     all three (builds the examples first)
