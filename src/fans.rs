@@ -6,12 +6,15 @@
 //! and every quantity is formed with the same IEEE f32 operations, in the
 //! same order, as the one-test-at-a-time code of the crate's `torque`
 //! module (`Shape::of_lever` and `fan_pair_spans`), so a lane decides bit
-//! for bit as that code does. The lanes need no branch: the classification
-//! of each set into a clear fan, a wide fan (its inner fan) or anything else
-//! is a mask, and the twelve Lemma 3.1 choices are all formed and combined
-//! with OR. A lane in which some set is not a fan (a whole plane, a
-//! half-plane, `{0}`, a set near a boundary between the shapes, a lever out
-//! of range) is left to the one-test code, which treats those cases.
+//! for bit as that code does. The classification of each set into a clear
+//! fan, a wide fan (its inner fan), a whole plane or anything else is a
+//! mask per lane; a branch only skips work that no lane needs (the wide
+//! fans' edges, the whole-plane checks, the second and third fan as Lemma
+//! 3.1's pair once every wanted lane is decided), so the lanes' verdicts
+//! do not depend on their neighbours. A lane in which some set is neither
+//! a fan nor a whole plane (a half-plane, `{0}`, a set near a boundary
+//! between the shapes, a lever out of range) is left to the one-test code,
+//! which treats those cases.
 
 use crate::cone::FourCones;
 use crate::math::lanes::{and, map2, mask, or, permuted, sqrt, Lanes, Mask, V3s};
@@ -45,7 +48,7 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
     // code): the other sets must reach both of its sides.
     let mut planes_span = [0; 4];
     // Most grasps have no whole-plane set at all: then the planes' checks
-    // are skipped (the one branch of the proof).
+    // are skipped.
     let planes = sets.each_ref().map(|s| s.plane.iter().any(|&p| p != 0));
     if planes.contains(&true) {
         // The planes' unit normals: the levers' directions, formed only

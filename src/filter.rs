@@ -290,10 +290,13 @@ impl<'a> Prepared<'a> {
 
     /// The quick proofs of the four torque tests, in four lanes, with the
     /// levers of the grasp's [`Block::of_origins`] block (`levers(0)`).
-    /// Inlined always, so that the AVX2 build of [`filter`] holds them too
-    /// (28 fewer instructions on a grasp that passes all five tests; calling
-    /// `fans::quick_about_each` directly instead measured 2 % more: the
-    /// compiler lays the proofs out differently).
+    /// The wrapper is inlined always, into the AVX2 build of [`filter`] too
+    /// (28 fewer instructions on a grasp that passes all five tests); the
+    /// proofs themselves stay one out-of-line baseline function, which
+    /// measured fewer instructions than inlining them whole into the AVX2
+    /// build (3,009 against 3,059 a passing grasp on Spot) or calling
+    /// `fans::quick_about_each` directly (2 % more: the compiler lays the
+    /// proofs out differently).
     #[inline(always)]
     fn quick_torques(levers: &Levers<4>, cones: &FourCones) -> [bool; 4] {
         fans::quick_about_each(levers, cones)
