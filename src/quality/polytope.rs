@@ -596,15 +596,14 @@ impl Complex {
                 .ok_or(Step::Degenerate)?;
             // The ridge's vertices keep their order; the new point, the
             // largest index, goes last (slot `APEX`).
-            let mut vertices = [new_index; 6];
+            // Slot `k < 5` takes the base's vertex `k`, or `k + 1` from the
+            // dropped slot `gone` on: an index, not a branch, since where a
+            // ridge drops its vertex is data that no predictor learns.
             let gone = usize::from(ridge.slot);
-            for (k, &v) in base.vertices.iter().enumerate() {
-                if let Some(slot) = (k != gone)
-                    .then(|| vertices.get_mut(k - usize::from(k > gone)))
-                    .flatten()
-                {
-                    *slot = v;
-                }
+            let mut vertices = [new_index; 6];
+            for (k, slot) in vertices.iter_mut().take(APEX).enumerate() {
+                let from = k + usize::from(k >= gone);
+                *slot = base.vertices.get(from).copied().unwrap_or(new_index);
             }
             let mut neighbours = [NONE; 6];
             let mut backs = [0u8; 6];
