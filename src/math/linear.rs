@@ -30,36 +30,50 @@ pub fn entry(m: &Matrix, r: usize, c: usize) -> f64 {
 #[inline(never)]
 pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
     let largest = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    // `[A | I]`, eliminated in whole rows of fixed width: the same
+    // operations, entry by entry, as `pivot_on` (so the same bits), in
+    // loops the compiler turns into vector instructions.
     let mut m = [[0.0f64; 2 * N]; N];
-    for (r, row) in m.iter_mut().enumerate() {
-        for (c, slot) in row.iter_mut().enumerate() {
-            *slot = if c < N {
-                entry(a, r, c)
-            } else if c - N == r {
-                1.0
-            } else {
-                0.0
-            };
+    for (r, (row, source)) in m.iter_mut().zip(a.iter()).enumerate() {
+        let (left, right) = row.split_at_mut(N);
+        left.copy_from_slice(source);
+        if let Some(one) = right.get_mut(r) {
+            *one = 1.0;
         }
     }
     for c in 0..N {
-        let p = (c..N).max_by(|&x, &y| {
-            augmented(&m, x, c)
-                .abs()
-                .total_cmp(&augmented(&m, y, c).abs())
-        })?;
+        // The largest `|m[r][c]|` for `r >= c`, the last of equals (as
+        // `Iterator::max_by`), by `total_cmp` (NaN counts largest).
+        let (mut p, mut best) = (c, f64::NEG_INFINITY);
+        for (r, row) in m.iter().enumerate().skip(c) {
+            let v = row.get(c).copied().unwrap_or(0.0).abs();
+            if v.total_cmp(&best).is_ge() {
+                (p, best) = (r, v);
+            }
+        }
         let pivot = augmented(&m, p, c);
         if !(pivot.abs() > flat * largest && pivot.is_finite()) {
             return None;
         }
         swap_rows(&mut m, c, p);
-        pivot_on(&mut m, c, c);
+        let mut unit = *m.get(c)?;
+        for v in unit.iter_mut() {
+            *v /= pivot;
+        }
+        for (r, row) in m.iter_mut().enumerate() {
+            if r == c {
+                *row = unit;
+                continue;
+            }
+            let factor = row.get(c).copied().unwrap_or(0.0);
+            for (x, u) in row.iter_mut().zip(unit.iter()) {
+                *x -= factor * u;
+            }
+        }
     }
     let mut inv = [[0.0f64; N]; N];
     for (inv_row, row) in inv.iter_mut().zip(m.iter()) {
-        for (x, v) in inv_row.iter_mut().zip(row.iter().skip(N)) {
-            *x = *v;
-        }
+        inv_row.copy_from_slice(row.get(N..).unwrap_or(&[0.0; N]));
     }
     Some(inv)
 }
@@ -181,21 +195,36 @@ pub fn enclosed_positive_solution(a: &Matrix, err: &Matrix, rhs: &Rhs) -> bool {
     bound.is_finite() && lambda.iter().all(|&l| l > bound)
 }
 
-/// Upper bound of `‖I − R A‖∞` over `|A − a| <= err`.
+/// Upper bound of `‖I − R A‖∞` over `|A − a| <= err`. Each entry's sums
+/// run over `l` in order, as written out for one entry (so the bound is the
+/// same bits), but for a whole row of `R A` at once: rows of `a` and `err`
+/// are read whole, in loops the compiler turns into vector instructions.
 fn contraction_bound(a: &Matrix, err: &Matrix, r: &Matrix) -> f64 {
     let mut beta = 0.0f64;
     for (i, r_row) in r.iter().enumerate() {
-        let mut row_sum = 0.0f64;
-        for k in 0..N {
-            let identity = if i == k { 1.0 } else { 0.0 };
-            let (mut c, mut magnitude, mut spread) = (identity, identity, 0.0f64);
-            for (l, &rl) in r_row.iter().enumerate() {
-                let alk = entry(a, l, k);
-                c -= rl * alk;
-                magnitude += (rl * alk).abs();
-                spread += rl.abs() * entry(err, l, k);
+        let mut c = [0.0f64; N];
+        if let Some(one) = c.get_mut(i) {
+            *one = 1.0;
+        }
+        let mut magnitude = c;
+        let mut spread = [0.0f64; N];
+        for ((&rl, a_row), err_row) in r_row.iter().zip(a.iter()).zip(err.iter()) {
+            for ((((c, m), s), &alk), &elk) in c
+                .iter_mut()
+                .zip(magnitude.iter_mut())
+                .zip(spread.iter_mut())
+                .zip(a_row.iter())
+                .zip(err_row.iter())
+            {
+                let product = rl * alk;
+                *c -= product;
+                *m += product.abs();
+                *s += rl.abs() * elk;
             }
-            row_sum += (c.abs() + DOT_ROUNDING * magnitude + spread) * INFLATE + UNDERFLOW;
+        }
+        let mut row_sum = 0.0f64;
+        for ((c, m), s) in c.iter().zip(magnitude.iter()).zip(spread.iter()) {
+            row_sum += (c.abs() + DOT_ROUNDING * m + s) * INFLATE + UNDERFLOW;
         }
         beta = beta.max(row_sum * INFLATE);
     }
