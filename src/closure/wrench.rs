@@ -23,6 +23,7 @@ use crate::certificate::{dual_distance_admits, KERNEL_SLACK};
 use crate::cone::FrictionCone;
 use crate::contact::Grasp;
 use crate::error::Error;
+use crate::math::lanes::{map2, sqrt, Lanes, V3s};
 use crate::math::{scalar, Vec3};
 use crate::witness::{ClosureWitness, WITNESS_FORCES};
 
@@ -97,6 +98,41 @@ pub struct WrenchDisks {
     /// certificate check can under- or overflow, so no GJK separation is
     /// trusted and the caller answers conservatively.
     pub workable_scale: bool,
+    /// The disks again, one a lane, for the support map.
+    lanes: DiskLanes,
+}
+
+/// The four disks' axes, levers, centres `cos θ·n̂` and radii `sin θ`, one
+/// disk a lane (the same values as `disks`, transposed once per grasp).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct DiskLanes {
+    axis: V3s<4>,
+    lever: V3s<4>,
+    centre: V3s<4>,
+    sin: Lanes<4>,
+}
+
+impl DiskLanes {
+    fn of(disks: &[WrenchDisk; 4]) -> DiskLanes {
+        let [a, b, c, e] = disks;
+        let v3 = |f: fn(&WrenchDisk) -> Vec3| {
+            let [a, b, c, e] = [f(a), f(b), f(c), f(e)];
+            V3s {
+                x: [a.x, b.x, c.x, e.x],
+                y: [a.y, b.y, c.y, e.y],
+                z: [a.z, b.z, c.z, e.z],
+            }
+        };
+        let axis = v3(|k| k.cone.axis);
+        let cos: Lanes<4> = disks.map(|k| k.cone.cos_half_angle);
+        DiskLanes {
+            axis,
+            lever: v3(|k| k.lever),
+            // `n̂·cos θ`, as `WrenchDisk::lowest_point` forms it.
+            centre: axis.scale(&cos),
+            sin: disks.map(|k| k.cone.sin_half_angle),
+        }
+    }
 }
 
 /// Range of the largest lever in which GJK's certificates are trusted.
@@ -140,6 +176,7 @@ impl WrenchDisks {
         }
         Ok(WrenchDisks {
             disks,
+            lanes: DiskLanes::of(&disks),
             origin,
             // `r = (p − c)·half·2^k`: the scale of the true lever.
             lever_scale: lever_scale * half,
@@ -271,9 +308,84 @@ fn inner_force(cone: &FrictionCone, raw_normal: Vec3, f: Vec3, pull: f32) -> Vec
     n * (axial + pull * size) + lateral * (1.0 - shorten)
 }
 
+impl WrenchDisks {
+    /// The lowest of the four disks' [`WrenchDisk::lowest_point`]s in
+    /// direction `d` (the first of equals; a NaN value is taken, for the
+    /// engine to see), the disks one a lane with the same operations lane
+    /// by lane (so the same point), or `None` when a tangential part needs
+    /// the rescaled path of [`Vec3::normalized`] (a squared norm outside
+    /// `(1e-30, 1e30)`: the caller then takes the disks one by one).
+    #[inline]
+    fn lowest_in_lanes(&self, d: &Vec6) -> Option<Vec6> {
+        let [x0, x1, x2, x3, x4, x5] = *d;
+        let DiskLanes {
+            axis: n,
+            lever,
+            centre,
+            sin,
+        } = &self.lanes;
+        let df = V3s::<4>::of(Vec3::new(x0, x1, x2));
+        let dt = V3s::<4>::of(Vec3::new(x3, x4, x5));
+        let g = df.add(&dt.cross(lever));
+        let once = g.sub(&n.scale(&g.dot(n)));
+        let tangential = once.sub(&n.scale(&once.dot(n)));
+        let tn2 = tangential.norm_squared();
+        let gn2 = g.norm_squared();
+        // Finite components: `x·0` is 0 for finite `x`, NaN otherwise, so
+        // one sum tests all three.
+        let zero = |a: &Lanes<4>| a.map(|x| x * 0.0);
+        let zeros = map2(
+            &map2(&zero(&tangential.x), &zero(&tangential.y), |a, b| a + b),
+            &zero(&tangential.z),
+            |a, b| a + b,
+        );
+        let mut keep_centre = [0u32; 4];
+        let mut rescale = false;
+        for (((k, &t), &g), &z) in keep_centre.iter_mut().zip(&tn2).zip(&gn2).zip(&zeros) {
+            let finite = z == 0.0;
+            let small = t <= 1e-12 * g;
+            rescale |= !small & finite & !((t > 1e-30) & (t < 1e30));
+            *k = u32::from(small | !finite);
+        }
+        if rescale {
+            return None;
+        }
+        let inverse = sqrt(&tn2).map(|s| 1.0 / s);
+        let beside = centre.sub(&tangential.scale(&inverse).scale(sin));
+        let f = beside.select(&keep_centre, centre);
+        let t = lever.cross(&f);
+        // `d·(f, t)` in `dot6`'s order (equal to it but maybe for the sign
+        // of a zero, which no comparison below sees).
+        let term = |a: f32, v: &Lanes<4>| v.map(|v| a * v);
+        let sum = |a: Lanes<4>, b: Lanes<4>| map2(&a, &b, |a, b| a + b);
+        let values = sum(
+            sum(
+                sum(sum(sum(term(x0, &f.x), term(x1, &f.y)), term(x2, &f.z)), term(x3, &t.x)),
+                term(x4, &t.y),
+            ),
+            term(x5, &t.z),
+        );
+        let mut best = None;
+        let mut best_value = f32::INFINITY;
+        for (l, &v) in values.iter().enumerate() {
+            if super::gjk::lower_or_nan(v, best_value) {
+                best = Some(l);
+                best_value = v;
+            }
+        }
+        Some(best.map_or([0.0; 6], |l| {
+            let (f, t) = (f.lane(l), t.lane(l));
+            [f.x, f.y, f.z, t.x, t.y, t.z]
+        }))
+    }
+}
+
 impl SupportMap for WrenchDisks {
     #[inline]
     fn lowest_point(&self, x: &Vec6) -> Vec6 {
+        if let Some(p) = self.lowest_in_lanes(x) {
+            return p;
+        }
         let mut best = [0.0f32; 6];
         let mut best_value = f32::INFINITY;
         for disk in &self.disks {
