@@ -360,7 +360,10 @@ impl WrenchDisks {
         let sum = |a: Lanes<4>, b: Lanes<4>| map2(&a, &b, |a, b| a + b);
         let values = sum(
             sum(
-                sum(sum(sum(term(x0, &f.x), term(x1, &f.y)), term(x2, &f.z)), term(x3, &t.x)),
+                sum(
+                    sum(sum(term(x0, &f.x), term(x1, &f.y)), term(x2, &f.z)),
+                    term(x3, &t.x),
+                ),
                 term(x4, &t.y),
             ),
             term(x5, &t.z),

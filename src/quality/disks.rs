@@ -34,6 +34,8 @@ pub(crate) struct Disk {
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Disks {
     disks: [Disk; 4],
+    /// The same disks, one a lane, for the support map.
+    lanes: DiskLanes,
     /// Every point [`Disks::farthest`] or [`Disks::project`] returns is
     /// within this distance of a point of the exact disks.
     pub(crate) vertex_error: f64,
@@ -64,13 +66,6 @@ fn norm3(a: [f64; 3]) -> f64 {
 }
 
 impl Disk {
-    /// `g = a + b × r` for `u = (a, b)`.
-    #[inline]
-    fn force_direction(&self, u: &Point) -> [f64; 3] {
-        let b = [u[3], u[4], u[5]];
-        axpy(1.0, [u[0], u[1], u[2]], cross(b, self.lever))
-    }
-
     /// The tangential part of `g`, projected twice (the first projection of
     /// a `g` nearly along `n̂` is rounding noise with a normal component as
     /// large as itself).
@@ -85,28 +80,6 @@ impl Disk {
     fn wrench(&self, f: [f64; 3]) -> Point {
         let t = cross(self.lever, f);
         [f[0], f[1], f[2], t[0], t[1], t[2]]
-    }
-
-    /// `h_D(u)` as computed, the support point, and the magnitude
-    /// `(|a|_1 + |b|_1·|r|_1)·(1 + mu)` its rounding is relative to.
-    #[inline]
-    fn support(&self, u: &Point) -> (f64, Point, f64) {
-        let g = self.force_direction(u);
-        let along = dot3(g, self.normal);
-        let t = self.tangential(g);
-        let t_norm = norm3(t);
-        let g_norm = norm3(g);
-        let a1 = u[0].abs() + u[1].abs() + u[2].abs();
-        let b1 = u[3].abs() + u[4].abs() + u[5].abs();
-        let size = (a1 + b1 * self.lever_l1) * (1.0 + self.mu);
-        // A tangential part below 1e-9|g| moves the value by less than
-        // that: the centre is then a valid (and near-optimal) point.
-        let f = if t_norm > 1e-9 * g_norm {
-            axpy(self.mu / t_norm, t, self.normal)
-        } else {
-            self.normal
-        };
-        (along + self.mu * t_norm, self.wrench(f), size)
     }
 }
 
@@ -140,6 +113,7 @@ impl Disks {
             }
         });
         Disks {
+            lanes: DiskLanes::of(&disks),
             disks,
             vertex_error: MARGIN * worst,
         }
@@ -153,14 +127,14 @@ impl Disks {
 
     /// The support point of [`Disks::farthest`] with the computed `h_W(u)`.
     pub(crate) fn support(&self, u: &Point) -> (f64, Point) {
-        let mut best = (f64::NEG_INFINITY, [0.0; 6]);
-        for d in &self.disks {
-            let (value, point, _) = d.support(u);
+        let s = self.lanes.supports(u);
+        let mut best = (f64::NEG_INFINITY, 0usize);
+        for (l, &value) in s.values.iter().enumerate() {
             if value > best.0 || best.0.is_nan() {
-                best = (value, point);
+                best = (value, l);
             }
         }
-        best
+        (best.0, s.point(best.1))
     }
 
     /// A certified upper bound of `h_W(u)/|u|` (so of ε) for `u ≠ 0`:
@@ -174,18 +148,19 @@ impl Disks {
     /// [`Disks::upper_bound`] and, from the same pass, the support point
     /// of [`Disks::farthest`].
     pub(crate) fn bound_and_point(&self, u: &Point) -> (f64, Point) {
+        let s = self.lanes.supports(u);
         let mut h = f64::NEG_INFINITY;
-        let mut best = (f64::NEG_INFINITY, [0.0; 6]);
-        for d in &self.disks {
-            let (value, point, size) = d.support(u);
+        let mut best = (f64::NEG_INFINITY, 0usize);
+        for (l, (&value, &size)) in s.values.iter().zip(s.sizes.iter()).enumerate() {
             let up = value + MARGIN * size;
             if up > h || up.is_nan() {
                 h = up;
             }
             if value > best.0 || best.0.is_nan() {
-                best = (value, point);
+                best = (value, l);
             }
         }
+        let best = (best.0, s.point(best.1));
         let length = round::norm(u) * (1.0 - MARGIN);
         let bound = if !(length > 0.0) || !h.is_finite() {
             f64::INFINITY
@@ -248,6 +223,178 @@ impl Disks {
                 mu: d.mu as f32,
                 lever: Vec3::new(d.lever[0] as f32, d.lever[1] as f32, d.lever[2] as f32),
             }),
+        }
+    }
+}
+
+/// Four f64 lanes, one disk each.
+type Lanes4 = [f64; 4];
+
+/// `f` of the lanes of `a` and `b`, lane by lane.
+#[inline(always)]
+fn zip2(a: &Lanes4, b: &Lanes4, f: impl Fn(f64, f64) -> f64) -> Lanes4 {
+    let mut out = [0.0; 4];
+    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
+        *o = f(a, b);
+    }
+    out
+}
+
+/// `f` of the lanes of `a`, `b` and `c`, lane by lane.
+#[inline(always)]
+fn zip3(a: &Lanes4, b: &Lanes4, c: &Lanes4, f: impl Fn(f64, f64, f64) -> f64) -> Lanes4 {
+    let mut out = [0.0; 4];
+    for (((o, &a), &b), &c) in out.iter_mut().zip(a).zip(b).zip(c) {
+        *o = f(a, b, c);
+    }
+    out
+}
+
+/// Lane-wise `a·b + c` (the operations of [`axpy`] for one coordinate).
+#[inline(always)]
+fn fma_lanes(a: &Lanes4, b: &Lanes4, c: &Lanes4) -> Lanes4 {
+    zip3(a, b, c, |a, b, c| a * b + c)
+}
+
+/// Lane-wise `a·b − c·d` (a component of [`cross`]).
+#[inline(always)]
+fn cross_term(a: &Lanes4, b: &Lanes4, c: &Lanes4, d: &Lanes4) -> Lanes4 {
+    zip2(
+        &zip2(a, b, |a, b| a * b),
+        &zip2(c, d, |c, d| c * d),
+        |p, q| p - q,
+    )
+}
+
+/// Lane-wise [`dot3`].
+#[inline(always)]
+fn dot_lanes([a0, a1, a2]: &[Lanes4; 3], [b0, b1, b2]: &[Lanes4; 3]) -> Lanes4 {
+    let xy = zip2(
+        &zip2(a0, b0, |a, b| a * b),
+        &zip2(a1, b1, |a, b| a * b),
+        |p, q| p + q,
+    );
+    zip3(&xy, a2, b2, |s, a, b| s + a * b)
+}
+
+/// The four disks one a lane: normals, levers, `mu` and `Σ|lever_k|`.
+#[derive(Clone, Copy, Debug)]
+struct DiskLanes {
+    normal: [Lanes4; 3],
+    lever: [Lanes4; 3],
+    mu: Lanes4,
+    lever_l1: Lanes4,
+}
+
+/// [`DiskLanes::supports`]: values, forces, torques and rounding
+/// magnitudes, one disk a lane.
+struct Supports {
+    values: Lanes4,
+    force: [Lanes4; 3],
+    torque: [Lanes4; 3],
+    sizes: Lanes4,
+}
+
+impl Supports {
+    /// The support point of lane `l`.
+    fn point(&self, l: usize) -> Point {
+        let at = |a: &Lanes4| a.get(l).copied().unwrap_or(0.0);
+        let [f, t] = [&self.force, &self.torque];
+        [
+            at(&f[0]),
+            at(&f[1]),
+            at(&f[2]),
+            at(&t[0]),
+            at(&t[1]),
+            at(&t[2]),
+        ]
+    }
+}
+
+impl DiskLanes {
+    fn of(disks: &[Disk; 4]) -> DiskLanes {
+        let lane = |f: &dyn Fn(&Disk) -> f64| disks.each_ref().map(f);
+        DiskLanes {
+            normal: [
+                lane(&|d| d.normal[0]),
+                lane(&|d| d.normal[1]),
+                lane(&|d| d.normal[2]),
+            ],
+            lever: [
+                lane(&|d| d.lever[0]),
+                lane(&|d| d.lever[1]),
+                lane(&|d| d.lever[2]),
+            ],
+            mu: lane(&|d| d.mu),
+            lever_l1: lane(&|d| d.lever_l1),
+        }
+    }
+
+    /// Each disk's `h_D(u)` as computed, its support point (force `n̂ + t`
+    /// and torque `r × f`) and the magnitude `(|a|_1 + |b|_1·|r|_1)·(1 + mu)`
+    /// the value's rounding is relative to, one disk a lane, in loops the
+    /// compiler turns into vector instructions: `g = a + b × r`, its
+    /// tangential part projected twice (the first projection of a `g`
+    /// nearly along `n̂` is rounding noise with a normal component as large
+    /// as itself), and `f = n̂ + mu·t/|t|`; a tangential part below
+    /// `1e-9|g|` moves the value by less than that, and the centre `n̂` is
+    /// then a valid (and near-optimal) point.
+    #[inline]
+    fn supports(&self, u: &Point) -> Supports {
+        let [u0, u1, u2, u3, u4, u5] = *u;
+        let (n, r) = (&self.normal, &self.lever);
+        let [b0, b1, b2] = [[u3; 4], [u4; 4], [u5; 4]];
+        // g = 1·a + b × r.
+        let g = [
+            cross_term(&b1, &r[2], &b2, &r[1]).map(|c| u0 + c),
+            cross_term(&b2, &r[0], &b0, &r[2]).map(|c| u1 + c),
+            cross_term(&b0, &r[1], &b1, &r[0]).map(|c| u2 + c),
+        ];
+        let along = dot_lanes(&g, n);
+        let minus_along = along.map(|a| -a);
+        let once: [Lanes4; 3] = core::array::from_fn(|k| {
+            let (nk, gk) = (n.get(k).unwrap_or(&[0.0; 4]), g.get(k).unwrap_or(&[0.0; 4]));
+            fma_lanes(&minus_along, nk, gk)
+        });
+        let minus_once = dot_lanes(&once, n).map(|a| -a);
+        let t: [Lanes4; 3] = core::array::from_fn(|k| {
+            let (nk, ok) = (
+                n.get(k).unwrap_or(&[0.0; 4]),
+                once.get(k).unwrap_or(&[0.0; 4]),
+            );
+            fma_lanes(&minus_once, nk, ok)
+        });
+        let t_norm = dot_lanes(&t, &t).map(round::sqrt);
+        let g_norm = dot_lanes(&g, &g).map(round::sqrt);
+        let a1 = u0.abs() + u1.abs() + u2.abs();
+        let b1 = u3.abs() + u4.abs() + u5.abs();
+        let sizes = zip2(&self.lever_l1, &self.mu, |l1, mu| {
+            (a1 + b1 * l1) * (1.0 + mu)
+        });
+        let scale = zip2(&self.mu, &t_norm, |mu, t| mu / t);
+        // 1 where the support point leaves the centre.
+        let off_centre = zip2(&t_norm, &g_norm, |t, g| f64::from(u8::from(t > 1e-9 * g)));
+        let force: [Lanes4; 3] = core::array::from_fn(|k| {
+            let (nk, tk) = (n.get(k).unwrap_or(&[0.0; 4]), t.get(k).unwrap_or(&[0.0; 4]));
+            let moved = fma_lanes(&scale, tk, nk);
+            zip3(
+                &off_centre,
+                &moved,
+                nk,
+                |off, m, n| if off != 0.0 { m } else { n },
+            )
+        });
+        let torque = [
+            cross_term(&r[1], &force[2], &r[2], &force[1]),
+            cross_term(&r[2], &force[0], &r[0], &force[2]),
+            cross_term(&r[0], &force[1], &r[1], &force[0]),
+        ];
+        let values = zip3(&along, &self.mu, &t_norm, |a, mu, t| a + mu * t);
+        Supports {
+            values,
+            force,
+            torque,
+            sizes,
         }
     }
 }
