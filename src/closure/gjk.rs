@@ -111,6 +111,16 @@ pub(crate) struct Simplex {
     pub(crate) points: [Vec6; MAX_SIMPLEX],
     weights: [f32; MAX_SIMPLEX],
     pub(crate) len: usize,
+    /// The first `factored` rows of the Cholesky factor of the difference
+    /// Gram matrix (differences from `points[0]`), their right-hand sides
+    /// `−e_j·p_0` and pivot ratios, kept from the last solve: a row depends
+    /// only on its own point and the rows before it, so pushing a point
+    /// leaves them as they are, and dropping one keeps those before it
+    /// (none when `points[0]` goes).
+    factor: [[f32; N]; N],
+    rhs: [f32; N],
+    ratios: [f32; N],
+    factored: usize,
 }
 
 /// Outcome of one affine least-norm solve.
@@ -129,6 +139,10 @@ impl Simplex {
             points: [[0.0; 6]; MAX_SIMPLEX],
             weights: [0.0; MAX_SIMPLEX],
             len: 1,
+            factor: [[0.0; N]; N],
+            rhs: [0.0; N],
+            ratios: [1.0; N],
+            factored: 0,
         };
         s.points[0] = first;
         s.weights[0] = 1.0;
@@ -169,6 +183,11 @@ impl Simplex {
                 (Some(p), Some(w)) => (*p, *w),
                 _ => break,
             };
+            if !(w > 0.0) {
+                // Factor rows stay valid up to the difference before point
+                // `i` (row `i − 1` is point `i`'s own).
+                self.factored = self.factored.min(i.saturating_sub(1));
+            }
             if w > 0.0 {
                 if let (Some(ps), Some(ws)) =
                     (self.points.get_mut(kept), self.weights.get_mut(kept))
@@ -216,29 +235,47 @@ impl Simplex {
 
     /// Least-norm point of the affine hull: with base `b = p_0` and
     /// differences `e_j = p_j − b`, solve `(EᵀE) α = −Eᵀ b` by Cholesky.
-    fn affine_least_norm(&self, pivot_tolerance: f32) -> AffineSolve {
+    ///
+    /// The factor's rows are formed only from `factored` on (see
+    /// [`Simplex::factored`]), each with the operations and order of
+    /// [`cholesky_in_place`], so the factor is the same bits as one
+    /// formed whole.
+    fn affine_least_norm(&mut self, pivot_tolerance: f32) -> AffineSolve {
         let n = self.len.saturating_sub(1);
         let base = self.points[0];
         let mut diffs = [[0.0f32; 6]; MAX_SIMPLEX - 1];
         for (d, p) in diffs.iter_mut().zip(self.points.iter().skip(1)).take(n) {
             *d = sub6(p, &base);
         }
-        // Gram matrix of the differences (lower triangle) and right side.
-        let mut m = [[0.0f32; MAX_SIMPLEX - 1]; MAX_SIMPLEX - 1];
-        let mut rhs = [0.0f32; MAX_SIMPLEX - 1];
-        for (i, (row, di)) in m.iter_mut().zip(diffs.iter()).enumerate().take(n) {
-            for (mij, dj) in row.iter_mut().zip(diffs.iter()).take(i + 1) {
-                *mij = dot6(di, dj);
+        for i in self.factored..n {
+            let Some(di) = diffs.get(i) else {
+                return AffineSolve::Dependent;
+            };
+            if let Some(r) = self.rhs.get_mut(i) {
+                *r = -dot6(di, &base);
+            }
+            // Gram row `i` (lower triangle), then its factor row.
+            if let Some(row) = self.factor.get_mut(i) {
+                for (mij, dj) in row.iter_mut().zip(diffs.iter()).take(i + 1) {
+                    *mij = dot6(di, dj);
+                }
+            }
+            match cholesky_row(&mut self.factor, i, pivot_tolerance) {
+                Some(ratio) => {
+                    if let Some(slot) = self.ratios.get_mut(i) {
+                        *slot = ratio;
+                    }
+                    self.factored = i + 1;
+                }
+                None => {
+                    self.factored = i;
+                    return AffineSolve::Dependent;
+                }
             }
         }
-        for (r, d) in rhs.iter_mut().zip(diffs.iter()).take(n) {
-            *r = -dot6(d, &base);
-        }
-        let smallest_pivot = match cholesky_in_place(&mut m, n, pivot_tolerance) {
-            Some(ratio) => ratio,
-            None => return AffineSolve::Dependent,
-        };
-        let alpha = cholesky_solve(&m, n, rhs);
+        self.factored = self.factored.min(n);
+        let smallest_pivot = self.ratios.iter().take(n).fold(1.0f32, |m, &r| m.min(r));
+        let alpha = cholesky_solve(&self.factor, n, self.rhs);
         let mut weights = [0.0f32; MAX_SIMPLEX];
         let mut rest = 1.0f32;
         for (w, a) in weights.iter_mut().skip(1).zip(alpha.iter()).take(n) {
@@ -247,7 +284,7 @@ impl Simplex {
         }
         weights[0] = rest;
         if weights.iter().take(self.len).all(|w| w.is_finite()) {
-            AffineSolve::Weights(weights, m, smallest_pivot)
+            AffineSolve::Weights(weights, self.factor, smallest_pivot)
         } else {
             AffineSolve::Dependent
         }
@@ -268,6 +305,7 @@ fn set(m: &mut [[f32; N]; N], i: usize, j: usize, v: f32) {
     }
 }
 
+#[cfg(test)]
 /// In-place Cholesky `M = L Lᵀ` of the leading `n × n` block (lower
 /// triangle used). False when a pivot falls below `tol` times its diagonal
 /// entry (an affinely dependent simplex); otherwise the smallest ratio
@@ -297,6 +335,32 @@ fn cholesky_in_place(m: &mut [[f32; N]; N], n: usize, tol: f32) -> Option<f32> {
         }
     }
     Some(smallest)
+}
+
+/// Row `i` of [`cholesky_in_place`]'s factor, from row `i` of the Gram
+/// matrix (lower triangle, in place) and the factor's rows above it: the
+/// same operations in the same order as the whole factorisation forms
+/// them. `None` when the pivot falls below `tol` times its diagonal entry;
+/// otherwise the ratio pivot/diagonal.
+fn cholesky_row(m: &mut [[f32; N]; N], i: usize, tol: f32) -> Option<f32> {
+    for j in 0..i {
+        let mut v = at(m, i, j);
+        for k in 0..j {
+            v -= at(m, i, k) * at(m, j, k);
+        }
+        set(m, i, j, v / at(m, j, j));
+    }
+    let diag = at(m, i, i);
+    let mut pivot = diag;
+    for k in 0..i {
+        let l = at(m, i, k);
+        pivot -= l * l;
+    }
+    if !(exceeds(pivot, tol * diag) && exceeds(diag, 0.0)) {
+        return None;
+    }
+    set(m, i, i, crate::math::scalar::sqrt(pivot));
+    Some(pivot / diag)
 }
 
 /// Solves `L Lᵀ α = rhs` with the factor from [`cholesky_in_place`].
@@ -606,6 +670,60 @@ pub(crate) mod tests {
                 v
             })
             .collect()
+    }
+
+    /// The factor formed a row at a time, as the simplex grows and loses
+    /// points, is bit for bit the factor of the whole Gram matrix.
+    #[test]
+    #[allow(clippy::needless_range_loop)]
+    fn rows_formed_one_by_one_are_the_whole_factorisation() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 40) as f32 / (1u64 << 24) as f32 - 0.5
+        };
+        for _ in 0..200 {
+            let mut s = Simplex::new([next(), next(), next(), next(), next(), next()]);
+            for step in 0..12 {
+                if s.len == MAX_SIMPLEX || (step % 5 == 4 && s.len > 2) {
+                    // Drop one point (the first now and then), as the minor
+                    // cycles do.
+                    let gone = if step % 2 == 0 { 0 } else { s.len / 2 };
+                    for (i, w) in s.weights.iter_mut().enumerate().take(s.len) {
+                        *w = if i == gone { 0.0 } else { 1.0 };
+                    }
+                    s.drop_nonpositive();
+                } else {
+                    assert!(s.push([next(), next(), next(), next(), next(), next()]));
+                }
+                let n = s.len - 1;
+                let solved = s.affine_least_norm(1e-12);
+                let mut whole = [[0.0f32; N]; N];
+                let base = s.points[0];
+                for i in 0..n {
+                    for j in 0..=i {
+                        whole[i][j] = dot6(
+                            &sub6(&s.points[i + 1], &base),
+                            &sub6(&s.points[j + 1], &base),
+                        );
+                    }
+                }
+                let ratio = cholesky_in_place(&mut whole, n, 1e-12);
+                match solved {
+                    AffineSolve::Weights(_, factor, smallest) => {
+                        for i in 0..n {
+                            for j in 0..=i {
+                                assert_eq!(factor[i][j].to_bits(), whole[i][j].to_bits());
+                            }
+                        }
+                        assert_eq!(ratio.map(f32::to_bits), Some(smallest.to_bits()));
+                    }
+                    AffineSolve::Dependent => assert!(ratio.is_none()),
+                }
+            }
+        }
     }
 
     #[test]
