@@ -30,8 +30,7 @@ pub fn entry(m: &Matrix, r: usize, c: usize) -> f64 {
 #[inline(never)]
 pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
     let largest = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
-    // `[A | I]`, eliminated in whole rows of fixed width: the same
-    // operations, entry by entry, as `pivot_on` (so the same bits), in
+    // `[A | I]`, eliminated in whole rows of fixed width (`pivot_on`), in
     // loops the compiler turns into vector instructions.
     let mut m = [[0.0f64; 2 * N]; N];
     for (r, (row, source)) in m.iter_mut().zip(a.iter()).enumerate() {
@@ -56,20 +55,7 @@ pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
             return None;
         }
         swap_rows(&mut m, c, p);
-        let mut unit = *m.get(c)?;
-        for v in unit.iter_mut() {
-            *v /= pivot;
-        }
-        for (r, row) in m.iter_mut().enumerate() {
-            if r == c {
-                *row = unit;
-                continue;
-            }
-            let factor = row.get(c).copied().unwrap_or(0.0);
-            for (x, u) in row.iter_mut().zip(unit.iter()) {
-                *x -= factor * u;
-            }
-        }
+        pivot_on(&mut m, c, c);
     }
     let mut inv = [[0.0f64; N]; N];
     for (inv_row, row) in inv.iter_mut().zip(m.iter()) {
