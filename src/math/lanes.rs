@@ -24,9 +24,10 @@ pub const fn mask(b: bool) -> u32 {
     (b as u32).wrapping_neg()
 }
 
-/// `out[l] = f(a[l], b[l])` for every lane of any lane type.
+/// `out[l] = f(a[l], b[l])` for every lane of any lane type (f32 lanes
+/// here, the quality measure's f64 lanes too).
 #[inline(always)]
-fn lanewise<T: Copy + Default, const L: usize>(
+pub(crate) fn lanewise<T: Copy + Default, const L: usize>(
     a: &[T; L],
     b: &[T; L],
     f: impl Fn(T, T) -> T,

@@ -15,6 +15,7 @@
 use super::round::{self, Point, MARGIN};
 use crate::closure::space::{SupportMap, Vec6};
 use crate::contact::Grasp;
+use crate::math::lanes::lanewise;
 use crate::math::Vec3;
 
 /// One disk in f64.
@@ -230,16 +231,6 @@ impl Disks {
 /// Four f64 lanes, one disk each.
 type Lanes4 = [f64; 4];
 
-/// `f` of the lanes of `a` and `b`, lane by lane.
-#[inline(always)]
-fn zip2(a: &Lanes4, b: &Lanes4, f: impl Fn(f64, f64) -> f64) -> Lanes4 {
-    let mut out = [0.0; 4];
-    for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
-        *o = f(a, b);
-    }
-    out
-}
-
 /// `f` of the lanes of `a`, `b` and `c`, lane by lane.
 #[inline(always)]
 fn zip3(a: &Lanes4, b: &Lanes4, c: &Lanes4, f: impl Fn(f64, f64, f64) -> f64) -> Lanes4 {
@@ -259,9 +250,9 @@ fn fma_lanes(a: &Lanes4, b: &Lanes4, c: &Lanes4) -> Lanes4 {
 /// Lane-wise `a·b − c·d` (a component of [`cross`]).
 #[inline(always)]
 fn cross_term(a: &Lanes4, b: &Lanes4, c: &Lanes4, d: &Lanes4) -> Lanes4 {
-    zip2(
-        &zip2(a, b, |a, b| a * b),
-        &zip2(c, d, |c, d| c * d),
+    lanewise(
+        &lanewise(a, b, |a, b| a * b),
+        &lanewise(c, d, |c, d| c * d),
         |p, q| p - q,
     )
 }
@@ -269,9 +260,9 @@ fn cross_term(a: &Lanes4, b: &Lanes4, c: &Lanes4, d: &Lanes4) -> Lanes4 {
 /// Lane-wise [`dot3`].
 #[inline(always)]
 fn dot_lanes([a0, a1, a2]: &[Lanes4; 3], [b0, b1, b2]: &[Lanes4; 3]) -> Lanes4 {
-    let xy = zip2(
-        &zip2(a0, b0, |a, b| a * b),
-        &zip2(a1, b1, |a, b| a * b),
+    let xy = lanewise(
+        &lanewise(a0, b0, |a, b| a * b),
+        &lanewise(a1, b1, |a, b| a * b),
         |p, q| p + q,
     );
     zip3(&xy, a2, b2, |s, a, b| s + a * b)
@@ -368,12 +359,12 @@ impl DiskLanes {
         let g_norm = dot_lanes(&g, &g).map(round::sqrt);
         let a1 = u0.abs() + u1.abs() + u2.abs();
         let b1 = u3.abs() + u4.abs() + u5.abs();
-        let sizes = zip2(&self.lever_l1, &self.mu, |l1, mu| {
+        let sizes = lanewise(&self.lever_l1, &self.mu, |l1, mu| {
             (a1 + b1 * l1) * (1.0 + mu)
         });
-        let scale = zip2(&self.mu, &t_norm, |mu, t| mu / t);
+        let scale = lanewise(&self.mu, &t_norm, |mu, t| mu / t);
         // 1 where the support point leaves the centre.
-        let off_centre = zip2(&t_norm, &g_norm, |t, g| f64::from(u8::from(t > 1e-9 * g)));
+        let off_centre = lanewise(&t_norm, &g_norm, |t, g| f64::from(u8::from(t > 1e-9 * g)));
         let force: [Lanes4; 3] = core::array::from_fn(|k| {
             let (nk, tk) = (n.get(k).unwrap_or(&[0.0; 4]), t.get(k).unwrap_or(&[0.0; 4]));
             let moved = fma_lanes(&scale, tk, nk);
