@@ -20,7 +20,8 @@
 //! printed time is wall-clock per grasp: use it to compare builds side by
 //! side, and `table1` for the figures. `verdicts N MODEL` prints, for N
 //! grasps of the mesh, `first_rejection` and `filter` one grasp a line, to
-//! compare two versions' answers with `diff`.
+//! compare two versions' answers with `diff`; `closures N MODEL` prints
+//! `force_closure`'s answer, witness or certificate, for N passing grasps.
 use graspspan::{filter, filter_batch, first_rejection, force_closure, Grasp, Rejection};
 use graspspan_testkit::mesh;
 use std::hint::black_box;
@@ -88,6 +89,12 @@ fn main() {
         if mix.len() < n {
             mix.push(g);
         }
+    }
+    if what == "closures" {
+        for g in &classes[5] {
+            println!("{:?}", force_closure(g));
+        }
+        return;
     }
     let grasps: Vec<Grasp> = match what {
         "mix" | "batch" => mix,

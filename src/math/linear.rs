@@ -22,46 +22,108 @@ pub fn entry(m: &Matrix, r: usize, c: usize) -> f64 {
 
 /// `A⁻¹` by Gauss–Jordan elimination with partial pivoting, or `None` when
 /// a pivot is not larger than `flat` times the largest entry of `A` (the
-/// matrix is numerically singular) or not finite. At most `N` eliminations
-/// of `N` rows each.
+/// matrix is numerically singular), and for a matrix with an entry that is
+/// not finite. At most `N` eliminations of `N` rows of `N` entries each.
+///
+/// In place: after step `c`, column `c` of `A` is the unit vector `e_c`
+/// and needs no storage, so its slot holds the column of `A⁻¹` that the
+/// step starts (that of the pivot row's original index); the columns are
+/// put in order at the end. Each entry gets the same operations, in the
+/// same order, as in the textbook elimination of `[A | I]`; the entries
+/// that one skips are those it multiplies by an exact zero.
 // Never inlined (here and in the other f64 steps of the witness): a call's
 // frame is then reused by its siblings instead of adding to its caller's,
 // which keeps the stack of the complete test small on MCUs.
 #[inline(never)]
 pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
-    let largest = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
-    // `[A | I]`, eliminated in whole rows of fixed width (`pivot_on`), in
-    // loops the compiler turns into vector instructions.
-    let mut m = [[0.0f64; 2 * N]; N];
-    for (r, (row, source)) in m.iter_mut().zip(a.iter()).enumerate() {
-        let (left, right) = row.split_at_mut(N);
-        left.copy_from_slice(source);
-        if let Some(one) = right.get_mut(r) {
-            *one = 1.0;
-        }
-    }
+    let largest = largest_magnitude(a)?;
+    let mut m = *a;
+    // `origin[r]`: the original index of the row now in position `r`.
+    let mut origin: [usize; N] = core::array::from_fn(|r| r);
     for c in 0..N {
         // The largest `|m[r][c]|` for `r >= c`, the last of equals (as
         // `Iterator::max_by`), by `total_cmp` (NaN counts largest).
         let (mut p, mut best) = (c, f64::NEG_INFINITY);
         for (r, row) in m.iter().enumerate().skip(c) {
-            let v = row.get(c).copied().unwrap_or(0.0).abs();
+            let v = entry_of(row, c).abs();
             if v.total_cmp(&best).is_ge() {
                 (p, best) = (r, v);
             }
         }
-        let pivot = augmented(&m, p, c);
+        let pivot = m.get(p).map_or(0.0, |row| entry_of(row, c));
         if !(pivot.abs() > flat * largest && pivot.is_finite()) {
             return None;
         }
-        swap_rows(&mut m, c, p);
-        pivot_on(&mut m, c, c);
+        m.swap(c, p);
+        origin.swap(c, p);
+        eliminate_in_place(&mut m, c);
     }
     let mut inv = [[0.0f64; N]; N];
     for (inv_row, row) in inv.iter_mut().zip(m.iter()) {
-        inv_row.copy_from_slice(row.get(N..).unwrap_or(&[0.0; N]));
+        for (&j, &v) in origin.iter().zip(row.iter()) {
+            if let Some(slot) = inv_row.get_mut(j) {
+                *slot = v;
+            }
+        }
     }
     Some(inv)
+}
+
+/// The largest `|a_ij|`, or `None` if an entry is not finite. Row by row,
+/// in lanes: a comparison that keeps the larger (the entries are finite
+/// when it counts, so it is `f64::max`), and a sum that is not finite
+/// exactly when some entry is not (`v − v` is 0 for finite `v`, NaN else).
+fn largest_magnitude(a: &Matrix) -> Option<f64> {
+    let mut largest = [0.0f64; N];
+    let mut poison = [0.0f64; N];
+    for row in a {
+        for ((l, p), &v) in largest.iter_mut().zip(poison.iter_mut()).zip(row) {
+            let v_abs = v.abs();
+            *l = if v_abs > *l { v_abs } else { *l };
+            *p += v - v;
+        }
+    }
+    let poison = poison.iter().fold(0.0f64, |s, &p| s + p);
+    let largest = largest
+        .iter()
+        .fold(0.0f64, |m, &l| if l > m { l } else { m });
+    (poison == 0.0).then_some(largest)
+}
+
+/// `row[c]`, zero outside the row.
+#[inline]
+fn entry_of(row: &[f64; N], c: usize) -> f64 {
+    row.get(c).copied().unwrap_or(0.0)
+}
+
+/// Step `c` of [`inverse`] on rows already swapped: row `c` divided by its
+/// entry `p` in column `c`, whose slot then holds `1/p` (the pivot row's
+/// own unit entry of `I`, divided); every other row loses that multiple of
+/// it, its slot `c` becoming `0 − factor/p` (its zero of `I`, reduced).
+fn eliminate_in_place(m: &mut Matrix, c: usize) {
+    let Some(mut unit) = m.get(c).copied() else {
+        return;
+    };
+    let p = entry_of(&unit, c);
+    for v in unit.iter_mut() {
+        *v /= p;
+    }
+    if let Some(slot) = unit.get_mut(c) {
+        *slot = 1.0 / p;
+    }
+    for (r, other) in m.iter_mut().enumerate() {
+        if r == c {
+            *other = unit;
+            continue;
+        }
+        let factor = entry_of(other, c);
+        if let Some(slot) = other.get_mut(c) {
+            *slot = 0.0;
+        }
+        for (x, u) in other.iter_mut().zip(unit.iter()) {
+            *x -= factor * u;
+        }
+    }
 }
 
 /// One Gauss–Jordan step: row `row` divided by its entry in `column`, and
@@ -86,24 +148,6 @@ pub fn pivot_on<const W: usize, const R: usize>(m: &mut [[f64; W]; R], row: usiz
             *x -= factor * u;
         }
     }
-}
-
-/// Exchanges rows `a` and `b` (no panicking path: out-of-range indices
-/// leave the matrix as it is).
-fn swap_rows(m: &mut [[f64; 2 * N]; N], a: usize, b: usize) {
-    if let (Some(&ra), Some(&rb)) = (m.get(a), m.get(b)) {
-        if let Some(slot) = m.get_mut(a) {
-            *slot = rb;
-        }
-        if let Some(slot) = m.get_mut(b) {
-            *slot = ra;
-        }
-    }
-}
-
-#[inline]
-fn augmented(m: &[[f64; 2 * N]; N], r: usize, c: usize) -> f64 {
-    m.get(r).and_then(|row| row.get(c)).copied().unwrap_or(0.0)
 }
 
 /// Relative rounding bound of an f64 dot product of at most `2N` terms
@@ -181,38 +225,45 @@ pub fn enclosed_positive_solution(a: &Matrix, err: &Matrix, rhs: &Rhs) -> bool {
     bound.is_finite() && lambda.iter().all(|&l| l > bound)
 }
 
-/// Upper bound of `‖I − R A‖∞` over `|A − a| <= err`. Each entry's sums
-/// run over `l` in order, as written out for one entry (so the bound is the
-/// same bits), but for a whole row of `R A` at once: rows of `a` and `err`
-/// are read whole, in loops the compiler turns into vector instructions.
+/// Upper bound of `‖I − R A‖∞` over `|A − a| <= err`: the largest over
+/// rows `i` of `Σ_k |c_ik| + Σ_l |R_il| (DOT_ROUNDING·α_l + ε_l)` (plus
+/// `DOT_ROUNDING` for the identity's term), with `c = I − R a` computed,
+/// `α_l = Σ_k |a_lk|` and `ε_l = Σ_k err_lk`.
+///
+/// Why that bounds it: `|(I − R A)_ik| <= |(I − R a)_ik| + Σ_l |R_il|
+/// err_lk`, and the computed `c_ik` is within `γ_8 (δ_ik + Σ_l |R_il|
+/// |a_lk|)` of the exact `(I − R a)_ik` (`DOT_ROUNDING` is more than four
+/// times `γ_8`). Summed over `k`, both allowances are sums over `l` of
+/// `|R_il|` times a row sum of `|a|` or `err`: the same reals as the
+/// entrywise products summed, formed with a few dozen roundings (relative
+/// `γ_22 < 3e-15`), which `INFLATE` (`1e-13`) covers. One product `R a`
+/// (`N³` multiply–adds, a whole row of it at a time, in loops the compiler
+/// turns into vector instructions) and `2N²` more.
 fn contraction_bound(a: &Matrix, err: &Matrix, r: &Matrix) -> f64 {
+    let row_sums =
+        |m: &Matrix, f: fn(f64) -> f64| m.map(|row| row.iter().fold(0.0f64, |s, &v| s + f(v)));
+    let size = row_sums(a, f64::abs);
+    let spread = row_sums(err, |v| v);
+    let weights: [f64; N] = core::array::from_fn(|l| {
+        DOT_ROUNDING * size.get(l).copied().unwrap_or(0.0) + spread.get(l).copied().unwrap_or(0.0)
+    });
     let mut beta = 0.0f64;
     for (i, r_row) in r.iter().enumerate() {
         let mut c = [0.0f64; N];
         if let Some(one) = c.get_mut(i) {
             *one = 1.0;
         }
-        let mut magnitude = c;
-        let mut spread = [0.0f64; N];
-        for ((&rl, a_row), err_row) in r_row.iter().zip(a.iter()).zip(err.iter()) {
-            for ((((c, m), s), &alk), &elk) in c
-                .iter_mut()
-                .zip(magnitude.iter_mut())
-                .zip(spread.iter_mut())
-                .zip(a_row.iter())
-                .zip(err_row.iter())
-            {
-                let product = rl * alk;
-                *c -= product;
-                *m += product.abs();
-                *s += rl.abs() * elk;
+        for (&rl, a_row) in r_row.iter().zip(a.iter()) {
+            for (c, &alk) in c.iter_mut().zip(a_row.iter()) {
+                *c -= rl * alk;
             }
         }
-        let mut row_sum = 0.0f64;
-        for ((c, m), s) in c.iter().zip(magnitude.iter()).zip(spread.iter()) {
-            row_sum += (c.abs() + DOT_ROUNDING * m + s) * INFLATE + UNDERFLOW;
+        let mut row_sum = DOT_ROUNDING;
+        for ((c, &rl), w) in c.iter().zip(r_row.iter()).zip(weights.iter()) {
+            row_sum += c.abs() + rl.abs() * w;
         }
-        beta = beta.max(row_sum * INFLATE);
+        let bound = row_sum * INFLATE + 2.0 * N as f64 * UNDERFLOW;
+        beta = beta.max(bound * INFLATE);
     }
     if beta.is_nan() {
         f64::INFINITY
