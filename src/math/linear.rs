@@ -54,8 +54,8 @@ pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
         if !(pivot.abs() > flat * largest && pivot.is_finite()) {
             return None;
         }
-        m.swap(c, p);
-        origin.swap(c, p);
+        swap_rows(&mut m, c, p);
+        swap_rows(&mut origin, c, p);
         eliminate_in_place(&mut m, c);
     }
     let mut inv = [[0.0f64; N]; N];
@@ -67,6 +67,16 @@ pub fn inverse(a: &Matrix, flat: f64) -> Option<Matrix> {
         }
     }
     Some(inv)
+}
+
+/// Swaps rows `i` and `j` of a fixed-size matrix; out-of-range indices
+/// (never passed: pivot searches stay inside the matrix) swap nothing, so no
+/// bounds check and no panic path remains.
+#[inline]
+pub(crate) fn swap_rows<T, const N: usize>(m: &mut [T; N], i: usize, j: usize) {
+    if i < N && j < N {
+        m.swap(i, j);
+    }
 }
 
 /// The largest `|a_ij|`, or `None` if an entry is not finite. Row by row,
@@ -101,15 +111,16 @@ fn entry_of(row: &[f64; N], c: usize) -> f64 {
 /// own unit entry of `I`, divided); every other row loses that multiple of
 /// it, its slot `c` becoming `0 − factor/p` (its zero of `I`, reduced).
 fn eliminate_in_place(m: &mut Matrix, c: usize) {
-    let Some(mut unit) = m.get(c).copied() else {
+    let Some(row) = m.get(c).copied() else {
         return;
     };
-    let p = entry_of(&unit, c);
-    for v in unit.iter_mut() {
-        *v /= p;
-    }
-    if let Some(slot) = unit.get_mut(c) {
-        *slot = 1.0 / p;
+    let p = entry_of(&row, c);
+    // The slot's new value is chosen lane by lane (a select, not a store
+    // into the row that a wide load then reads back: that load would wait
+    // for the narrow store instead of taking it from the store buffer).
+    let mut unit = [0.0f64; N];
+    for (j, (u, &v)) in unit.iter_mut().zip(row.iter()).enumerate() {
+        *u = if j == c { 1.0 } else { v } / p;
     }
     for (r, other) in m.iter_mut().enumerate() {
         if r == c {
@@ -117,11 +128,8 @@ fn eliminate_in_place(m: &mut Matrix, c: usize) {
             continue;
         }
         let factor = entry_of(other, c);
-        if let Some(slot) = other.get_mut(c) {
-            *slot = 0.0;
-        }
-        for (x, u) in other.iter_mut().zip(unit.iter()) {
-            *x -= factor * u;
+        for (j, (x, u)) in other.iter_mut().zip(unit.iter()).enumerate() {
+            *x = if j == c { 0.0 } else { *x } - factor * u;
         }
     }
 }
@@ -326,6 +334,45 @@ mod tests {
             &[[0.0; N]; N],
             &Rhs::LAST_UNIT
         ));
+    }
+
+    /// A scaled permutation `A_{i,σ(i)} = 2^i` (every step of the
+    /// elimination swaps rows): its inverse is `(A⁻¹)_{σ(i),i} = 2^-i`,
+    /// exact in binary, so the computed inverse must equal it bit for bit.
+    #[test]
+    fn a_scaled_permutation_is_inverted_exactly() {
+        let sigma = [3usize, 6, 0, 5, 1, 4, 2];
+        let mut a = [[0.0; N]; N];
+        let mut expected = [[0.0; N]; N];
+        for (i, &j) in sigma.iter().enumerate() {
+            a[i][j] = f64::from(1u32 << i);
+            expected[j][i] = 1.0 / f64::from(1u32 << i);
+        }
+        assert_eq!(inverse(&a, 1e-14), Some(expected));
+    }
+
+    /// A dense matrix with pivoting on most steps: `A·R` is the identity to
+    /// within rounding (a property, independent of the elimination).
+    #[test]
+    fn a_dense_inverse_multiplies_to_the_identity() {
+        let a: Matrix = core::array::from_fn(|i| {
+            core::array::from_fn(|k| {
+                let (i, k) = (i as f64, k as f64);
+                (1.7 * i * k + 0.3 * k * k - 2.1 * i + 0.9).sin()
+                    + if i == 6.0 - k { 0.5 } else { 0.0 }
+            })
+        });
+        let r = inverse(&a, 1e-14).unwrap_or([[f64::NAN; N]; N]);
+        for i in 0..N {
+            for k in 0..N {
+                let product: f64 = (0..N).map(|l| a[i][l] * r[l][k]).sum();
+                let identity = if i == k { 1.0 } else { 0.0 };
+                assert!(
+                    (product - identity).abs() < 1e-12,
+                    "(A·R)[{i}][{k}] = {product}"
+                );
+            }
+        }
     }
 
     #[test]

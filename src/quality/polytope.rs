@@ -50,7 +50,8 @@
 use heapless::Vec;
 
 use super::ridges::{ridge_keys, RidgeTable};
-use super::round::{dot, sqrt, swap_rows, Point, MARGIN};
+use super::round::{dot, sqrt, Point, MARGIN};
+use crate::math::linear::swap_rows;
 use super::storage::Storage;
 
 /// Most vertices of the polytope (seven for the simplex, one per step).

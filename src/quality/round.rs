@@ -122,16 +122,6 @@ fn next_down(y: f32) -> f32 {
     }
 }
 
-/// Swaps rows `i` and `j` of a fixed-size matrix; out-of-range indices
-/// (never passed: pivot searches stay inside the matrix) swap nothing, so no
-/// bounds check and no panic path remains.
-#[inline]
-pub(crate) fn swap_rows<T, const N: usize>(m: &mut [T; N], i: usize, j: usize) {
-    if i < N && j < N {
-        m.swap(i, j);
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
