@@ -82,7 +82,7 @@ pub(crate) fn swap_rows<T, const N: usize>(m: &mut [T; N], i: usize, j: usize) {
 /// The largest `|a_ij|`, or `None` if an entry is not finite. Row by row,
 /// in lanes: a comparison that keeps the larger (the entries are finite
 /// when it counts, so it is `f64::max`), and a sum that is not finite
-/// exactly when some entry is not (`v − v` is 0 for finite `v`, NaN else).
+/// exactly when some entry is not (`0·v` is 0 for finite `v`, NaN else).
 fn largest_magnitude(a: &Matrix) -> Option<f64> {
     let mut largest = [0.0f64; N];
     let mut poison = [0.0f64; N];
@@ -90,7 +90,7 @@ fn largest_magnitude(a: &Matrix) -> Option<f64> {
         for ((l, p), &v) in largest.iter_mut().zip(poison.iter_mut()).zip(row) {
             let v_abs = v.abs();
             *l = if v_abs > *l { v_abs } else { *l };
-            *p += v - v;
+            *p += v * 0.0;
         }
     }
     let poison = poison.iter().fold(0.0f64, |s, &p| s + p);
