@@ -363,9 +363,9 @@ mod tests {
             })
         });
         let r = inverse(&a, 1e-14).unwrap_or([[f64::NAN; N]; N]);
-        for i in 0..N {
+        for (i, a_row) in a.iter().enumerate() {
             for k in 0..N {
-                let product: f64 = (0..N).map(|l| a[i][l] * r[l][k]).sum();
+                let product: f64 = a_row.iter().zip(&r).map(|(x, r_row)| x * r_row[k]).sum();
                 let identity = if i == k { 1.0 } else { 0.0 };
                 assert!(
                     (product - identity).abs() < 1e-12,

@@ -51,8 +51,8 @@ use heapless::Vec;
 
 use super::ridges::{ridge_keys, RidgeTable};
 use super::round::{dot, sqrt, Point, MARGIN};
-use crate::math::linear::swap_rows;
 use super::storage::Storage;
+use crate::math::linear::swap_rows;
 
 /// Most vertices of the polytope (seven for the simplex, one per step).
 pub(crate) const MAX_VERTICES: usize = 256;
