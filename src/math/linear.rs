@@ -111,16 +111,15 @@ fn entry_of(row: &[f64; N], c: usize) -> f64 {
 /// own unit entry of `I`, divided); every other row loses that multiple of
 /// it, its slot `c` becoming `0 − factor/p` (its zero of `I`, reduced).
 fn eliminate_in_place(m: &mut Matrix, c: usize) {
-    let Some(row) = m.get(c).copied() else {
+    let Some(mut unit) = m.get(c).copied() else {
         return;
     };
-    let p = entry_of(&row, c);
-    // The slot's new value is chosen lane by lane (a select, not a store
-    // into the row that a wide load then reads back: that load would wait
-    // for the narrow store instead of taking it from the store buffer).
-    let mut unit = [0.0f64; N];
-    for (j, (u, &v)) in unit.iter_mut().zip(row.iter()).enumerate() {
-        *u = if j == c { 1.0 } else { v } / p;
+    let p = entry_of(&unit, c);
+    for v in unit.iter_mut() {
+        *v /= p;
+    }
+    if let Some(slot) = unit.get_mut(c) {
+        *slot = 1.0 / p;
     }
     for (r, other) in m.iter_mut().enumerate() {
         if r == c {
@@ -128,8 +127,11 @@ fn eliminate_in_place(m: &mut Matrix, c: usize) {
             continue;
         }
         let factor = entry_of(other, c);
-        for (j, (x, u)) in other.iter_mut().zip(unit.iter()).enumerate() {
-            *x = if j == c { 0.0 } else { *x } - factor * u;
+        if let Some(slot) = other.get_mut(c) {
+            *slot = 0.0;
+        }
+        for (x, u) in other.iter_mut().zip(unit.iter()) {
+            *x -= factor * u;
         }
     }
 }
