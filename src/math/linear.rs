@@ -229,7 +229,12 @@ pub fn enclosed_positive_solution(a: &Matrix, err: &Matrix, rhs: &Rhs) -> bool {
             .iter()
             .zip(residual.iter())
             .fold(0.0f64, |s, (x, y)| s + x.abs() * y);
-        reach = reach.max(s);
+        // A NaN row makes the reach infinite (`f64::max` would drop it).
+        reach = if s.is_nan() {
+            f64::INFINITY
+        } else {
+            reach.max(s)
+        };
     }
     let bound = reach * INFLATE * INFLATE / (1.0 - beta) + UNDERFLOW;
     bound.is_finite() && lambda.iter().all(|&l| l > bound)
@@ -272,14 +277,14 @@ fn contraction_bound(a: &Matrix, err: &Matrix, r: &Matrix) -> f64 {
         for ((c, &rl), w) in c.iter().zip(r_row.iter()).zip(weights.iter()) {
             row_sum += c.abs() + rl.abs() * w;
         }
-        let bound = row_sum * INFLATE + 2.0 * N as f64 * UNDERFLOW;
-        beta = beta.max(bound * INFLATE);
+        let bound = (row_sum * INFLATE + 2.0 * N as f64 * UNDERFLOW) * INFLATE;
+        // A NaN row is no bound (`f64::max` would drop it).
+        if bound.is_nan() {
+            return f64::INFINITY;
+        }
+        beta = beta.max(bound);
     }
-    if beta.is_nan() {
-        f64::INFINITY
-    } else {
-        beta
-    }
+    beta
 }
 
 /// Upper bound of `|b − A λ̃|` (each row) over `|A − a| <= err` and
@@ -418,6 +423,26 @@ mod tests {
         for m in [a, b, c] {
             assert!(!proven(&m, 0.0));
         }
+    }
+
+    /// An allowance that is not a number, in one entry of `err` or of the
+    /// right-hand side's, proves nothing (a NaN row of a bound is no bound).
+    #[test]
+    fn an_allowance_that_is_not_a_number_refuses() {
+        let a = simplex(0.0);
+        for (r, c) in [(0, 0), (3, 6), (6, 2)] {
+            let mut err = [[0.0; N]; N];
+            err[r][c] = f64::NAN;
+            assert!(!enclosed_positive_solution(&a, &err, &Rhs::LAST_UNIT));
+        }
+        let mut rhs = Rhs::LAST_UNIT;
+        rhs.err[4] = f64::NAN;
+        assert!(!enclosed_positive_solution(&a, &[[0.0; N]; N], &rhs));
+        assert!(enclosed_positive_solution(
+            &a,
+            &[[0.0; N]; N],
+            &Rhs::LAST_UNIT
+        ));
     }
 
     #[test]
