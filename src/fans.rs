@@ -17,7 +17,7 @@
 //! which treats those cases.
 
 use crate::cone::FourCones;
-use crate::math::lanes::{and, map2, mask, or, permuted, sqrt, Lanes, Mask, V3s};
+use crate::math::lanes::{and, any, map2, mask, or, permuted, sqrt, Lanes, Mask, V3s};
 use crate::screen::{pick, Levers};
 use crate::torque::three_fans_span;
 
@@ -49,7 +49,7 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
     let mut planes_span = [0; 4];
     // Most grasps have no whole-plane set at all: then the planes' checks
     // are skipped.
-    let planes = sets.each_ref().map(|s| s.plane.iter().any(|&p| p != 0));
+    let planes = sets.each_ref().map(|s| any(&s.plane));
     if planes.contains(&true) {
         // The planes' unit normals: the levers' directions, formed only
         // for the slots that are a plane in some lane (no other slot's
@@ -71,7 +71,7 @@ pub(crate) fn quick_about_each(levers: &Levers<4>, cones: &FourCones) -> [bool; 
             let plane = &pick(&sets, p).plane;
             let first = and(plane, &earlier_plane.map(|e| !e));
             // A slot that is the first plane of no lane decides nothing.
-            if first.iter().any(|&f| f != 0) {
+            if any(&first) {
                 let crossed = plane_is_crossed(&sets, &normals, &planes, p);
                 planes_span = or(&planes_span, &and(&first, &crossed));
             }
@@ -139,7 +139,7 @@ impl Sets {
         // of half-angle atan 1.7 about m. The band 0.24 <= h²/|m|² < 0.25
         // is rare, so the wide edges are formed only when a lane is in it
         // (the other lanes take the clear edges either way).
-        let (hm, side) = if wide.iter().any(|&w| w != 0) {
+        let (hm, side) = if any(&wide) {
             let inv_m = sqrt(&m2).map(|m| 1.0 / m);
             let inv_r = sqrt(&r2).map(|r| 1.0 / r);
             let wide_hm = m.scale(&inv_m.map(|i| 0.5 * i));

@@ -12,7 +12,7 @@ use crate::contact::Grasp;
 use crate::error::Error;
 use crate::fans;
 use crate::force;
-use crate::math::lanes::{or, Mask, V3s};
+use crate::math::lanes::{any, or, Mask, V3s};
 use crate::math::Vec3;
 use crate::screen::{pick, Block, Contacts, Levers, OTHERS};
 use crate::torque;
@@ -203,12 +203,7 @@ fn filter_in_lanes(grasp: &Grasp) -> Result<bool, Error> {
     }
     let block = Block::of_contacts(&contacts);
     let levers = block.levers(0);
-    if block
-        .torque_certificate(&levers)
-        .1
-        .iter()
-        .any(|&ok| ok != 0)
-    {
+    if any(&block.torque_certificate(&levers).1) {
         return Ok(false);
     }
     Ok(staged_rejection(grasp, &block, &levers)?.is_none())

@@ -63,6 +63,14 @@ pub fn map_mask<const L: usize>(a: &Mask<L>, b: &Mask<L>, f: impl Fn(u32, u32) -
     lanewise(a, b, f)
 }
 
+/// Whether any lane is set: the lanes OR-ed together, with no branch per
+/// lane (an early exit per lane is a branch the predictor cannot learn
+/// where the lanes are independent grasps or tests).
+#[inline(always)]
+pub fn any<const L: usize>(m: &Mask<L>) -> bool {
+    m.iter().fold(0, |a, &b| a | b) != 0
+}
+
 /// `a[l] || b[l]` for every lane.
 #[inline(always)]
 pub fn or<const L: usize>(a: &Mask<L>, b: &Mask<L>) -> Mask<L> {
