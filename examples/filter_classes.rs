@@ -17,15 +17,21 @@
 //! torques about p0), `p13` (about p1..p3), `pass` (passes all five),
 //! `mix` (all grasps in sampling order); `batch` runs `filter_batch` on the
 //! mix, `closure` the exact `force_closure` on the passing grasps. The
-//! printed time is wall-clock per grasp: use it to compare builds side by
-//! side, and `table1` for the figures. `verdicts N MODEL` prints, for N
+//! printed time is the thread's CPU time per grasp: use it to compare
+//! builds side by side, and `table1` for the figures. `verdicts N MODEL` prints, for N
 //! grasps of the mesh, `first_rejection` and `filter` one grasp a line, to
 //! compare two versions' answers with `diff`; `closures N MODEL` prints
-//! `force_closure`'s answer, witness or certificate, for N passing grasps.
+//! `force_closure`'s answer, witness or certificate, for N passing grasps;
+//! `grasps N MODEL` prints the mix's N grasps, one a line in the reference
+//! set's format (28 numbers: `p n mu` of each contact), for the C batch
+//! benchmark (`ffi-tests/bench.sh`) to time the same grasps.
+
+#[path = "shared/clock.rs"]
+mod clock;
+use clock::thread_cpu_time;
 use graspspan::{filter, filter_batch, first_rejection, force_closure, Grasp, Rejection};
 use graspspan_testkit::mesh;
 use std::hint::black_box;
-use std::time::Instant;
 
 /// The class of a grasp: 0 forces, 1..4 torques about p0..p3, 5 passes.
 fn class(g: &Grasp) -> usize {
@@ -90,6 +96,21 @@ fn main() {
             mix.push(g);
         }
     }
+    if what == "grasps" {
+        for g in &mix {
+            let numbers: Vec<String> = g
+                .contacts
+                .iter()
+                .flat_map(|c| {
+                    let (p, n) = (c.position, c.normal);
+                    [p.x, p.y, p.z, n.x, n.y, n.z, c.mu]
+                })
+                .map(|x| format!("{x:e}"))
+                .collect();
+            println!("{}", numbers.join(" "));
+        }
+        return;
+    }
     if what == "closures" {
         for g in &classes[5] {
             println!("{:?}", force_closure(g));
@@ -105,7 +126,7 @@ fn main() {
         other => panic!("unknown class {other}: force, p0, p13, pass, mix, batch or closure"),
     };
     let mut out = vec![false; grasps.len()];
-    let start = Instant::now();
+    let start = thread_cpu_time();
     let mut passing = 0;
     for _ in 0..passes {
         passing += match what {
@@ -114,7 +135,9 @@ fn main() {
             _ => run_filter(&grasps),
         };
     }
-    let ns = start.elapsed().as_secs_f64() / (passes * grasps.len()).max(1) as f64 * 1e9;
+    let ns = thread_cpu_time().saturating_sub(start).as_secs_f64()
+        / (passes * grasps.len()).max(1) as f64
+        * 1e9;
     println!(
         "{what} on {model}: {} grasps x {passes}, {passing} answers true, {ns:.1} ns per grasp",
         grasps.len()

@@ -37,6 +37,14 @@ foreach(lib graspspan graspspan_shared graspspan_nostd)
   add_test(NAME c99_noalloc_${lib} COMMAND test_c_noalloc_${lib} ${GRASPSPAN_DATA_DIR})
 endforeach()
 
+# The C batch benchmark of ffi-tests/bench.sh, built with the tests so that
+# it keeps compiling; here only run once over the reference set (it must
+# read it and get no error status; it times, and judges nothing).
+add_executable(bench_batch bench_batch.c data.c)
+target_compile_options(bench_batch PRIVATE -std=c99 -O2 ${STRICT})
+target_link_libraries(bench_batch PRIVATE graspspan::graspspan m)
+add_test(NAME c_batch_benchmark_runs COMMAND bench_batch ${GRASPSPAN_DATA_DIR}/grasps.txt 1)
+
 # C++17 through graspspan.hpp, no exceptions, no RTTI, sanitizers on.
 add_executable(test_cpp test_cpp.cpp)
 set_target_properties(test_cpp PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)

@@ -177,6 +177,16 @@ if cmake -S ffi-tests -B "$work/ffi" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD
   else
     fail "two_rust_libs was not built"
   fi
+  # The C batch benchmark (ffi-tests/bench.sh times it): built with the
+  # tests, here run once over the reference set for its exit status.
+  if [ -x "$work/ffi/bench_batch" ] \
+     && "$work/ffi/bench_batch" "$root/tests/data/grasps.txt" 1 >"$work/bench.out" 2>&1 \
+     && grep -q "^batch (C): 2800 grasps" "$work/bench.out"; then
+    pass "C batch benchmark runs over the reference set"
+  else
+    cat "$work/bench.out" 2>/dev/null | tail -n 5
+    fail "C batch benchmark (bench_batch) did not build or run"
+  fi
   # The control: with libgraspspan.a, which carries Rust's std, the same
   # link fails on the second copy of std's runtime symbols.
   if [ -n "$other" ] && ! cc -std=c99 -I "$prefix/include" ffi-tests/two_rust_libs.c "$prefix/lib/libgraspspan.a" \
