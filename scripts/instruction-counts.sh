@@ -5,7 +5,7 @@
 #
 #   memset   `memset` inside a run of examples/quality_dump, which calls
 #            `quality` (a fresh workspace per call) on 20 mesh grasps:
-#            3,372 today; a workspace written whole on creation (0.8 MB, what
+#            5,220 today; a workspace written whole on creation (0.8 MB, what
 #            rustc does for an all-zero constant) costs ~28 million a call.
 #   quality  `quality_in` on the 96 grasps of `quality_dump --mesh 12 --seed 3`
 #            (48 force closure) at the default tolerance 1e-3: 27.9 million
