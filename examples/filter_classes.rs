@@ -101,10 +101,7 @@ fn main() {
             let numbers: Vec<String> = g
                 .contacts
                 .iter()
-                .flat_map(|c| {
-                    let (p, n) = (c.position, c.normal);
-                    [p.x, p.y, p.z, n.x, n.y, n.z, c.mu]
-                })
+                .flat_map(graspspan_testkit::fields)
                 .map(|x| format!("{x:e}"))
                 .collect();
             println!("{}", numbers.join(" "));

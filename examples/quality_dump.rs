@@ -98,18 +98,8 @@ fn line(source: &str, index: usize, g: &Grasp, c: &QualityConfig, q: &Quality) -
         c.center.z,
         c.torque_scale
     );
-    for k in &g.contacts {
-        for v in [
-            k.position.x,
-            k.position.y,
-            k.position.z,
-            k.normal.x,
-            k.normal.y,
-            k.normal.z,
-            k.mu,
-        ] {
-            let _ = write!(s, " {v:e}");
-        }
+    for v in g.contacts.iter().flat_map(graspspan_testkit::fields) {
+        let _ = write!(s, " {v:e}");
     }
     s
 }
