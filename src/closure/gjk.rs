@@ -112,13 +112,13 @@ pub(crate) struct Simplex {
     weights: [f32; MAX_SIMPLEX],
     pub(crate) len: usize,
     /// The first `factored` rows of the Cholesky factor of the difference
-    /// Gram matrix (differences from `points[0]`), their right-hand sides
-    /// `−e_j·p_0` and pivot ratios, kept from the last solve: a row depends
-    /// only on its own point and the rows before it, so pushing a point
-    /// leaves them as they are, and dropping one keeps those before it
-    /// (none when `points[0]` goes).
+    /// Gram matrix (differences from `points[0]`), the forward substitution
+    /// `L⁻¹r` of their right-hand sides `r_j = −e_j·p_0`, and their pivot
+    /// ratios, kept from the last solve: a row depends only on its own point and the
+    /// rows before it, so pushing a point leaves them as they are, and
+    /// dropping one keeps those before it (none when `points[0]` goes).
     factor: [[f32; N]; N],
-    rhs: [f32; N],
+    forward: [f32; N],
     ratios: [f32; N],
     factored: usize,
 }
@@ -126,9 +126,9 @@ pub(crate) struct Simplex {
 /// Outcome of one affine least-norm solve.
 enum AffineSolve {
     /// Affine weights (summing to one) of the least-norm point of the
-    /// simplex's affine hull, and the Cholesky factor of the difference
-    /// Gram matrix.
-    Weights([f32; MAX_SIMPLEX], [[f32; N]; N], f32),
+    /// simplex's affine hull, and the smallest pivot ratio (the Cholesky
+    /// factor of the difference Gram matrix stays in [`Simplex::factor`]).
+    Weights([f32; MAX_SIMPLEX], f32),
     /// The points are (numerically) affinely dependent.
     Dependent,
 }
@@ -140,7 +140,7 @@ impl Simplex {
             weights: [0.0; MAX_SIMPLEX],
             len: 1,
             factor: [[0.0; N]; N],
-            rhs: [0.0; N],
+            forward: [0.0; N],
             ratios: [1.0; N],
             factored: 0,
         };
@@ -241,7 +241,7 @@ impl Simplex {
     /// [`cholesky_in_place`], so the factor is the same bits as one
     /// formed whole.
     fn affine_least_norm(&mut self, pivot_tolerance: f32) -> AffineSolve {
-        let n = self.len.saturating_sub(1);
+        let n = self.len.saturating_sub(1).min(N);
         let base = self.points[0];
         let mut diffs = [[0.0f32; 6]; MAX_SIMPLEX - 1];
         for (d, p) in diffs.iter_mut().zip(self.points.iter().skip(1)).take(n) {
@@ -251,8 +251,9 @@ impl Simplex {
             let Some(di) = diffs.get(i) else {
                 return AffineSolve::Dependent;
             };
-            if let Some(r) = self.rhs.get_mut(i) {
-                *r = -dot6(di, &base);
+            let r = -dot6(di, &base);
+            if let Some(f) = self.forward.get_mut(i) {
+                *f = r;
             }
             // Gram row `i` (lower triangle), then its factor row.
             if let Some(row) = self.factor.get_mut(i) {
@@ -262,6 +263,9 @@ impl Simplex {
             }
             match cholesky_row(&mut self.factor, i, pivot_tolerance) {
                 Some(ratio) => {
+                    if let Some(row) = self.factor.get(i) {
+                        forward_row(row, i, &mut self.forward);
+                    }
                     if let Some(slot) = self.ratios.get_mut(i) {
                         *slot = ratio;
                     }
@@ -275,7 +279,7 @@ impl Simplex {
         }
         self.factored = self.factored.min(n);
         let smallest_pivot = self.ratios.iter().take(n).fold(1.0f32, |m, &r| m.min(r));
-        let alpha = cholesky_solve(&self.factor, n, self.rhs);
+        let alpha = backward_substitution(&self.factor, n, self.forward);
         let mut weights = [0.0f32; MAX_SIMPLEX];
         let mut rest = 1.0f32;
         for (w, a) in weights.iter_mut().skip(1).zip(alpha.iter()).take(n) {
@@ -284,7 +288,7 @@ impl Simplex {
         }
         weights[0] = rest;
         if weights.iter().take(self.len).all(|w| w.is_finite()) {
-            AffineSolve::Weights(weights, self.factor, smallest_pivot)
+            AffineSolve::Weights(weights, smallest_pivot)
         } else {
             AffineSolve::Dependent
         }
@@ -293,11 +297,13 @@ impl Simplex {
 
 const N: usize = MAX_SIMPLEX - 1;
 
+#[cfg(test)]
 #[inline]
 fn at(m: &[[f32; N]; N], i: usize, j: usize) -> f32 {
     m.get(i).and_then(|r| r.get(j)).copied().unwrap_or(0.0)
 }
 
+#[cfg(test)]
 #[inline]
 fn set(m: &mut [[f32; N]; N], i: usize, j: usize, v: f32) {
     if let Some(slot) = m.get_mut(i).and_then(|r| r.get_mut(j)) {
@@ -312,6 +318,7 @@ fn set(m: &mut [[f32; N]; N], i: usize, j: usize, v: f32) {
 /// pivot/diagonal (the squared sine of the smallest angle between a
 /// difference vector and the span of the ones before it).
 fn cholesky_in_place(m: &mut [[f32; N]; N], n: usize, tol: f32) -> Option<f32> {
+    let n = n.min(N);
     let mut smallest = 1.0f32;
     for j in 0..n {
         let diag = at(m, j, j);
@@ -343,37 +350,53 @@ fn cholesky_in_place(m: &mut [[f32; N]; N], n: usize, tol: f32) -> Option<f32> {
 /// them. `None` when the pivot falls below `tol` times its diagonal entry;
 /// otherwise the ratio pivot/diagonal.
 fn cholesky_row(m: &mut [[f32; N]; N], i: usize, tol: f32) -> Option<f32> {
-    for j in 0..i {
-        let mut v = at(m, i, j);
-        for k in 0..j {
-            v -= at(m, i, k) * at(m, j, k);
+    let (above, below) = m.split_at_mut_checked(i)?;
+    let row = below.first_mut()?;
+    for (j, lj) in above.iter().enumerate() {
+        let (done, rest) = row.split_at_mut_checked(j)?;
+        let slot = rest.first_mut()?;
+        let mut v = *slot;
+        for (rk, ljk) in done.iter().zip(lj.iter()) {
+            v -= rk * ljk;
         }
-        set(m, i, j, v / at(m, j, j));
+        *slot = v / lj.get(j)?;
     }
-    let diag = at(m, i, i);
+    let (done, rest) = row.split_at_mut_checked(i)?;
+    let slot = rest.first_mut()?;
+    let diag = *slot;
     let mut pivot = diag;
-    for k in 0..i {
-        let l = at(m, i, k);
+    for l in done.iter() {
         pivot -= l * l;
     }
     if !(exceeds(pivot, tol * diag) && exceeds(diag, 0.0)) {
         return None;
     }
-    set(m, i, i, crate::math::scalar::sqrt(pivot));
+    *slot = crate::math::scalar::sqrt(pivot);
     Some(pivot / diag)
 }
 
 /// Solves `L Lᵀ α = rhs` with the factor from [`cholesky_in_place`].
 fn cholesky_solve(l: &[[f32; N]; N], n: usize, rhs: [f32; N]) -> [f32; N] {
-    let mut y = forward_substitution(l, n, rhs);
+    backward_substitution(l, n, forward_substitution(l, n, rhs))
+}
+
+/// Solves `Lᵀ α = y` for the leading `n × n` block of lower-triangular `L`.
+fn backward_substitution(l: &[[f32; N]; N], n: usize, y: [f32; N]) -> [f32; N] {
+    let n = n.min(N);
+    let mut y = y;
     for i in (0..n).rev() {
-        let mut v = y.get(i).copied().unwrap_or(0.0);
-        for k in (i + 1)..n {
-            v -= at(l, k, i) * y.get(k).copied().unwrap_or(0.0);
+        let Some((head, tail)) = y.split_at_mut_checked(i + 1) else {
+            break;
+        };
+        let (Some(slot), Some(diag)) = (head.last_mut(), l.get(i).and_then(|r| r.get(i))) else {
+            break;
+        };
+        let mut v = *slot;
+        // Column `i` of the rows below it, against the entries solved.
+        for (row, yk) in l.iter().take(n).skip(i + 1).zip(tail.iter()) {
+            v -= row.get(i).copied().unwrap_or(0.0) * yk;
         }
-        if let Some(slot) = y.get_mut(i) {
-            *slot = v / at(l, i, i);
-        }
+        *slot = v / diag;
     }
     y
 }
@@ -404,19 +427,31 @@ fn clear_of_every_facet(factor: &[[f32; N]; N], alpha: &[f32; MAX_SIMPLEX], dist
     true
 }
 
-/// Solves `L y = rhs` for lower-triangular `L`.
+/// Solves `L y = rhs` for the leading `n × n` block of lower-triangular `L`.
 fn forward_substitution(l: &[[f32; N]; N], n: usize, rhs: [f32; N]) -> [f32; N] {
     let mut y = rhs;
-    for i in 0..n {
-        let mut v = y.get(i).copied().unwrap_or(0.0);
-        for k in 0..i {
-            v -= at(l, i, k) * y.get(k).copied().unwrap_or(0.0);
-        }
-        if let Some(slot) = y.get_mut(i) {
-            *slot = v / at(l, i, i);
+    for (i, row) in l.iter().enumerate().take(n) {
+        if forward_row(row, i, &mut y).is_none() {
+            break;
         }
     }
     y
+}
+
+/// Entry `i` of the forward substitution `L y = rhs`, in place in `y`
+/// (which holds `rhs` from `i` on and the solved entries before it), from
+/// row `i` of `L`. `None` only for `i >= N`.
+#[inline]
+fn forward_row(row: &[f32; N], i: usize, y: &mut [f32; N]) -> Option<()> {
+    let (done, rest) = y.split_at_mut_checked(i)?;
+    let slot = rest.first_mut()?;
+    let diag = row.get(i)?;
+    let mut v = *slot;
+    for (lk, yk) in row.iter().zip(done.iter()) {
+        v -= lk * yk;
+    }
+    *slot = v / diag;
+    Some(())
 }
 
 /// Tolerances of the minor cycles.
@@ -450,21 +485,20 @@ enum Minor {
 fn minor_cycles(s: &mut Simplex, x: &mut Vec6, limits: &MinorLimits) -> Minor {
     let (pivot_tolerance, inside_distance) = (limits.pivot, limits.inside_distance);
     for _ in 0..MAX_MINOR {
-        let alpha = match s.affine_least_norm(pivot_tolerance) {
-            AffineSolve::Weights(a, factor, pivot) => (a, factor, pivot),
+        let (alpha, smallest_pivot) = match s.affine_least_norm(pivot_tolerance) {
+            AffineSolve::Weights(a, pivot) => (a, pivot),
             AffineSolve::Dependent => return Minor::Degenerate,
         };
-        let (alpha, factor, smallest_pivot) = alpha;
         if alpha.iter().take(s.len).all(|&a| a > 0.0) {
             s.weights = alpha;
             if s.len == MAX_SIMPLEX {
-                let (alpha, residual) = s.refined(&factor, alpha);
+                let (alpha, residual) = s.refined(&s.factor, alpha);
                 let margin =
                     inside_distance + crate::math::scalar::sqrt(dot6(&residual, &residual));
                 // A thin simplex (small pivot) makes f32 weights and heights
                 // unreliable: only a well-shaped one may prove "inside".
                 let well_shaped = smallest_pivot >= limits.inside_pivot;
-                return if well_shaped && clear_of_every_facet(&factor, &alpha, margin) {
+                return if well_shaped && clear_of_every_facet(&s.factor, &alpha, margin) {
                     Minor::Inside
                 } else {
                     Minor::OnFacet
@@ -712,7 +746,8 @@ pub(crate) mod tests {
                 }
                 let ratio = cholesky_in_place(&mut whole, n, 1e-12);
                 match solved {
-                    AffineSolve::Weights(_, factor, smallest) => {
+                    AffineSolve::Weights(_, smallest) => {
+                        let factor = s.factor;
                         for i in 0..n {
                             for j in 0..=i {
                                 assert_eq!(factor[i][j].to_bits(), whole[i][j].to_bits());
