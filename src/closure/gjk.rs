@@ -164,10 +164,18 @@ impl Simplex {
         }
     }
 
-    /// The point `Σ weights·points`.
+    /// The point `Σ weights·points` over the first `len` points.
+    ///
+    /// All seven slots are summed, those from `len` on with weight zero: a
+    /// fixed-length loop, without a branch whose outcome changes with the
+    /// simplex's size. The sum is the same bits: the slots past `len` hold
+    /// finite points (zeros, or points once pushed, whose product with the
+    /// iterate was finite), so they add `±0`, and a sum that starts at `+0`
+    /// is never `−0`, so adding `±0` leaves it as it is.
     fn combination(&self, weights: &[f32; MAX_SIMPLEX]) -> Vec6 {
         let mut x = [0.0f32; 6];
-        for (p, w) in self.points.iter().zip(weights.iter()).take(self.len) {
+        for (k, (p, &w)) in self.points.iter().zip(weights.iter()).enumerate() {
+            let w = if k < self.len { w } else { 0.0 };
             for (xi, pi) in x.iter_mut().zip(p.iter()) {
                 *xi += w * pi;
             }
@@ -244,7 +252,8 @@ impl Simplex {
         let n = self.len.saturating_sub(1).min(N);
         let base = self.points[0];
         let mut diffs = [[0.0f32; 6]; MAX_SIMPLEX - 1];
-        for (d, p) in diffs.iter_mut().zip(self.points.iter().skip(1)).take(n) {
+        // All six (the ones past `n` are never read): a fixed-length loop.
+        for (d, p) in diffs.iter_mut().zip(self.points.iter().skip(1)) {
             *d = sub6(p, &base);
         }
         for i in self.factored..n {
@@ -278,16 +287,25 @@ impl Simplex {
             }
         }
         self.factored = self.factored.min(n);
-        let smallest_pivot = self.ratios.iter().take(n).fold(1.0f32, |m, &r| m.min(r));
+        // Fixed-length loops over all six rows, those from `n` on masked:
+        // a ratio of one changes no minimum, and subtracting `+0` changes
+        // no value.
+        let smallest_pivot = self
+            .ratios
+            .iter()
+            .enumerate()
+            .fold(1.0f32, |m, (k, &r)| m.min(if k < n { r } else { 1.0 }));
         let alpha = backward_substitution(&self.factor, n, self.forward);
         let mut weights = [0.0f32; MAX_SIMPLEX];
         let mut rest = 1.0f32;
-        for (w, a) in weights.iter_mut().skip(1).zip(alpha.iter()).take(n) {
-            *w = *a;
+        for (k, (w, &a)) in weights.iter_mut().skip(1).zip(alpha.iter()).enumerate() {
+            let a = if k < n { a } else { 0.0 };
+            *w = a;
             rest -= a;
         }
         weights[0] = rest;
-        if weights.iter().take(self.len).all(|w| w.is_finite()) {
+        // The slots past `len` hold zeros.
+        if weights.iter().all(|w| w.is_finite()) {
             AffineSolve::Weights(weights, smallest_pivot)
         } else {
             AffineSolve::Dependent
@@ -489,7 +507,12 @@ fn minor_cycles(s: &mut Simplex, x: &mut Vec6, limits: &MinorLimits) -> Minor {
             AffineSolve::Weights(a, pivot) => (a, pivot),
             AffineSolve::Dependent => return Minor::Degenerate,
         };
-        if alpha.iter().take(s.len).all(|&a| a > 0.0) {
+        // Every weight in use positive, tested without an early exit.
+        let positive = alpha
+            .iter()
+            .enumerate()
+            .fold(true, |all, (k, &a)| all & ((k >= s.len) | (a > 0.0)));
+        if positive {
             s.weights = alpha;
             if s.len == MAX_SIMPLEX {
                 let (alpha, residual) = s.refined(&s.factor, alpha);
@@ -511,14 +534,15 @@ fn minor_cycles(s: &mut Simplex, x: &mut Vec6, limits: &MinorLimits) -> Minor {
         // every weight non-negative.
         let mut step = 1.0f32;
         let mut blocking = usize::MAX;
-        for (i, (&l, &a)) in s.weights.iter().zip(alpha.iter()).take(s.len).enumerate() {
-            if a <= 0.0 {
-                let t = if l - a > 0.0 { l / (l - a) } else { 0.0 };
-                if t < step {
-                    step = t;
-                    blocking = i;
-                }
-            }
+        // Over all seven slots with selects (the slots past `len` never
+        // block): the same step and blocking point as a loop that branches.
+        for (i, (&l, &a)) in s.weights.iter().zip(alpha.iter()).enumerate() {
+            let gap = l - a;
+            let ratio = l / gap;
+            let t = if gap > 0.0 { ratio } else { 0.0 };
+            let blocks = (i < s.len) & (a <= 0.0) & (t < step);
+            step = if blocks { t } else { step };
+            blocking = if blocks { i } else { blocking };
         }
         let newest = s.len - 1;
         if blocking == newest && step <= 0.0 {
@@ -531,12 +555,12 @@ fn minor_cycles(s: &mut Simplex, x: &mut Vec6, limits: &MinorLimits) -> Minor {
             .iter_mut()
             .zip(s.weights.iter().zip(alpha.iter()))
             .enumerate()
-            .take(s.len)
         {
-            *n = if i == blocking {
+            let moved = l + step * (a - l);
+            *n = if i == blocking || i >= s.len {
                 0.0
             } else {
-                l + step * (a - l)
+                moved
             };
         }
         s.weights = next;
