@@ -48,7 +48,9 @@
 
 use crate::contact::{Contact, Grasp};
 use crate::error::Error;
-use crate::math::linear::{enclosed_positive_solution, Matrix, Rhs, N};
+use crate::math::linear::{
+    enclosed_positive_solution, enclosed_with_inverse, inverse, Matrix, Rhs, INVERSE_FLAT, N,
+};
 use crate::math::Vec3;
 
 /// Forces in a closure witness: one more than the dimension of wrench
@@ -305,27 +307,28 @@ fn wrenches_span(
     {
         return false;
     }
-    // Without extras every normalisation gives the same signs: `α = 1`,
-    // and no second elimination.
-    if extras.count > 0 {
-        let alpha = deepest_normalisation(&a, &rhs.value);
-        if let Some(slot) = rhs.value.get_mut(N - 1) {
-            *slot = alpha;
-        }
+    // Without extras every normalisation gives the same signs: `α = 1`.
+    // With them, the inverse that finds `α` is the enclosure's own.
+    if extras.count == 0 {
+        return enclosed_positive_solution(&a, &err, &rhs);
     }
-    enclosed_positive_solution(&a, &err, &rhs)
+    let Some(r) = inverse(&a, INVERSE_FLAT) else {
+        return false;
+    };
+    let alpha = deepest_normalisation(&r, &rhs.value);
+    if let Some(slot) = rhs.value.get_mut(N - 1) {
+        *slot = alpha;
+    }
+    enclosed_with_inverse(&a, &err, &rhs, &r)
 }
 
 /// The `α` of the module docs: with `λ̃` solving `A λ = (b; 1)` and `μ̃`
 /// solving `A μ = e_7` (approximately), the solutions with `Σ λ = α` are
 /// `α·(u λ̃ + (1 − u) μ̃)` for `u = 1/α`; the `u > 0` where the smallest
 /// entry of that is largest (at a crossing of two entries, or `u = 1`),
-/// as `α = 1/u`. One without extras (`λ̃ = μ̃`), and whenever the
-/// estimate fails.
-fn deepest_normalisation(a: &Matrix, value: &[f64; N]) -> f64 {
-    let Some(r) = crate::math::linear::inverse(a, 1e-14) else {
-        return 1.0;
-    };
+/// as `α = 1/u`, from `r ≈ A⁻¹`. One without extras (`λ̃ = μ̃`), and
+/// whenever the estimate fails.
+fn deepest_normalisation(r: &Matrix, value: &[f64; N]) -> f64 {
     let lambda: [f64; N] = r.map(|row| row.iter().zip(value.iter()).map(|(x, y)| x * y).sum());
     let mu: [f64; N] = r.map(|row| row.get(N - 1).copied().unwrap_or(0.0));
     let smallest = |u: f64| {

@@ -213,17 +213,26 @@ impl Rhs {
 /// False whenever any quantity is not finite or the bound fails: "not
 /// proven", never a wrong "yes". Entries of `a` should be near unit size
 /// (scale rows and columns by powers of two first).
-#[inline(never)]
 pub fn enclosed_positive_solution(a: &Matrix, err: &Matrix, rhs: &Rhs) -> bool {
-    let Some(r) = inverse(a, 1e-14) else {
-        return false;
-    };
+    inverse(a, INVERSE_FLAT).is_some_and(|r| enclosed_with_inverse(a, err, rhs, &r))
+}
+
+/// Flatness below which [`enclosed_positive_solution`] calls `a` singular
+/// ([`inverse`]'s `flat`).
+pub const INVERSE_FLAT: f64 = 1e-14;
+
+/// [`enclosed_positive_solution`] with `r`, the caller's
+/// [`inverse`]`(a, INVERSE_FLAT)` (for a caller that needs `a⁻¹` itself).
+/// The check stays rigorous for any `r`: its bounds are computed from the
+/// `r` given, and a poor one only makes `β` large.
+#[inline(never)]
+pub fn enclosed_with_inverse(a: &Matrix, err: &Matrix, rhs: &Rhs, r: &Matrix) -> bool {
     let lambda: [f64; N] = r.map(|row| {
         row.iter()
             .zip(rhs.value.iter())
             .fold(0.0f64, |s, (x, y)| s + x * y)
     });
-    let beta = contraction_bound(a, err, &r);
+    let beta = contraction_bound(a, err, r);
     if !(beta < 0.75) {
         return false;
     }
