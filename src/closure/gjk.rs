@@ -114,9 +114,10 @@ pub(crate) struct Simplex {
     /// The first `factored` rows of the Cholesky factor of the difference
     /// Gram matrix (differences from `points[0]`), the forward substitution
     /// `L⁻¹r` of their right-hand sides `r_j = −e_j·p_0`, and their pivot
-    /// ratios, kept from the last solve: a row depends only on its own point and the
-    /// rows before it, so pushing a point leaves them as they are, and
-    /// dropping one keeps those before it (none when `points[0]` goes).
+    /// ratios, kept from the last solve: a row depends only on its own
+    /// point and the rows before it, so pushing a point leaves them as they
+    /// are, and dropping one keeps those before it (none when `points[0]`
+    /// goes).
     factor: [[f32; N]; N],
     forward: [f32; N],
     ratios: [f32; N],
