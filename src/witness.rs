@@ -48,9 +48,7 @@
 
 use crate::contact::{Contact, Grasp};
 use crate::error::Error;
-use crate::math::linear::{
-    enclosed_positive_solution, enclosed_with_inverse, inverse, Matrix, Rhs, INVERSE_FLAT, N,
-};
+use crate::math::linear::{enclosed_with_inverse, inverse, Matrix, Rhs, INVERSE_FLAT, N};
 use crate::math::Vec3;
 
 /// Forces in a closure witness: one more than the dimension of wrench
@@ -307,17 +305,16 @@ fn wrenches_span(
     {
         return false;
     }
-    // Without extras every normalisation gives the same signs: `α = 1`.
-    // With them, the inverse that finds `α` is the enclosure's own.
-    if extras.count == 0 {
-        return enclosed_positive_solution(&a, &err, &rhs);
-    }
     let Some(r) = inverse(&a, INVERSE_FLAT) else {
         return false;
     };
-    let alpha = deepest_normalisation(&r, &rhs.value);
-    if let Some(slot) = rhs.value.get_mut(N - 1) {
-        *slot = alpha;
+    // Without extras every normalisation gives the same signs: `α = 1`.
+    // With them, the inverse that finds `α` is the enclosure's own.
+    if extras.count > 0 {
+        let alpha = deepest_normalisation(&r, &rhs.value);
+        if let Some(slot) = rhs.value.get_mut(N - 1) {
+            *slot = alpha;
+        }
     }
     enclosed_with_inverse(&a, &err, &rhs, &r)
 }

@@ -771,7 +771,7 @@ pub(crate) mod tests {
                 }
                 let ratio = cholesky_in_place(&mut whole, n, 1e-12);
                 match solved {
-                    AffineSolve::Weights(_, smallest) => {
+                    AffineSolve::Weights(weights, smallest) => {
                         let factor = s.factor;
                         for i in 0..n {
                             for j in 0..=i {
@@ -779,6 +779,32 @@ pub(crate) mod tests {
                             }
                         }
                         assert_eq!(ratio.map(f32::to_bits), Some(smallest.to_bits()));
+                        // The kept forward substitution and the weights are
+                        // those of the whole solve, bit for bit.
+                        let mut rhs = [0.0f32; N];
+                        for (j, r) in rhs.iter_mut().enumerate().take(n) {
+                            *r = -dot6(&sub6(&s.points[j + 1], &base), &base);
+                        }
+                        let forward = forward_substitution(&whole, n, rhs);
+                        for j in 0..n {
+                            assert_eq!(s.forward[j].to_bits(), forward[j].to_bits());
+                        }
+                        let alpha = cholesky_solve(&whole, n, rhs);
+                        let rest = alpha.iter().take(n).fold(1.0f32, |r, a| r - a);
+                        assert_eq!(weights[0].to_bits(), rest.to_bits());
+                        for j in 0..n {
+                            assert_eq!(weights[j + 1].to_bits(), alpha[j].to_bits());
+                        }
+                        // The fixed-length weighted sum is the sum over the
+                        // points in use, past stale slots.
+                        let mut sum = [0.0f32; 6];
+                        for (p, w) in s.points.iter().zip(weights.iter()).take(s.len) {
+                            for (x, v) in sum.iter_mut().zip(p.iter()) {
+                                *x += w * v;
+                            }
+                        }
+                        let fixed = s.combination(&weights);
+                        assert_eq!(fixed.map(f32::to_bits), sum.map(f32::to_bits));
                     }
                     AffineSolve::Dependent => assert!(ratio.is_none()),
                 }

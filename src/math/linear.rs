@@ -449,7 +449,7 @@ mod tests {
         }
         // The contraction bound on its own refuses too (the residual bound
         // would catch the NaN as well, so the verdict alone cannot show it).
-        let r = inverse(&a, 1e-14).unwrap_or([[0.0; N]; N]);
+        let r = inverse(&a, INVERSE_FLAT).unwrap_or([[0.0; N]; N]);
         let mut err = [[0.0; N]; N];
         err[3][6] = f64::NAN;
         assert!(!(contraction_bound(&a, &err, &r) < 0.75));
